@@ -1,0 +1,71 @@
+# FVSS: Flight Visual Simulation System.
+# One library per room (formats, fdm, pipeline, runtime); dependencies point one way:
+#   runtime -> formats <- pipeline, runtime/fdm -> Eigen only.
+cmake_minimum_required(VERSION 3.25)
+project(FVSS VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FVSS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FVSS_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Warnings and sanitizers apply to our targets only, through this interface target.
+add_library(fvss_warnings INTERFACE)
+target_compile_options(fvss_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(FVSS_SANITIZE)
+  target_compile_options(fvss_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                 -fno-sanitize-recover=undefined)
+  target_link_options(fvss_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Third-party libraries (Debian packages; `make deps` installs them).
+find_package(GDAL CONFIG REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+include(CGAL_Eigen3_support)
+find_package(meshoptimizer CONFIG REQUIRED)
+find_package(assimp CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+find_package(OpenGL REQUIRED)
+find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osg osgDB osgUtil osgGA osgViewer osgText osgSim)
+
+# FindOpenSceneGraph gives variables only: wrap them in one target the runtime links.
+add_library(fvss_osg INTERFACE)
+target_include_directories(fvss_osg SYSTEM INTERFACE ${OPENSCENEGRAPH_INCLUDE_DIRS})
+target_link_libraries(fvss_osg INTERFACE ${OPENSCENEGRAPH_LIBRARIES} OpenGL::GL)
+
+# The project version, for the tools' --version (only the mains see it, so a bump rebuilds little).
+add_library(fvss_version INTERFACE)
+target_compile_definitions(fvss_version INTERFACE FVSS_VERSION="${PROJECT_VERSION}")
+
+# Includes are rooted at the repository, so a path names its room: "formats/tile_key.h".
+include_directories(${CMAKE_SOURCE_DIR})
+
+add_subdirectory(formats)
+add_subdirectory(runtime/fdm)
+add_subdirectory(pipeline)
+add_subdirectory(runtime)
+
+# Our own switch: some third-party config files force CTest's BUILD_TESTING off.
+option(FVSS_TESTS "Build the tests and benchmarks" ON)
+if(FVSS_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

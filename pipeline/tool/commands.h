@@ -1,0 +1,11 @@
+// The subcommands of fvss-db, listed explicitly (no static registration). Each adds itself to
+// the application and, when chosen, stores its exit status in `exit_code`.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace fvss::pipeline::tool {
+
+void add_probe_command(CLI::App& app, int& exit_code);
+
+}  // namespace fvss::pipeline::tool

@@ -1,0 +1,20 @@
+# Benchmarks (`make bench`): never run by ctest; they print figures, they do not assert on time.
+# fvss_add_benchmark(name SOURCES ... LIBS ... [ARGS ...]) builds a Google Benchmark program and
+# hangs its run on the `bench` target with repetitions so medians are reported.
+find_package(benchmark REQUIRED)
+add_custom_target(bench)
+
+function(fvss_add_benchmark name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS;ARGS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE benchmark::benchmark ${B_LIBS} fvss_warnings)
+  target_compile_definitions(${name} PRIVATE
+    FVSS_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+    FVSS_BENCH_SCRATCH_DIR="${CMAKE_BINARY_DIR}/bench-scratch")
+  add_custom_target(run_${name}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/bench-scratch
+    COMMAND $<TARGET_FILE:${name}> --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+            --benchmark_out=${CMAKE_BINARY_DIR}/bench-${name}.json --benchmark_out_format=json ${B_ARGS}
+    DEPENDS ${name} USES_TERMINAL)
+  add_dependencies(bench run_${name})
+endfunction()

@@ -1,0 +1,1 @@
+fvss_add_test(pipeline_tests SOURCES gdal_sources_test.cpp LIBS fvss_pipeline)

@@ -1,0 +1,1 @@
+fvss_add_test(runtime_render_tests SOURCES offscreen_render_test.cpp LIBS fvss_runtime XVFB)
