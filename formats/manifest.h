@@ -1,0 +1,62 @@
+// The database manifest (manifest.json): what a database is, written last by the pipeline
+// (a directory without it is not a database) and read first by the runtime.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "formats/tile_key.h"
+
+namespace fvss::formats {
+
+inline constexpr int kManifestFormatVersion = 1;
+
+// The local projected frame of the region: a transverse Mercator on WGS-84 centred on the
+// region (scale 1, no false origin), the seed's flat-earth assumption. Every position in the
+// database is in this frame, metres, x east, y north, z up above mean sea level.
+struct Frame {
+  double origin_latitude_deg = 0;
+  double origin_longitude_deg = 0;
+  std::string proj_definition;  // the same frame as a PROJ string, for other tools
+};
+
+struct LevelInfo {
+  int level = 0;
+  double error_budget_m = 0;
+  double tile_size_m = 0;
+  double post_spacing_m = 0;
+  std::uint64_t tile_count = 0;
+  std::uint64_t triangle_count = 0;  // surface triangles, skirts excluded
+  std::uint64_t bytes = 0;           // sum of the level's tile files
+  double max_measured_error_m = 0;
+};
+
+struct SourceInfo {
+  std::string path;     // as given to the build
+  std::string sha256;   // of the file's bytes
+  std::string driver;   // GDAL driver that read it
+};
+
+struct Manifest {
+  int format_version = kManifestFormatVersion;
+  std::string name;
+  Frame frame;
+  // The root tile's square in the frame: south-west corner and side.
+  double root_origin_x_m = 0;
+  double root_origin_y_m = 0;
+  double root_size_m = 0;
+  std::uint16_t posts_per_side = 0;
+  // Extent of real data in the frame (tiles beyond it are not written).
+  double data_min_x_m = 0, data_min_y_m = 0, data_max_x_m = 0, data_max_y_m = 0;
+  double min_height_m = 0, max_height_m = 0;
+  std::vector<LevelInfo> levels;  // index = level
+  std::uint64_t tile_count = 0;
+  std::string root_tile;          // path of the root tile file, relative to the database
+  std::vector<SourceInfo> sources;
+  bool synthetic_detail = false;  // fractal detail was added below the source's resolution
+  std::string build_options;      // the options of the build, as the command line gave them
+  std::string created_by;         // "fvss-db 0.1.0"
+};
+
+}  // namespace fvss::formats

@@ -1,0 +1,75 @@
+// A decoded terrain tile: what the pipeline produces and the runtime draws. The codec
+// (formats/tile_codec.h) turns it into one .fvt file and back, losslessly.
+//
+// Geometry is a subset of the tile's post grid: a vertex sits on post (u, v) of the tile's
+// fixed grid, so its horizontal position is exact: x = origin_x_m + u * post_spacing_m, and
+// likewise y (x east, y north, in the database's projected frame). Heights are quantised
+// integers: height = height_offset_m + q * height_step_m. The pipeline measures a tile's error
+// on these quantised heights, so the recorded error includes quantisation.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "formats/tile_key.h"
+
+namespace fvss::formats {
+
+inline constexpr std::uint16_t kTileFormatVersion = 1;
+
+struct MeshVertex {
+  std::uint16_t u = 0;         // post column, 0 .. posts_per_side - 1, west to east
+  std::uint16_t v = 0;         // post row, 0 .. posts_per_side - 1, south to north
+  std::uint16_t height_q = 0;  // quantised height, see TileMesh::height_offset_m / height_step_m
+  std::int8_t normal_oct[2]{};  // unit normal from the DEM, octahedral encoding, snorm8
+
+  bool operator==(const MeshVertex&) const = default;
+};
+static_assert(sizeof(MeshVertex) == 8, "the vertex codec needs a multiple-of-4 stride");
+
+struct TileMesh {
+  double height_offset_m = 0;
+  double height_step_m = 0;
+  // Surface vertices first, then skirt vertices (each a copy of a border vertex, lowered).
+  std::vector<MeshVertex> vertices;
+  std::uint32_t surface_vertex_count = 0;
+  // Triangle list, counter-clockwise seen from above: surface triangles first, then skirts.
+  std::vector<std::uint32_t> indices;
+  std::uint32_t surface_index_count = 0;
+
+  bool operator==(const TileMesh&) const = default;
+};
+
+// An opaque section the codec carries without interpreting it (textures, culture, ...): new
+// kinds of content are added as sections without breaking readers of older kinds.
+struct TileSection {
+  std::uint32_t type = 0;
+  std::vector<std::uint8_t> bytes;
+
+  bool operator==(const TileSection&) const = default;
+};
+
+struct Tile {
+  TileKey key;
+  // South-west corner of the tile in the database frame (metres, double: placed exactly).
+  double origin_x_m = 0;
+  double origin_y_m = 0;
+  double post_spacing_m = 0;
+  std::uint16_t posts_per_side = 0;  // the fixed grid is posts_per_side x posts_per_side
+  float error_budget_m = 0;    // the level's budget
+  float measured_error_m = 0;  // max |mesh - source| over every source sample the tile covers
+  float min_height_m = 0;      // of the surface (skirts excluded)
+  float max_height_m = 0;
+  // External references: paths, relative to the database directory, of the child tile files
+  // that exist (0 to 4; a child outside the data is absent).
+  std::vector<std::string> child_paths;
+  TileMesh mesh;
+  std::vector<TileSection> extra_sections;
+
+  double size_m() const { return post_spacing_m * (posts_per_side - 1); }
+  bool operator==(const Tile&) const = default;
+};
+
+}  // namespace fvss::formats
