@@ -1,11 +1,13 @@
 // A decoded terrain tile: what the pipeline produces and the runtime draws. The codec
 // (formats/tile_codec.h) turns it into one .fvt file and back, losslessly.
 //
-// Geometry is a subset of the tile's post grid: a vertex sits on post (u, v) of the tile's
-// fixed grid, so its horizontal position is exact: x = origin_x_m + u * post_spacing_m, and
-// likewise y (x east, y north, in the database's projected frame). Heights are quantised
-// integers: height = height_offset_m + q * height_step_m. The pipeline measures a tile's error
-// on these quantised heights, so the recorded error includes quantisation.
+// Horizontal positions are exact integers on the database's finest sample grid: a vertex at
+// (u, v) is at x = origin_x_m + u * sample_spacing_m, y = origin_y_m + v * sample_spacing_m
+// (x east, y north, in the database's projected frame). A tile's own posts are every
+// post_step-th sample (post_step = 2^(finest level - level)), so a coarse tile may still place a
+// vertex on any finest sample when its own posts cannot hold the error budget. Heights are
+// quantised integers: height = height_offset_m + q * height_step_m. The pipeline measures a
+// tile's error on these quantised heights, so the recorded error includes quantisation.
 #pragma once
 
 #include <array>
@@ -20,14 +22,14 @@ namespace fvss::formats {
 inline constexpr std::uint16_t kTileFormatVersion = 1;
 
 struct MeshVertex {
-  std::uint16_t u = 0;         // post column, 0 .. posts_per_side - 1, west to east
-  std::uint16_t v = 0;         // post row, 0 .. posts_per_side - 1, south to north
+  std::uint32_t u = 0;         // finest-grid sample column from the tile's west edge
+  std::uint32_t v = 0;         // finest-grid sample row from the tile's south edge
   std::uint16_t height_q = 0;  // quantised height, see TileMesh::height_offset_m / height_step_m
   std::int8_t normal_oct[2]{};  // unit normal from the DEM, octahedral encoding, snorm8
 
   bool operator==(const MeshVertex&) const = default;
 };
-static_assert(sizeof(MeshVertex) == 8, "the vertex codec needs a multiple-of-4 stride");
+static_assert(sizeof(MeshVertex) == 12, "the vertex codec needs a multiple-of-4 stride");
 
 struct TileMesh {
   double height_offset_m = 0;
@@ -56,8 +58,9 @@ struct Tile {
   // South-west corner of the tile in the database frame (metres, double: placed exactly).
   double origin_x_m = 0;
   double origin_y_m = 0;
-  double post_spacing_m = 0;
-  std::uint16_t posts_per_side = 0;  // the fixed grid is posts_per_side x posts_per_side
+  double sample_spacing_m = 0;       // the finest level's post spacing: the unit of u and v
+  std::uint32_t post_step = 1;       // finest samples per post of this tile's own grid
+  std::uint16_t posts_per_side = 0;  // the tile's fixed grid is posts_per_side x posts_per_side
   float error_budget_m = 0;    // the level's budget
   float measured_error_m = 0;  // max |mesh - source| over every source sample the tile covers
   float min_height_m = 0;      // of the surface (skirts excluded)
@@ -68,7 +71,8 @@ struct Tile {
   TileMesh mesh;
   std::vector<TileSection> extra_sections;
 
-  double size_m() const { return post_spacing_m * (posts_per_side - 1); }
+  double post_spacing_m() const { return sample_spacing_m * post_step; }
+  double size_m() const { return post_spacing_m() * (posts_per_side - 1); }
   bool operator==(const Tile&) const = default;
 };
 
