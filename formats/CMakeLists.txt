@@ -1,6 +1,15 @@
 # The on-disk database: pure C++, no OSG, GDAL or CGAL. Every decoder treats its input as untrusted.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+
 add_library(fvss_formats
+  path_safety.cpp
+  tile_check.cpp
+  tile_codec.cpp
+  mesh_streams.cpp
+  tile_directory.cpp
   tile_key.cpp
 )
-target_link_libraries(fvss_formats PRIVATE fvss_warnings)
+target_link_libraries(fvss_formats
+  PRIVATE fvss_warnings meshoptimizer::meshoptimizer ZLIB::ZLIB PkgConfig::ZSTD)
 target_include_directories(fvss_formats PUBLIC ${PROJECT_SOURCE_DIR})

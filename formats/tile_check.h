@@ -1,0 +1,41 @@
+// The structural rules every Tile obeys, shared by the encoder (the pipeline must not write a
+// tile that breaks them) and the decoder (a file that decodes into a tile breaking them is
+// rejected). Rules about the terrain itself (error within budget, shared borders) are the
+// validator's, not these.
+#pragma once
+
+#include <cstdint>
+
+#include "formats/result.h"
+#include "formats/tile.h"
+
+namespace fvss::formats {
+
+// Section types are four ASCII characters, stored so the file spells them: fourcc("TEXR").
+constexpr std::uint32_t fourcc(const char (&name)[5]) {
+  return static_cast<std::uint32_t>(static_cast<unsigned char>(name[0])) |
+         static_cast<std::uint32_t>(static_cast<unsigned char>(name[1])) << 8 |
+         static_cast<std::uint32_t>(static_cast<unsigned char>(name[2])) << 16 |
+         static_cast<std::uint32_t>(static_cast<unsigned char>(name[3])) << 24;
+}
+
+// The codec's own sections; an extra section may use any other type.
+inline constexpr std::uint32_t kSectionVertices = fourcc("VERT");
+inline constexpr std::uint32_t kSectionSurfaceIndices = fourcc("SURF");
+inline constexpr std::uint32_t kSectionSkirtIndices = fourcc("SKRT");
+bool is_core_section_type(std::uint32_t type);
+
+// "VERT" for printable types, "0x00000007" otherwise: how errors name a section.
+std::string section_type_name(std::uint32_t type);
+
+inline constexpr std::size_t kMaxChildPaths = 4;
+
+// Ok when: the key is valid; origin, spacings and heights are finite; sample_spacing_m and
+// height_step_m are positive; post_step is a power of two; posts_per_side >= 2; errors are >= 0
+// and min_height_m <= max_height_m; the surface counts fit the totals; index counts are whole
+// triangles; every index names a vertex (surface triangles only surface vertices); every vertex's
+// u/v lies inside the tile (0..(posts_per_side - 1) * post_step); at most 4 child paths, each a
+// safe reference path; no extra section uses a core type.
+Status check_tile(const Tile& tile);
+
+}  // namespace fvss::formats
