@@ -11,7 +11,7 @@ DEBIAN_PACKAGES := \
   libgdal-dev gdal-bin libcgal-dev libeigen3-dev libmeshoptimizer-dev libassimp-dev \
   libopenscenegraph-dev openscenegraph \
   libgtest-dev libgmock-dev libbenchmark-dev \
-  nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev libzstd-dev \
+  nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev libzstd-dev libssl-dev \
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core \
   ferret-datasets gnuplot-nox
 

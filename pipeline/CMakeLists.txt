@@ -1,16 +1,30 @@
 # Everything that makes a database: GDAL ingest, planning, meshing, textures, culture, models,
 # exporters, the validator, and the fvss-db tool.
 add_library(fvss_pipeline
+  ingest/fractal_detail.cpp
   ingest/gdal_session.cpp
+  ingest/local_frame.cpp
+  ingest/mosaic_surface.cpp
+  ingest/open_surface.cpp
+  ingest/pixel_mapper.cpp
   ingest/raster_probe.cpp
+  ingest/region_plan.cpp
+  ingest/sha256.cpp
+  ingest/source_files.cpp
+  ingest/source_georef.cpp
+  ingest/source_reader.cpp
+  ingest/source_sampler.cpp
+  ingest/vertical_units.cpp
+  ingest/void_fill.cpp
 )
 target_link_libraries(fvss_pipeline
   PUBLIC fvss_formats
-  PRIVATE fvss_warnings GDAL::GDAL CGAL::CGAL meshoptimizer::meshoptimizer assimp::assimp
+  PRIVATE fvss_warnings GDAL::GDAL OpenSSL::Crypto CGAL::CGAL meshoptimizer::meshoptimizer assimp::assimp
           nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(fvss-db
   tool/main.cpp
   tool/probe_command.cpp
+  tool/surface_cli.cpp
 )
 target_link_libraries(fvss-db PRIVATE fvss_pipeline fvss_version fvss_warnings CLI11::CLI11)

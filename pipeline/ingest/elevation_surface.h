@@ -37,6 +37,9 @@ struct SurfaceInfo {
   double native_spacing_m = 0;  // the sources' own post spacing in the frame (finest source)
   double min_height_m = 0, max_height_m = 0;
   bool synthetic_detail = false;
+  // With synthetic detail: the size of the finest detail cells (the spacing asked for, or finer);
+  // posts closer than native_spacing_m then still meet new relief down to this spacing.
+  double detail_spacing_m = 0;
   std::vector<formats::SourceInfo> sources;
 };
 

@@ -11,28 +11,9 @@
 #include "pipeline/ingest/gdal_session.h"
 
 namespace fvss::pipeline {
-namespace {
-
-struct DatasetCloser {
-  void operator()(GDALDataset* ds) const { GDALClose(ds); }
-};
-using DatasetPtr = std::unique_ptr<GDALDataset, DatasetCloser>;
-
-Result<DatasetPtr> open_elevation(const std::string& path) {
-  ensure_gdal_ready();
-  DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
-  if (!ds) {
-    const std::string why = take_gdal_error();
-    return Error{path + ": not a raster GDAL can read" + (why.empty() ? "" : " (" + why + ")")};
-  }
-  if (ds->GetRasterCount() < 1) return Error{path + ": the file has no raster band"};
-  return ds;
-}
-
-}  // namespace
 
 Result<RasterProbe> probe_raster(const std::string& path) {
-  auto opened = open_elevation(path);
+  auto opened = open_raster(path);
   if (!opened) return opened.take_error();
   GDALDataset& ds = *opened.value();
   GDALRasterBand& band = *ds.GetRasterBand(1);
@@ -57,7 +38,7 @@ Result<RasterProbe> probe_raster(const std::string& path) {
 }
 
 Result<ElevationRange> elevation_range(const std::string& path) {
-  auto opened = open_elevation(path);
+  auto opened = open_raster(path);
   if (!opened) return opened.take_error();
   GDALDataset& ds = *opened.value();
   GDALRasterBand& band = *ds.GetRasterBand(1);

@@ -1,0 +1,58 @@
+// Deterministic fractal detail below a coarse source's resolution, honouring the source: each
+// coarse sample is taken as the mean height of its cell, and every subdivision keeps it so.
+//
+// A cell splits into 2 x 2 children, m times (until children are no larger than the detail
+// spacing). A child is its parent plus the average-interpolating quadratic correction
+// (Donoho 1992, "Interpolating wavelet transforms": child = parent +/- (right - left) / 8 per
+// axis, tensor product in 2-D), which keeps the parent's mean exactly and continues the
+// surface's slope, plus a displacement whose four values sum to zero (so the mean still holds)
+// with amplitude roughness * relief * 2^(-level * hurst), where relief is the height range of
+// the coarse 3 x 3 neighbourhood (at least 1 m): rugged terrain gets rugged detail, plains stay
+// nearly flat. Displacements come from a hash of (seed, level, absolute cell index), so the
+// detail is reproducible, the same whichever window asks, and the same for a place whatever
+// region is built around it.
+#pragma once
+
+#include <cstdint>
+
+#include "formats/result.h"
+#include "pipeline/ingest/pixel_rect.h"
+
+namespace fvss::pipeline {
+
+struct DetailParams {
+  int levels = 0;             // m: fine cells are 2^-m of a coarse cell
+  std::uint64_t seed = 1;
+  double roughness = 0.2;     // displacement per unit of relief at the first level
+  double hurst = 0.8;         // amplitude halves every 1/hurst levels (fractal dimension 3 - H)
+};
+
+// Where the coarse grid sits among the source's absolute indices (for the hash): the crop's
+// origin in source pixels, and the source width for sources that wrap in longitude (0 = none).
+struct DetailPlacement {
+  long long coarse_width = 0, coarse_height = 0;  // the crop
+  long long origin_col = 0, origin_row = 0;
+  long long wrap_columns = 0;
+};
+
+class FractalDetail {
+ public:
+  FractalDetail(DetailParams params, DetailPlacement placement) : p_(params), at_(placement) {}
+
+  int levels() const { return p_.levels; }
+  long long fine_width() const { return at_.coarse_width << p_.levels; }
+  long long fine_height() const { return at_.coarse_height << p_.levels; }
+
+  // The coarse cells that `fine` (a rectangle of finest cells) depends on.
+  PixelRect coarse_needed(const PixelRect& fine) const;
+
+  // Finest-level heights on `fine`; `coarse` must cover coarse_needed(fine).
+  void synthesize(const RectGrid<float>& coarse, const PixelRect& fine, RectGrid<double>& out) const;
+
+ private:
+  double noise(int level, long long col, long long row) const;
+  DetailParams p_;
+  DetailPlacement at_;
+};
+
+}  // namespace fvss::pipeline

@@ -1,0 +1,68 @@
+// Where a frame position falls in a source raster: frame (x, y) in metres to the source's
+// pixel coordinates (column, row), pixel-centre convention (column 0.0 is the centre of the
+// first column), relative to a crop origin. Exact (PROJ for every point) or through a lattice.
+//
+// The lattice: PROJ is exact but costs about a microsecond a point, too slow for tens of
+// millions of posts, so the mapping is evaluated exactly at the nodes of a square lattice of
+// step L metres anchored at the frame origin and interpolated bilinearly in between. L is the
+// largest power of two (<= 4096 m) whose interpolation error, measured over the region, stays
+// below 1/64 pixel. Because the lattice is anchored on the frame and not on the window asked,
+// a post maps to the same pixel coordinates whichever window contains it.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "formats/result.h"
+#include "pipeline/ingest/source_georef.h"
+
+class OGRSpatialReference;
+class OGRCoordinateTransformation;
+
+namespace fvss::pipeline {
+
+struct FrameBox {
+  double min_x = 0, min_y = 0, max_x = 0, max_y = 0;
+  bool empty() const { return !(max_x > min_x && max_y > min_y); }
+};
+
+// Post positions are snapped to 1/1024 m before mapping: two windows that compute the same post
+// with different rounding (origin + i * spacing) then map it identically.
+inline double snap_position(double v) { return std::round(v * 1024.0) / 1024.0; }
+
+class PixelMapper {
+ public:
+  // `reference_lon_deg`: geographic sources bring every longitude to within 180 degrees of it.
+  static Result<PixelMapper> create(const SourceGeoref& source, const OGRSpatialReference& frame,
+                                    double reference_lon_deg, double crop_col, double crop_row);
+  PixelMapper(PixelMapper&&) noexcept;
+  PixelMapper& operator=(PixelMapper&&) noexcept;
+  ~PixelMapper();
+
+  // Exact mapping of n points; a point PROJ cannot transform gets NaN.
+  void map_points(std::size_t n, const double* x, const double* y, double* col, double* row) const;
+
+ private:
+  PixelMapper() = default;
+  std::unique_ptr<OGRCoordinateTransformation> to_source_;
+  std::array<double, 6> inverse_gt_{};
+  bool geographic_ = false;
+  double reference_lon_deg_ = 0;
+  double crop_col_ = 0, crop_row_ = 0;
+};
+
+// Pixel coordinates of every post of a grid, through the lattice.
+struct PostPixels {
+  std::vector<double> col, row;  // row-major, j = 0 the southern row
+};
+
+// Chooses the lattice step for a mapper over a region of the frame.
+double choose_lattice_step(const PixelMapper& mapper, const FrameBox& region);
+
+void map_grid(const PixelMapper& mapper, double lattice_step_m, double min_x, double min_y, double spacing,
+              int columns, int rows, PostPixels& out);
+
+}  // namespace fvss::pipeline
