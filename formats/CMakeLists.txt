@@ -3,13 +3,15 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 add_library(fvss_formats
+  database.cpp
+  manifest_io.cpp
+  mesh_streams.cpp
   path_safety.cpp
   tile_check.cpp
   tile_codec.cpp
-  mesh_streams.cpp
   tile_directory.cpp
   tile_key.cpp
 )
 target_link_libraries(fvss_formats
-  PRIVATE fvss_warnings meshoptimizer::meshoptimizer ZLIB::ZLIB PkgConfig::ZSTD)
+  PRIVATE fvss_warnings meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::ZSTD)
 target_include_directories(fvss_formats PUBLIC ${PROJECT_SOURCE_DIR})
