@@ -4,6 +4,7 @@ pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 add_library(fvss_formats
   database.cpp
+  geo_frame.cpp
   manifest_io.cpp
   mesh_streams.cpp
   path_safety.cpp

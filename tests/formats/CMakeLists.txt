@@ -5,4 +5,5 @@ target_link_libraries(fvss_formats_fixtures PUBLIC fvss_formats PRIVATE fvss_war
 fvss_add_test(formats_tests
   SOURCES tile_key_test.cpp tile_codec_test.cpp tile_codec_malformed_test.cpp
           manifest_io_test.cpp database_test.cpp
+          geo_frame_test.cpp
   LIBS fvss_formats fvss_formats_fixtures ZLIB::ZLIB nlohmann_json::nlohmann_json)
