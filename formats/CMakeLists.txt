@@ -5,6 +5,7 @@ pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 add_library(fvss_formats
   database.cpp
   geo_frame.cpp
+  height_query.cpp
   manifest_io.cpp
   mesh_streams.cpp
   path_safety.cpp

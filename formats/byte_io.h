@@ -16,6 +16,7 @@ namespace fvss::formats {
 
 class ByteWriter {
  public:
+  void reserve(std::size_t total) { bytes_.reserve(total); }
   void u8(std::uint8_t value) { bytes_.push_back(value); }
   void u16(std::uint16_t value) { put(value); }
   void u32(std::uint32_t value) { put(value); }

@@ -103,6 +103,7 @@ std::vector<std::uint8_t> encode_triangle_stream(std::span<const std::uint32_t> 
   }
 
   ByteWriter out;
+  out.reserve(4 + encoded.size() + rotations.size());
   out.u32(static_cast<std::uint32_t>(encoded.size()));
   out.bytes(encoded);
   if (rotated) out.bytes(rotations);

@@ -103,4 +103,28 @@ Status check_tile(const Tile& tile) {
   return check_references(tile);
 }
 
+Status check_surface_coverage(const Tile& tile) {
+  // Doubled areas need up to 2 * 64 bits: (2^32)^2 per triangle, summed over millions.
+  __extension__ using Wide = __int128;
+  const auto& vertices = tile.mesh.vertices;
+  const auto& indices = tile.mesh.indices;
+  Wide covered = 0;
+  for (std::size_t t = 0; t + 2 < tile.mesh.surface_index_count; t += 3) {
+    const MeshVertex &a = vertices[indices[t]], &b = vertices[indices[t + 1]], &c = vertices[indices[t + 2]];
+    const Wide area2 = Wide{std::int64_t{b.u} - a.u} * (std::int64_t{c.v} - a.v) -
+                       Wide{std::int64_t{c.u} - a.u} * (std::int64_t{b.v} - a.v);
+    if (area2 < 0) return Error{"surface triangle " + std::to_string(t / 3) + " is clockwise seen from above (folded)"};
+    covered += area2;
+  }
+  const Wide extent = Wide{tile.posts_per_side - 1} * tile.post_step;
+  if (covered != 2 * extent * extent) {
+    const auto half = [](Wide doubled) {
+      return std::to_string(static_cast<unsigned long long>(doubled / 2)) + (doubled % 2 ? ".5" : "");
+    };
+    return Error{"surface triangles cover " + half(covered) + " of the tile's " + half(2 * extent * extent) +
+                 " square samples: a hole or an overlap"};
+  }
+  return Ok{};
+}
+
 }  // namespace fvss::formats

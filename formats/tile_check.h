@@ -38,4 +38,11 @@ inline constexpr std::size_t kMaxChildPaths = 4;
 // safe reference path; no extra section uses a core type.
 Status check_tile(const Tile& tile);
 
+// The surface is a height field over the whole square: no surface triangle is clockwise seen
+// from above (folded over its neighbours; zero-area slivers are allowed) and the triangles'
+// areas add up exactly to the tile's square, so with no folds there is neither a hole nor an
+// overlap. Exact integer arithmetic on u/v. Not part of check_tile (decoding does not run it):
+// it is the validator's, and the pipeline's test of its meshes. Precondition: check_tile is Ok.
+Status check_surface_coverage(const Tile& tile);
+
 }  // namespace fvss::formats

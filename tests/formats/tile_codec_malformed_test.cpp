@@ -64,8 +64,9 @@ TEST(TileMalformed, EveryTruncationIsAnError) {
       const Bytes cut(whole.begin(), whole.begin() + static_cast<std::ptrdiff_t>(length));
       const auto tile = decode_tile(cut);
       ASSERT_FALSE(tile.ok()) << "decoded a tile cut at " << length << " of " << whole.size();
-      if (length < kTileFixedHeaderBytes)
+      if (length < kTileFixedHeaderBytes) {
         EXPECT_EQ(tile.error(), "truncated at byte " + std::to_string(length) + " (a tile header is 128 bytes)");
+      }
     }
   }
 }
@@ -94,7 +95,9 @@ TEST(TileMalformed, FlippedBytesBehindResealedChecksumsNeverCrash) {
       damaged[i] ^= mask;
       reseal(damaged);
       const auto tile = decode_tile(damaged);
-      if (tile.ok()) EXPECT_TRUE(check_tile(*tile).ok()) << "byte " << i;
+      if (tile.ok()) {
+        EXPECT_TRUE(check_tile(*tile).ok()) << "byte " << i;
+      }
     }
 }
 
@@ -109,7 +112,9 @@ TEST(TileMalformed, RandomSectionBytesNeverCrash) {
       damaged[std::uniform_int_distribution<std::size_t>(directory, whole.size() - 1)(rng)] =
           static_cast<std::uint8_t>(rng());
     const auto tile = decode_tile(damaged, DecodeOptions{.verify_checksums = false});
-    if (tile.ok()) EXPECT_TRUE(check_tile(*tile).ok());
+    if (tile.ok()) {
+      EXPECT_TRUE(check_tile(*tile).ok());
+    }
   }
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "formats/tile_check.h"
+#include "tests/formats/rtin_fixture.h"
 
 namespace fvss::test {
 
@@ -89,8 +90,7 @@ void octahedral_encode(double nx, double ny, double nz, std::int8_t out[2]) {
 
 struct Grid {
   std::vector<MeshVertex> vertices;
-  std::vector<float> positions;  // x, y, z per vertex, for the simplifier
-  std::vector<std::uint32_t> indices;
+  std::vector<double> heights_m;
 };
 
 Grid make_grid(const Tile& tile, std::uint32_t seed) {
@@ -107,12 +107,7 @@ Grid make_grid(const Tile& tile, std::uint32_t seed) {
       octahedral_encode(-(height(i + 1, j) - height(i - 1, j)) / (2 * spacing),
                         -(height(i, j + 1) - height(i, j - 1)) / (2 * spacing), 1.0, vertex.normal_oct);
       grid.vertices.push_back(vertex);
-      grid.positions.insert(grid.positions.end(), {float(i * spacing), float(j * spacing), float(h)});
-    }
-  for (int j = 0; j + 1 < posts; ++j)
-    for (int i = 0; i + 1 < posts; ++i) {
-      const std::uint32_t a = j * posts + i, b = a + 1, c = a + posts, d = c + 1;
-      grid.indices.insert(grid.indices.end(), {a, b, d, a, d, c});
+      grid.heights_m.push_back(h);
     }
   return grid;
 }
@@ -170,11 +165,7 @@ Tile terrain_tile(int posts, std::size_t target_triangles, std::uint32_t seed) {
   tile.mesh.height_step_m = 0.05;
   Grid grid = make_grid(tile, seed);
 
-  std::vector<std::uint32_t> simplified(grid.indices.size());
-  float error = 0;
-  simplified.resize(meshopt_simplify(simplified.data(), grid.indices.data(), grid.indices.size(),
-                                     grid.positions.data(), grid.vertices.size(), 3 * sizeof(float),
-                                     target_triangles * 3, 1e-2f, meshopt_SimplifyLockBorder, &error));
+  std::vector<std::uint32_t> simplified = rtin_triangles(grid.heights_m, posts, target_triangles);
   meshopt_optimizeVertexCache(simplified.data(), simplified.data(), simplified.size(), grid.vertices.size());
   std::vector<MeshVertex> fetched(grid.vertices.size());
   fetched.resize(meshopt_optimizeVertexFetch(fetched.data(), simplified.data(), simplified.size(),

@@ -14,9 +14,10 @@ namespace fvss::test {
 // Small and fixed forever: its bytes are the golden file of tile format version 1.
 formats::Tile golden_tile();
 
-// A terrain tile of posts x posts posts (fractal heights, seeded), simplified by meshoptimizer
-// to about `target_triangles` surface triangles with its border kept, plus skirts, with the
-// vertex and index order optimised as the pipeline does. post_step 1: a finest-level tile.
+// A terrain tile of posts x posts posts (2^k + 1; fractal heights, seeded), simplified to about
+// `target_triangles` surface triangles by an RTIN (rtin_fixture.h), plus skirts, with the
+// vertex and index order optimised by meshoptimizer as the pipeline does. post_step 1: a
+// finest-level tile.
 formats::Tile terrain_tile(int posts, std::size_t target_triangles, std::uint32_t seed);
 
 // A valid tile with random everything: sizes, vertices, triangles (degenerate ones too), child
