@@ -16,6 +16,25 @@ add_library(fvss_pipeline
   ingest/source_sampler.cpp
   ingest/vertical_units.cpp
   ingest/void_fill.cpp
+  plan/quadtree_plan.cpp
+  plan/sample_grid.cpp
+  mesh/delaunay_tin.cpp
+  mesh/greedy_mesher.cpp
+  mesh/border_polyline.cpp
+  mesh/error_measure.cpp
+  build/worker_pool.cpp
+  build/sample_cache.cpp
+  build/tile_inputs.cpp
+  build/tile_assembly.cpp
+  build/tile_builder.cpp
+  build/atomic_file.cpp
+  build/progress.cpp
+  build/manifest_json.cpp
+  build/build_output.cpp
+  build/build_driver.cpp
+  check/surface_grid.cpp
+  check/tile_audit.cpp
+  check/db_check.cpp
 )
 target_link_libraries(fvss_pipeline
   PUBLIC fvss_formats

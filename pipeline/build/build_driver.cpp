@@ -1,0 +1,188 @@
+#include "pipeline/build/build_driver.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <system_error>
+#include <vector>
+
+#include "formats/tile_check.h"
+#include "formats/tile_codec.h"
+#include "formats/tile_key.h"
+#include "pipeline/build/atomic_file.h"
+#include "pipeline/build/build_output.h"
+#include "pipeline/build/manifest_json.h"
+#include "pipeline/build/progress.h"
+#include "pipeline/build/sample_cache.h"
+#include "pipeline/build/tile_builder.h"
+#include "pipeline/build/worker_pool.h"
+
+namespace fvss::pipeline {
+namespace fs = std::filesystem;
+namespace {
+
+struct TileOutcome {
+  std::uint64_t triangles = 0;
+  std::uint64_t bytes = 0;
+  double measured_error_m = 0;
+  bool kept = false;
+  int passes = 0;
+  double seconds = 0;
+};
+
+struct Job {
+  formats::TileKey key;
+  const LevelParams* params = nullptr;
+};
+
+// Coarse tiles first: they take longest, and starting them early keeps every worker busy
+// until the end. The order changes nothing in the output.
+std::vector<Job> plan_jobs(const QuadtreePlan& plan, const std::vector<LevelParams>& levels) {
+  std::vector<Job> jobs;
+  for (int level = 0; level <= plan.finest_level; ++level)
+    for (const auto& key : plan.tiles_of_level(level)) jobs.push_back({key, &levels[static_cast<std::size_t>(level)]});
+  return jobs;
+}
+
+Status make_tile_directories(const fs::path& root, const std::vector<Job>& jobs) {
+  std::error_code ec;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    if (k > 0 && jobs[k].key.level == jobs[k - 1].key.level && jobs[k].key.x == jobs[k - 1].key.x) continue;
+    const fs::path dir = (root / formats::tile_path(jobs[k].key)).parent_path();
+    fs::create_directories(dir, ec);
+    if (ec) return Error{"cannot create " + dir.string() + ": " + ec.message()};
+  }
+  return Ok{};
+}
+
+// A finished tile of an interrupted build is kept when it decodes with valid checksums and is
+// the tile this plan would make there (key, level geometry and budget).
+std::optional<TileOutcome> existing_tile(const fs::path& file, const Job& job) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return std::nullopt;
+  auto bytes = read_whole_file(file.string());
+  if (!bytes) return std::nullopt;
+  auto tile = formats::decode_tile(*bytes);
+  if (!tile || tile->key != job.key || tile->error_budget_m != static_cast<float>(job.params->budget_m) ||
+      tile->measured_error_m > tile->error_budget_m)
+    return std::nullopt;
+  return TileOutcome{tile->mesh.surface_index_count / 3, bytes->size(), tile->measured_error_m, true};
+}
+
+Result<TileOutcome> make_tile(const QuadtreePlan& plan, const SampleGrid& grid, const Job& job, const fs::path& file) {
+  auto built = build_tile(plan, *job.params, grid, job.key);
+  if (!built) return built.take_error();
+  if (Status valid = formats::check_tile(built->tile); !valid)
+    return Error{"internal: tile " + formats::tile_path(job.key) + " breaks the tile rules: " + valid.error()};
+  const std::vector<std::uint8_t> bytes = formats::encode_tile(built->tile);
+  if (Status w = write_file_atomically(file.string(), bytes); !w) return w.take_error();
+  return TileOutcome{built->tile.mesh.surface_index_count / 3, bytes.size(), built->tile.measured_error_m, false,
+                     built->verification_passes};
+}
+
+formats::Manifest make_manifest(const QuadtreePlan& plan, const std::vector<LevelParams>& levels,
+                                const std::vector<Job>& jobs, const std::vector<TileOutcome>& outcomes,
+                                const HeightRange& heights, const BuildOptions& options) {
+  formats::Manifest m;
+  m.name = options.name.empty() ? fs::path(options.output_dir).lexically_normal().filename().string() : options.name;
+  if (m.name.empty()) m.name = fs::path(options.output_dir).lexically_normal().parent_path().filename().string();
+  m.frame = plan.surface.frame;
+  m.root_origin_x_m = plan.origin_x_m;
+  m.root_origin_y_m = plan.origin_y_m;
+  m.root_size_m = plan.tile_size_m(0);
+  m.posts_per_side = kPostsPerSide;
+  m.data_min_x_m = plan.surface.data_min_x_m;
+  m.data_min_y_m = plan.surface.data_min_y_m;
+  m.data_max_x_m = plan.surface.data_max_x_m;
+  m.data_max_y_m = plan.surface.data_max_y_m;
+  m.min_height_m = heights.min_m;
+  m.max_height_m = heights.max_m;
+  for (const LevelParams& p : levels)
+    m.levels.push_back({p.level, p.budget_m, plan.tile_size_m(p.level), plan.spacing_m * static_cast<double>(plan.post_step(p.level)),
+                        0, 0, 0, 0});
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    formats::LevelInfo& l = m.levels[static_cast<std::size_t>(jobs[k].key.level)];
+    ++l.tile_count;
+    l.triangle_count += outcomes[k].triangles;
+    l.bytes += outcomes[k].bytes;
+    l.max_measured_error_m = std::max(l.max_measured_error_m, outcomes[k].measured_error_m);
+  }
+  m.tile_count = jobs.size();
+  m.root_tile = formats::tile_path({0, 0, 0});
+  m.sources = plan.surface.sources;
+  m.synthetic_detail = plan.surface.synthetic_detail;
+  m.build_options = options.command_line;
+  m.created_by = options.created_by;
+  return m;
+}
+
+}  // namespace
+
+Result<BuildReport> build_database(const ElevationSurface& surface, const BuildOptions& options) {
+  auto plan = make_plan(surface.info(), options.plan);
+  if (!plan) return plan.take_error();
+  const fs::path root(options.output_dir);
+  if (Status s = prepare_output(options.output_dir, build_fingerprint(*plan), options.resume); !s) return s.take_error();
+
+  WorkerPool pool(options.threads);
+  const auto resample_start = std::chrono::steady_clock::now();
+  Progress resampling("resampling sources:", "rows", plan->grid_rows, options.progress);
+  auto cache = SampleCache::create(surface, *plan, (root / kBuildStateDir / "samples.f32").string(), pool,
+                                   [&](std::int64_t rows) { resampling.update(rows); });
+  if (!cache) return cache.take_error();
+  resampling.finish();
+  const double resample_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - resample_start).count();
+
+  std::vector<LevelParams> levels;
+  for (int level = 0; level <= plan->finest_level; ++level) {
+    auto p = level_params(*plan, level, cache->height_range().min_m, cache->height_range().max_m);
+    if (!p) return p.take_error();
+    levels.push_back(*p);
+  }
+  const std::vector<Job> jobs = plan_jobs(*plan, levels);
+  if (Status s = make_tile_directories(root, jobs); !s) return s.take_error();
+
+  std::vector<TileOutcome> outcomes(jobs.size());
+  std::atomic<std::int64_t> done{0};
+  Progress tiles("tiles", "tiles", static_cast<std::int64_t>(jobs.size()), options.progress);
+  Status status = pool.run(static_cast<std::int64_t>(jobs.size()), [&](std::int64_t k) -> Status {
+    const Job& job = jobs[static_cast<std::size_t>(k)];
+    const fs::path file = root / formats::tile_path(job.key);
+    std::optional<TileOutcome> kept = options.resume ? existing_tile(file, job) : std::nullopt;
+    if (kept) {
+      outcomes[static_cast<std::size_t>(k)] = *kept;
+    } else {
+      const auto start = std::chrono::steady_clock::now();
+      auto made = make_tile(*plan, *cache, job, file);
+      if (!made) return Error{formats::tile_path(job.key) + ": " + made.error()};
+      outcomes[static_cast<std::size_t>(k)] = *made;
+      outcomes[static_cast<std::size_t>(k)].seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    tiles.update(++done);
+    return Ok{};
+  });
+  if (!status) return status.take_error();
+  tiles.finish();
+
+  BuildReport report;
+  report.manifest = make_manifest(*plan, levels, jobs, outcomes, cache->height_range(), options);
+  for (const TileOutcome& o : outcomes) (o.kept ? report.tiles_kept : report.tiles_built) += 1;
+  report.measurement_passes.assign(levels.size(), 0);
+  report.level_seconds.assign(levels.size(), 0);
+  report.resample_seconds = resample_seconds;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    report.measurement_passes[static_cast<std::size_t>(jobs[k].key.level)] += outcomes[k].passes;
+    report.level_seconds[static_cast<std::size_t>(jobs[k].key.level)] += outcomes[k].seconds;
+  }
+  report.source_samples = (plan->last_data_column + 1) * (plan->last_data_row + 1);
+  std::error_code ec;
+  fs::remove(root / kBuildStateDir / "samples.f32", ec);
+  if (Status w = write_file_atomically((root / kManifestFile).string(), manifest_to_json(report.manifest)); !w)
+    return w.take_error();
+  fs::remove_all(root / kBuildStateDir, ec);
+  return report;
+}
+
+}  // namespace fvss::pipeline

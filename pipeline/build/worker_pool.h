@@ -1,0 +1,24 @@
+// A fixed set of worker threads that run the items 0..count-1 of a job, each exactly once, in
+// any order. Outputs must not depend on the order (the build writes item i's result to slot
+// i), which is what keeps builds deterministic however the threads interleave.
+#pragma once
+
+#include <functional>
+
+#include "formats/result.h"
+
+namespace fvss::pipeline {
+
+class WorkerPool {
+ public:
+  explicit WorkerPool(int threads);  // threads <= 0: one per core
+  int thread_count() const { return threads_; }
+  // Runs item(i) for i in [0, count). Stops handing out items after the first failure and
+  // returns the failure of the lowest-numbered item that ran and failed, or Ok.
+  Status run(std::int64_t count, const std::function<Status(std::int64_t)>& item);
+
+ private:
+  int threads_;
+};
+
+}  // namespace fvss::pipeline

@@ -1,0 +1,43 @@
+// fvss-db check: proves what a database promises, from its files alone or with its sources.
+//  - the manifest parses and its geometry is a valid plan; every tile the plan has data for
+//    is reached from the root through child references, and each reference resolves to a
+//    file that decodes with valid checksums and holds the key its path names;
+//  - every tile's geometry is its level's (origin, spacing, post step, budget), its recorded
+//    error is within budget, and the manifest's per-level figures are the tiles' sums;
+//  - same-level neighbours have identical border vertices (position and decoded height, bit
+//    for bit) and every border edge has its skirt, at least the required depth deep;
+//  - given the sources, every tile's error is re-measured against every finest sample it
+//    covers (sampled afresh from the sources, not from the build's cache) and is within what
+//    the tile records.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "formats/result.h"
+#include "pipeline/ingest/elevation_surface.h"
+
+namespace fvss::pipeline {
+
+struct CheckOptions {
+  const ElevationSurface* sources = nullptr;  // re-measure errors when given
+  int threads = 0;
+  std::size_t max_failures = 20;
+  bool progress = false;
+};
+
+struct CheckReport {
+  std::vector<std::string> failures;  // the first max_failures, in plan order
+  std::uint64_t failure_count = 0;
+  std::uint64_t tiles_checked = 0;
+  std::uint64_t borders_compared = 0;
+  std::uint64_t tiles_remeasured = 0;
+  double worst_remeasured_over_recorded_m = 0;  // max of (re-measured - recorded), <= 0 when sound
+  bool ok() const { return failure_count == 0; }
+};
+
+// Fails (Error) only when the database cannot be examined at all (no readable manifest).
+Result<CheckReport> check_database(const std::string& dir, const CheckOptions& options);
+
+}  // namespace fvss::pipeline

@@ -1,0 +1,137 @@
+#include "pipeline/mesh/greedy_mesher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "pipeline/mesh/plane.h"
+
+namespace fvss::pipeline::mesh {
+namespace {
+
+std::int32_t cells_per_side(const Candidates& c) { return c.size / c.stride; }
+
+}  // namespace
+
+double quantise_height(double z_m, double step_m) { return std::nearbyint(z_m / step_m) * step_m; }
+
+GreedyMesher::GreedyMesher(Candidates candidates, const BorderVertices& border, double height_step_m)
+    : c_(std::move(candidates)),
+      step_m_(height_step_m),
+      tin_(c_.size, quantise_height(c_.post(0, 0), height_step_m),
+           quantise_height(c_.post(cells_per_side(c_), 0), height_step_m),
+           quantise_height(c_.post(cells_per_side(c_), cells_per_side(c_)), height_step_m),
+           quantise_height(c_.post(0, cells_per_side(c_)), height_step_m)) {
+  auto insert = [&](const Sample& s) { tin_.insert_on_boundary({s.u, s.v, z_q(s.z)}); };
+  for (const Sample& s : border.south) insert(s);
+  for (const Sample& s : border.east) insert(s);
+  for (const Sample& s : border.north) insert(s);
+  for (const Sample& s : border.west) insert(s);
+  tin_.take_changed();
+  add_extras({});
+}
+
+void GreedyMesher::add_extras(const std::vector<Sample>& extras, const std::vector<int>& containing) {
+  for (const Sample& s : extras)
+    if (s.u > 0 && s.v > 0 && s.u < c_.size && s.v < c_.size) extras_.push_back(s);
+  rebuild_extra_index();
+  rescan(containing);
+}
+
+void GreedyMesher::add_extras(const std::vector<Sample>& extras) {
+  std::vector<int> all(static_cast<std::size_t>(tin_.triangle_count()));
+  std::iota(all.begin(), all.end(), 0);
+  add_extras(extras, all);
+}
+
+// A stable counting sort by cell: linear, and the order within a cell (which decides ties in
+// scan) is the order of addition, itself deterministic.
+void GreedyMesher::rebuild_extra_index() {
+  const std::int32_t cells = cells_per_side(c_);
+  auto cell = [&](const Sample& s) {
+    return static_cast<std::size_t>(std::min(s.v / c_.stride, cells - 1)) * static_cast<std::size_t>(cells) +
+           static_cast<std::size_t>(std::min(s.u / c_.stride, cells - 1));
+  };
+  cell_start_.assign(static_cast<std::size_t>(cells) * static_cast<std::size_t>(cells) + 1, 0);
+  for (const Sample& s : extras_) ++cell_start_[cell(s) + 1];
+  std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  std::vector<Sample> sorted(extras_.size());
+  for (const Sample& s : extras_) sorted[fill[cell(s)]++] = s;
+  extras_.swap(sorted);
+}
+
+// The candidate of triangle t farthest from its plane: the posts on its rows, then the extras
+// of the cells its bounding box meets. Ties keep the first found, so the choice is deterministic.
+GreedyMesher::Worst GreedyMesher::scan(int t) const {
+  const TinPoint &a = tin_.corner(t, 0), &b = tin_.corner(t, 1), &c = tin_.corner(t, 2);
+  const Plane plane = plane_through(a, b, c);
+  Worst worst;
+  auto consider = [&](std::int32_t u, std::int32_t v, float z) {
+    const double e = std::abs(static_cast<double>(z) - plane.at(u, v));
+    if (e > worst.error) worst = {e, {u, v, z}};
+  };
+  const std::int32_t s = c_.stride, last = c_.size - 1;
+  // Post rows only: v a multiple of the stride, strictly inside the tile.
+  const std::int64_t v_first = (std::max<std::int32_t>(std::min({a.v, b.v, c.v}), 1) + s - 1) / s * s;
+  for (std::int64_t v = v_first; v <= std::min<std::int32_t>(std::max({a.v, b.v, c.v}), last); v += s) {
+    for_each_row(a, b, c, v, v, [&](std::int64_t row, std::int64_t lo, std::int64_t hi) {
+      const std::int64_t i_lo = (std::max<std::int64_t>(lo, 1) + s - 1) / s, i_hi = std::min<std::int64_t>(hi, last) / s;
+      const float* z = &c_.post_heights_m[static_cast<std::size_t>(row / s) * static_cast<std::size_t>(c_.size / s + 1)];
+      const double base = plane.row_base(row);
+      double best = worst.error;
+      std::int64_t best_i = -1;
+      for (std::int64_t i = i_lo; i <= i_hi; ++i) {
+        const double e = std::abs(static_cast<double>(z[i]) - plane.at_row(base, i * s));
+        if (e > best) {
+          best = e;
+          best_i = i;
+        }
+      }
+      if (best_i >= 0)
+        worst = {best, {static_cast<std::int32_t>(best_i * s), static_cast<std::int32_t>(row), z[best_i]}};
+    });
+  }
+  if (extras_.empty()) return worst;
+  const std::int32_t cells = cells_per_side(c_);
+  const std::int32_t cu0 = std::min({a.u, b.u, c.u}) / s, cu1 = std::min(std::max({a.u, b.u, c.u}) / s, cells - 1);
+  const std::int32_t cv0 = std::min({a.v, b.v, c.v}) / s, cv1 = std::min(std::max({a.v, b.v, c.v}) / s, cells - 1);
+  for (std::int32_t cv = cv0; cv <= cv1; ++cv)
+    for (std::int32_t k = cv * cells + cu0; k <= cv * cells + cu1; ++k)
+      for (std::uint32_t x = cell_start_[k]; x < cell_start_[k + 1]; ++x) {
+        const Sample& e = extras_[x];
+        const TinPoint p{e.u, e.v, 0};
+        if (orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0) consider(e.u, e.v, e.z);
+      }
+  return worst;
+}
+
+void GreedyMesher::rescan(const std::vector<int>& triangles) {
+  worst_.resize(static_cast<std::size_t>(tin_.triangle_count()));
+  stamp_.resize(static_cast<std::size_t>(tin_.triangle_count()), 0);
+  for (int t : triangles) {
+    worst_[t] = scan(t);
+    ++stamp_[t];
+    if (worst_[t].error >= 0) queue_.push({worst_[t].error, t, stamp_[t]});
+  }
+}
+
+int GreedyMesher::refine(double budget_m) {
+  int inserted = 0;
+  while (!queue_.empty()) {
+    const QueueEntry top = queue_.top();
+    if (top.stamp != stamp_[top.triangle]) {
+      queue_.pop();
+      continue;
+    }
+    if (top.error <= budget_m) break;  // the largest error left is within budget
+    queue_.pop();
+    const Sample& s = worst_[top.triangle].at;
+    tin_.insert_in_triangle(top.triangle, {s.u, s.v, z_q(s.z)});
+    ++inserted;
+    rescan(tin_.take_changed());
+  }
+  return inserted;
+}
+
+}  // namespace fvss::pipeline::mesh

@@ -1,0 +1,152 @@
+// The meshing core: exact Delaunay insertion, border polylines, and tiles that hold their
+// error budget against every finest sample they cover, on the finest and on coarse levels.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pipeline/build/sample_cache.h"
+#include "pipeline/build/tile_builder.h"
+#include "pipeline/mesh/border_polyline.h"
+#include "pipeline/mesh/delaunay_tin.h"
+#include "pipeline/mesh/greedy_mesher.h"
+#include "pipeline/mesh/plane.h"
+#include "tests/pipeline/analytic_surface.h"
+#include "tests/support/shared_data.h"
+
+namespace fvss::pipeline {
+namespace {
+
+using mesh::DelaunayTin;
+using mesh::TinPoint;
+
+// Delaunay: no vertex lies strictly inside any triangle's circumcircle (checked in long double,
+// far from the integer coordinates' rounding).
+bool is_delaunay(const DelaunayTin& tin) {
+  for (int t = 0; t < tin.triangle_count(); ++t) {
+    const TinPoint &a = tin.corner(t, 0), &b = tin.corner(t, 1), &c = tin.corner(t, 2);
+    for (const TinPoint& d : tin.points()) {
+      const long double adx = a.u - d.u, ady = a.v - d.v, bdx = b.u - d.u, bdy = b.v - d.v, cdx = c.u - d.u, cdy = c.v - d.v;
+      const long double det = (adx * adx + ady * ady) * (bdx * cdy - cdx * bdy) +
+                              (bdx * bdx + bdy * bdy) * (cdx * ady - adx * cdy) +
+                              (cdx * cdx + cdy * cdy) * (adx * bdy - bdx * ady);
+      if (det > 0.5L) return false;
+    }
+  }
+  return true;
+}
+
+TEST(DelaunayTin, InsertionsKeepATriangulationOfTheSquareThatIsDelaunay) {
+  DelaunayTin tin(64, 0, 0, 0, 0);
+  tin.insert_on_boundary({20, 0, 0});
+  tin.insert_on_boundary({64, 33, 0});
+  std::uint32_t state = 12345;
+  for (int k = 0; k < 200; ++k) {
+    state = state * 1664525u + 1013904223u;
+    const TinPoint p{static_cast<std::int32_t>(1 + (state >> 8) % 63), static_cast<std::int32_t>(1 + (state >> 20) % 63), 0};
+    bool duplicate = false;
+    for (const auto& q : tin.points()) duplicate |= q.u == p.u && q.v == p.v;
+    if (duplicate) continue;
+    for (int t = 0; t < tin.triangle_count(); ++t) {
+      const auto &a = tin.corner(t, 0), &b = tin.corner(t, 1), &c = tin.corner(t, 2);
+      if (mesh::orient(a, b, p) >= 0 && mesh::orient(b, c, p) >= 0 && mesh::orient(c, a, p) >= 0) {
+        tin.insert_in_triangle(t, p);
+        break;
+      }
+    }
+  }
+  std::int64_t area2 = 0;
+  for (int t = 0; t < tin.triangle_count(); ++t) {
+    const std::int64_t a = mesh::orient(tin.corner(t, 0), tin.corner(t, 1), tin.corner(t, 2));
+    EXPECT_GT(a, 0) << "triangle " << t << " is degenerate or clockwise";
+    area2 += a;
+  }
+  EXPECT_EQ(area2, 2 * 64 * 64) << "the triangles must tile the square exactly";
+  EXPECT_TRUE(is_delaunay(tin));
+}
+
+TEST(BorderPolyline, KeepsEndpointsAndHoldsTheBudgetAfterQuantisation) {
+  std::vector<float> z(513);
+  for (std::size_t i = 0; i < z.size(); ++i) z[i] = static_cast<float>(100 * std::sin(i * 0.05) + 7 * std::sin(i * 0.013));
+  const double budget = 0.5, step = 1.0 / 64;
+  const auto r = mesh::simplify_border(z, budget, step);
+  ASSERT_GE(r.kept.size(), 2u);
+  EXPECT_EQ(r.kept.front(), 0);
+  EXPECT_EQ(r.kept.back(), 512);
+  EXPECT_LT(r.kept.size(), z.size() / 2) << "a smooth line must simplify";
+  double worst = 0;
+  for (std::size_t k = 0; k + 1 < r.kept.size(); ++k) {
+    const int a = r.kept[k], b = r.kept[k + 1];
+    const double za = mesh::quantise_height(z[a], step), zb = mesh::quantise_height(z[b], step);
+    for (int i = a; i <= b; ++i) worst = std::max(worst, std::abs(z[i] - (za + (zb - za) * (i - a) / double(b - a))));
+  }
+  EXPECT_LE(worst, budget);
+  EXPECT_DOUBLE_EQ(worst, r.max_error_m);
+}
+
+struct Fixture {
+  test::AnalyticSurface surface;
+  QuadtreePlan plan;
+  std::optional<SampleCache> cache;
+};
+
+std::unique_ptr<Fixture> make_fixture(const std::string& name, double size_m, double spacing, double max_error) {
+  auto f = std::unique_ptr<Fixture>(new Fixture{test::AnalyticSurface(size_m, size_m, spacing, test::rugged_terrain(800, 12, 7)), {}, {}});
+  auto plan = make_plan(f->surface.info(), {std::nullopt, max_error});
+  EXPECT_TRUE(plan.ok()) << plan.error();
+  f->plan = *plan;
+  WorkerPool pool(2);
+  auto cache = SampleCache::create(f->surface, f->plan, (test::scratch_dir(name) / "samples.f32").string(), pool, nullptr);
+  EXPECT_TRUE(cache.ok()) << cache.error();
+  f->cache.emplace(std::move(*cache));
+  return f;
+}
+
+// Independent re-measurement: every finest sample against the decoded-height mesh.
+double brute_force_error(const SampleGrid& grid, const formats::Tile& tile, std::int64_t c0, std::int64_t r0) {
+  const auto& m = tile.mesh;
+  const std::int32_t size = static_cast<std::int32_t>(tile.post_step * (tile.posts_per_side - 1));
+  auto block = read_block(grid, c0, r0, size + 1, size + 1);
+  EXPECT_TRUE(block.ok());
+  std::vector<TinPoint> pts;
+  for (const auto& v : m.vertices)
+    pts.push_back({static_cast<std::int32_t>(v.u), static_cast<std::int32_t>(v.v), m.height_offset_m + v.height_q * m.height_step_m});
+  double worst = 0;
+  for (std::uint32_t k = 0; k < m.surface_index_count; k += 3) {
+    const auto &a = pts[m.indices[k]], &b = pts[m.indices[k + 1]], &c = pts[m.indices[k + 2]];
+    const long double area = mesh::orient(a, b, c);
+    for (std::int32_t v = std::min({a.v, b.v, c.v}); v <= std::max({a.v, b.v, c.v}); ++v)
+      for (std::int32_t u = std::min({a.u, b.u, c.u}); u <= std::max({a.u, b.u, c.u}); ++u) {
+        const TinPoint p{u, v, 0};
+        const long double wa = mesh::orient(b, c, p), wb = mesh::orient(c, a, p), wc = mesh::orient(a, b, p);
+        if (wa < 0 || wb < 0 || wc < 0) continue;
+        const long double z = (wa * a.z + wb * b.z + wc * c.z) / area;
+        worst = std::max(worst, static_cast<double>(std::abs(block->at(c0 + u, r0 + v) - z)));
+      }
+  }
+  return worst;
+}
+
+TEST(TileBuilder, EveryTileOfEveryLevelHoldsItsBudgetAgainstEveryFinestSample) {
+  // 1024 x 1024 posts at 10 m: 2 levels below the root, 21 tiles.
+  auto f = make_fixture("tile_builder_budget", 10230, 10, 1.0);
+  ASSERT_EQ(f->plan.finest_level, 2);
+  for (int level = 0; level <= f->plan.finest_level; ++level) {
+    auto params = level_params(f->plan, level, f->cache->height_range().min_m, f->cache->height_range().max_m);
+    ASSERT_TRUE(params.ok()) << params.error();
+    for (const auto& key : f->plan.tiles_of_level(level)) {
+      auto built = build_tile(f->plan, *params, *f->cache, key);
+      ASSERT_TRUE(built.ok()) << built.error();
+      const auto& tile = built->tile;
+      EXPECT_LE(tile.measured_error_m, tile.error_budget_m);
+      // The brute force uses long double barycentrics, the builder double planes: they agree
+      // to far better than 1e-6 m on heights of a few hundred metres.
+      const double truth = brute_force_error(*f->cache, tile, f->plan.first_column(key), f->plan.first_row(key));
+      EXPECT_LE(truth, tile.error_budget_m + 1e-6) << "level " << level;
+      EXPECT_NEAR(truth, tile.measured_error_m, 1e-4) << "level " << level;
+      EXPECT_LT(tile.mesh.surface_index_count / 3, 2u * 256 * 256 / 4) << "the tile must simplify";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fvss::pipeline
