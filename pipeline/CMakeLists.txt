@@ -45,5 +45,8 @@ add_executable(fvss-db
   tool/main.cpp
   tool/probe_command.cpp
   tool/surface_cli.cpp
+  tool/build_command.cpp
+  tool/info_command.cpp
+  tool/check_command.cpp
 )
 target_link_libraries(fvss-db PRIVATE fvss_pipeline fvss_version fvss_warnings CLI11::CLI11)

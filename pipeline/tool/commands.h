@@ -7,5 +7,8 @@
 namespace fvss::pipeline::tool {
 
 void add_probe_command(CLI::App& app, int& exit_code);
+void add_build_command(CLI::App& app, int& exit_code);
+void add_info_command(CLI::App& app, int& exit_code);
+void add_check_command(CLI::App& app, int& exit_code);
 
 }  // namespace fvss::pipeline::tool

@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
   fvss::pipeline::tool::add_probe_command(app, exit_code);
+  fvss::pipeline::tool::add_build_command(app, exit_code);
+  fvss::pipeline::tool::add_info_command(app, exit_code);
+  fvss::pipeline::tool::add_check_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,101 @@
+// fvss-db build INPUT... -o DB [--max-error M] [--spacing M] [surface options]: the database.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "pipeline/build/build_driver.h"
+#include "pipeline/ingest/open_surface.h"
+#include "pipeline/tool/commands.h"
+#include "pipeline/tool/surface_cli.h"
+
+namespace fvss::pipeline::tool {
+namespace {
+
+struct BuildCli {
+  SurfaceCli surface;
+  std::string output;
+  std::string name;
+  double max_error_m = 0;
+  double spacing_m = 0;
+  int threads = 0;
+  bool resume = false;
+  bool quiet = false;
+};
+
+// The options as the manifest records them: canonical (fixed order, every value), so the
+// manifest does not depend on how the command line was spelled.
+std::string describe(const BuildCli& c) {
+  std::ostringstream s;
+  s << "inputs=";
+  for (std::size_t i = 0; i < c.surface.options.inputs.size(); ++i) s << (i ? "," : "") << c.surface.options.inputs[i];
+  s << " max_error=" << (c.max_error_m > 0 ? std::to_string(c.max_error_m) : "default")
+    << " spacing=" << (c.spacing_m > 0 ? std::to_string(c.spacing_m) : "native") << " bounds=" << c.surface.bounds
+    << " bounds_crs=" << c.surface.bounds_crs << " source_crs=" << c.surface.options.source_crs
+    << " frame=" << c.surface.options.frame << " detail=" << (c.surface.options.detail.enabled ? "on" : "off");
+  if (c.surface.options.detail.enabled)
+    s << " detail_spacing=" << c.surface.options.detail.spacing_m << " seed=" << c.surface.options.detail.seed
+      << " roughness=" << c.surface.options.detail.roughness;
+  return s.str();
+}
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "fvss-db: error: %s\n", message.c_str());
+  return 1;
+}
+
+int run_build(const BuildCli& cli) {
+  const auto start = std::chrono::steady_clock::now();
+  auto surface_opts = surface_options(cli.surface);
+  if (!surface_opts) return fail(surface_opts.error());
+  auto surface = open_surface(*surface_opts);
+  if (!surface) return fail(surface.error());
+  BuildOptions options;
+  options.output_dir = cli.output;
+  if (cli.max_error_m > 0) options.plan.max_error_m = cli.max_error_m;
+  if (cli.spacing_m > 0) options.plan.spacing_m = cli.spacing_m;
+  options.threads = cli.threads;
+  options.resume = cli.resume;
+  options.progress = !cli.quiet;
+  options.name = cli.name;
+  options.command_line = describe(cli);
+  options.created_by = std::string("fvss-db ") + FVSS_VERSION;
+  auto report = build_database(**surface, options);
+  if (!report) return fail(report.error());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::uint64_t triangles = 0, bytes = 0;
+  for (const auto& l : report->manifest.levels) {
+    triangles += l.triangle_count;
+    bytes += l.bytes;
+  }
+  std::printf("%s: %llu tiles in %zu levels (%lld built, %lld kept), %llu triangles, %.1f MiB, finest budget %.3g m; "
+              "%.1f s, %.2f M source samples/s\n",
+              cli.output.c_str(), static_cast<unsigned long long>(report->manifest.tile_count),
+              report->manifest.levels.size(), static_cast<long long>(report->tiles_built),
+              static_cast<long long>(report->tiles_kept), static_cast<unsigned long long>(triangles),
+              static_cast<double>(bytes) / (1 << 20), report->manifest.levels.back().error_budget_m, seconds,
+              static_cast<double>(report->source_samples) / seconds / 1e6);
+  return 0;
+}
+
+}  // namespace
+
+void add_build_command(CLI::App& app, int& exit_code) {
+  auto cli = std::make_shared<BuildCli>();
+  CLI::App* cmd = app.add_subcommand("build", "Build a tiled, error-bounded terrain database from elevation files");
+  add_surface_options(*cmd, cli->surface);
+  cmd->add_option("-o,--output", cli->output, "Database directory to create")->required();
+  cmd->add_option("--max-error", cli->max_error_m,
+                  "Finest level's error budget in metres, doubling per coarser level (default: spacing / 30)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--spacing", cli->spacing_m, "Finest post spacing in metres (default: the sources' native)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", cli->threads, "Worker threads (default: one per core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--name", cli->name, "Database name recorded in the manifest (default: the directory's name)");
+  cmd->add_flag("--resume", cli->resume, "Finish an interrupted build in -o, keeping its valid finished tiles");
+  cmd->add_flag("-q,--quiet", cli->quiet, "No progress on stderr");
+  cmd->callback([cli, &exit_code] { exit_code = run_build(*cli); });
+}
+
+}  // namespace fvss::pipeline::tool

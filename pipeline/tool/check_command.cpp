@@ -1,0 +1,91 @@
+// fvss-db check DB [--source INPUT...]: proves the database sound, or lists its first failures.
+// With sources, they are opened in the database's own frame and cropped to its data extent
+// (both from the manifest), so the re-measured samples are the ones the build used.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pipeline/build/atomic_file.h"
+#include "pipeline/build/build_driver.h"
+#include "pipeline/build/manifest_json.h"
+#include "pipeline/check/db_check.h"
+#include "pipeline/ingest/open_surface.h"
+#include "pipeline/tool/commands.h"
+
+namespace fvss::pipeline::tool {
+namespace {
+
+struct CheckCli {
+  std::string database;
+  SurfaceOptions sources;
+  std::size_t max_failures = 20;
+  int threads = 0;
+  bool quiet = false;
+};
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "fvss-db: error: %s\n", message.c_str());
+  return 1;
+}
+
+Result<std::unique_ptr<ElevationSurface>> open_sources(const CheckCli& cli) {
+  auto text = read_whole_file(cli.database + "/" + kManifestFile);
+  if (!text) return Error{cli.database + " is not a database: " + text.error()};
+  auto m = manifest_from_json(std::string(text->begin(), text->end()));
+  if (!m) return Error{cli.database + "/manifest.json: " + m.error()};
+  SurfaceOptions o = cli.sources;
+  o.frame = m->frame.proj_definition;
+  o.bounds = RegionBounds{m->data_min_x_m, m->data_min_y_m, m->data_max_x_m, m->data_max_y_m, "frame"};
+  return open_surface(o);
+}
+
+int run_check(const CheckCli& cli) {
+  std::unique_ptr<ElevationSurface> surface;
+  if (!cli.sources.inputs.empty()) {
+    auto opened = open_sources(cli);
+    if (!opened) return fail(opened.error());
+    surface = std::move(*opened);
+  }
+  CheckOptions options;
+  options.sources = surface.get();
+  options.threads = cli.threads;
+  options.max_failures = cli.max_failures;
+  options.progress = !cli.quiet;
+  auto report = check_database(cli.database, options);
+  if (!report) return fail(report.error());
+  if (!report->ok()) {
+    for (const auto& f : report->failures) std::fprintf(stderr, "fvss-db: check: %s\n", f.c_str());
+    return fail(cli.database + ": " + std::to_string(report->failure_count) + " failures (the first " +
+                std::to_string(report->failures.size()) + " listed above)");
+  }
+  std::printf("%s: sound: %llu tiles decode with valid checksums and references, %llu shared borders identical, "
+              "skirts present",
+              cli.database.c_str(), static_cast<unsigned long long>(report->tiles_checked),
+              static_cast<unsigned long long>(report->borders_compared));
+  if (surface)
+    std::printf(", %llu tiles re-measured against the sources within their recorded error",
+                static_cast<unsigned long long>(report->tiles_remeasured));
+  std::printf("\n");
+  return 0;
+}
+
+}  // namespace
+
+void add_check_command(CLI::App& app, int& exit_code) {
+  auto cli = std::make_shared<CheckCli>();
+  CLI::App* cmd = app.add_subcommand("check", "Validate a database: references, checksums, borders, skirts, error");
+  cmd->add_option("database", cli->database, "Database directory")->required();
+  cmd->add_option("--source", cli->sources.inputs, "The build's elevation inputs: re-measure every tile's error");
+  cmd->add_option("--source-crs", cli->sources.source_crs, "CRS of sources that declare none (as given to build)");
+  cmd->add_flag("--detail", cli->sources.detail.enabled, "The build added fractal detail (as given to build)");
+  cmd->add_option("--detail-spacing", cli->sources.detail.spacing_m, "As given to build");
+  cmd->add_option("--seed", cli->sources.detail.seed, "As given to build");
+  cmd->add_option("--roughness", cli->sources.detail.roughness, "As given to build");
+  cmd->add_option("--max-failures", cli->max_failures, "Failures listed at most (default 20)");
+  cmd->add_option("--threads", cli->threads, "Worker threads (default: one per core)");
+  cmd->add_flag("-q,--quiet", cli->quiet, "No progress on stderr");
+  cmd->callback([cli, &exit_code] { exit_code = run_check(*cli); });
+}
+
+}  // namespace fvss::pipeline::tool
