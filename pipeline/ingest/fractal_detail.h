@@ -2,13 +2,18 @@
 // coarse sample is taken as the mean height of its cell, and every subdivision keeps it so.
 //
 // A cell splits into 2 x 2 children, m times (until children are no larger than the detail
-// spacing). A child is its parent plus the average-interpolating quadratic correction
-// (Donoho 1992, "Interpolating wavelet transforms": child = parent +/- (right - left) / 8 per
-// axis, tensor product in 2-D), which keeps the parent's mean exactly and continues the
-// surface's slope, plus a displacement whose four values sum to zero (so the mean still holds)
-// with amplitude roughness * relief * 2^(-level * hurst), where relief is the height range of
-// the coarse 3 x 3 neighbourhood (at least 1 m): rugged terrain gets rugged detail, plains stay
-// nearly flat. Displacements come from a hash of (seed, level, absolute cell index), so the
+// spacing). A child is its parent plus the average-interpolating quartic correction (Donoho
+// 1992, "Interpolating wavelet transforms": the quartic whose means over the five cells around
+// the parent are theirs, averaged over the child's half: child = p0 +/- (11/64 (p1 - p-1)
+// - 3/128 (p2 - p-2)) per axis, tensor product in 2-D). It keeps the parent's mean exactly and
+// continues the surface smoothly (the quadratic scheme's creases along cell edges show in
+// shaded relief; the quartic's do not). To it is added a displacement whose four values sum to
+// zero (so the mean still holds) with amplitude roughness * relief * 2^(-level * hurst), relief
+// being the height range of the coarse 3 x 3 neighbourhood, interpolated bilinearly between
+// coarse cells so the texture has no seams: rugged terrain gets rugged detail, plains gentle. The
+// relief counts as at least kMinReliefM: coarse land data was compiled from contours (ETOPO5
+// steps by 100 ft, about 30 m, around Shenyang), so a coarse plane hides up to half a step of
+// real relief; a perfectly flat plain would be the one shape the source cannot vouch for. Displacements come from a hash of (seed, level, absolute cell index), so the
 // detail is reproducible, the same whichever window asks, and the same for a place whatever
 // region is built around it.
 #pragma once
@@ -19,6 +24,8 @@
 #include "pipeline/ingest/pixel_rect.h"
 
 namespace fvss::pipeline {
+
+inline constexpr double kMinReliefM = 15.0;
 
 struct DetailParams {
   int levels = 0;             // m: fine cells are 2^-m of a coarse cell
@@ -51,6 +58,7 @@ class FractalDetail {
 
  private:
   double noise(int level, long long col, long long row) const;
+  double relief_at(const RectGrid<double>& relief, double col, double row) const;
   DetailParams p_;
   DetailPlacement at_;
 };

@@ -1,5 +1,5 @@
 fvss_add_test(pipeline_tests
-  SOURCES gdal_sources_test.cpp surface_test.cpp test_rasters.cpp
+  SOURCES detail_test.cpp formats_test.cpp gdal_sources_test.cpp mosaic_test.cpp surface_test.cpp test_rasters.cpp
   LIBS fvss_pipeline GDAL::GDAL)
 
 # The database build: planning, meshing, tiles, the driver, check and info.
