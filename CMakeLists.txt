@@ -61,6 +61,8 @@ include_directories(${CMAKE_SOURCE_DIR})
 
 add_subdirectory(formats)
 add_subdirectory(runtime/fdm)
+add_subdirectory(runtime/fdm_io)
+add_subdirectory(runtime/report)
 add_subdirectory(pipeline)
 add_subdirectory(runtime)
 

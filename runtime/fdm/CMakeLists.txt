@@ -1,6 +1,22 @@
-# Flight dynamics: Eigen only. No OSG, no GDAL, nothing of the scene.
+# Flight dynamics: Eigen only (plus the header-only error type of formats/result.h). No OSG,
+# no GDAL, nothing of the scene; vehicle files are parsed by runtime/fdm_io.
 add_library(fvss_fdm
+  actuators.cpp
+  aerodynamics.cpp
   atmosphere.cpp
+  autopilot.cpp
+  earth.cpp
+  flight_model.cpp
+  gear.cpp
+  integrator.cpp
+  propulsion.cpp
+  rotation.cpp
+  simulation.cpp
+  simulation_outputs.cpp
+  simulation_reset.cpp
+  trim.cpp
+  turbulence.cpp
+  vehicle.cpp
 )
 target_link_libraries(fvss_fdm PUBLIC Eigen3::Eigen PRIVATE fvss_warnings)
 target_include_directories(fvss_fdm PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,139 @@
+#include "runtime/fdm/autopilot.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fvss::fdm {
+namespace {
+constexpr double kAlphaFilterTime = 2.0;  // s: the pitch command uses a smoothed alpha
+}  // namespace
+
+void Autopilot::hold_altitude(double altitude) {
+  if (!status_.altitude_hold) climb_integral_ = pitch_integral_ = 0;
+  status_.altitude_hold = true;
+  status_.target_altitude = altitude;
+}
+
+void Autopilot::hold_heading(double heading) {
+  status_.heading_hold = true;
+  status_.route = false;
+  status_.target_heading = wrap_pi(heading);
+}
+
+void Autopilot::hold_airspeed(double airspeed) {
+  if (!status_.airspeed_hold) throttle_initialised_ = false;
+  status_.airspeed_hold = true;
+  status_.target_airspeed = airspeed;
+}
+
+void Autopilot::follow_route(const std::vector<Waypoint>& route) {
+  route_ = route;
+  status_.route = !route_.empty();
+  status_.route_complete = false;
+  status_.waypoint = route_.empty() ? -1 : 0;
+  leg_start_set_ = false;
+  if (!status_.route) return;
+  hold_altitude(route_.front().altitude);
+  status_.heading_hold = true;
+  if (route_.front().airspeed > 0) hold_airspeed(route_.front().airspeed);
+}
+
+void Autopilot::release_altitude() { status_.altitude_hold = false; }
+void Autopilot::release_heading() { status_.heading_hold = status_.route = false; }
+void Autopilot::release_airspeed() { status_.airspeed_hold = false; }
+void Autopilot::disengage() {
+  status_ = AutopilotStatus{};
+  route_.clear();
+}
+
+void Autopilot::advance_route(const AutopilotSensors& s) {
+  const Eigen::Vector2d here(s.position_ned.x(), s.position_ned.y());
+  if (!leg_start_set_) {
+    leg_start_ = here;
+    leg_start_set_ = true;
+  }
+  for (;;) {
+    const Waypoint& w = route_[status_.waypoint];
+    const Eigen::Vector2d target(w.north, w.east);
+    const Eigen::Vector2d leg = target - leg_start_;
+    const double along = leg.norm() > 1 ? (here - leg_start_).dot(leg.normalized()) : leg.norm();
+    status_.distance_to_waypoint = (target - here).norm();
+    const bool reached = status_.distance_to_waypoint < gains_.waypoint_radius || along >= leg.norm();
+    if (!reached || status_.route_complete) break;
+    if (status_.waypoint + 1 >= static_cast<int>(route_.size())) {
+      status_.route_complete = true;  // keeps the last leg's course and altitude
+      break;
+    }
+    leg_start_ = target;
+    ++status_.waypoint;
+    const Waypoint& next = route_[status_.waypoint];
+    status_.target_altitude = next.altitude;
+    if (next.airspeed > 0) hold_airspeed(next.airspeed);
+  }
+  const Waypoint& w = route_[status_.waypoint];
+  Eigen::Vector2d leg = Eigen::Vector2d(w.north, w.east) - leg_start_;
+  if (leg.norm() < 1) leg = Eigen::Vector2d(std::cos(s.euler.yaw), std::sin(s.euler.yaw));
+  const Eigen::Vector2d d = leg.normalized();
+  const Eigen::Vector2d off = here - leg_start_;
+  status_.cross_track_error = d.x() * off.y() - d.y() * off.x();
+  const double leg_course = std::atan2(d.y(), d.x());
+  status_.target_heading = wrap_pi(leg_course - std::atan2(status_.cross_track_error, gains_.route_lookahead));
+}
+
+double Autopilot::pitch_axis(const AutopilotSensors& s, double dt, double k) {
+  const AutopilotGains& g = gains_;
+  const double climb_cmd = std::clamp(g.altitude_to_climb * (status_.target_altitude - s.altitude),
+                                      -g.max_climb_rate, g.max_climb_rate);
+  const double v = std::max(s.airspeed, 1.0);
+  climb_integral_ = std::clamp(climb_integral_ + (climb_cmd - s.vertical_speed) * dt, -10.0, 10.0);
+  const double gamma_cmd = std::asin(std::clamp(climb_cmd / v, -0.3, 0.3));
+  const double pitch_cmd = std::clamp(gamma_cmd + alpha_filtered_ + g.climb_to_pitch_integral * climb_integral_, -0.3, 0.35);
+  const double error = pitch_cmd - s.euler.pitch;
+  pitch_integral_ = std::clamp(pitch_integral_ + error * dt, -1.0 / std::max(g.pitch_integral, 1e-9),
+                               1.0 / std::max(g.pitch_integral, 1e-9));
+  return k * (g.pitch * error + g.pitch_integral * pitch_integral_ - g.pitch_rate * s.omega_body.y());
+}
+
+void Autopilot::lateral_axes(const AutopilotSensors& s, double /*dt*/, double k, Controls& c) {
+  const AutopilotGains& g = gains_;
+  const double ground_speed = std::hypot(s.v_ned.x(), s.v_ned.y());
+  // On a route the target is a ground track: crab into the wind instead of drifting.
+  const double track = status_.route && ground_speed > 1 ? std::atan2(s.v_ned.y(), s.v_ned.x()) : s.euler.yaw;
+  const double error = wrap_pi(status_.target_heading - track);
+  const double roll_cmd = std::clamp(g.heading_to_roll * error, -g.max_roll, g.max_roll);
+  c.aileron = k * (g.roll * (roll_cmd - s.euler.roll) - g.roll_rate * s.omega_body.x());
+  const double v = std::max(s.airspeed, 1.0);
+  const double turn_yaw_rate = s.gravity * std::sin(s.euler.roll) * std::cos(s.euler.pitch) / v;
+  c.rudder = k * (g.sideslip * s.beta - g.yaw_rate * (s.omega_body.z() - turn_yaw_rate));
+}
+
+double Autopilot::throttle_axis(const AutopilotSensors& s, double dt, double current) {
+  const AutopilotGains& g = gains_;
+  const double error = status_.target_airspeed - s.airspeed;
+  if (!throttle_initialised_) {  // bumpless: start from the throttle the pilot had set
+    throttle_integral_ = current;
+    throttle_initialised_ = true;
+  }
+  throttle_integral_ = std::clamp(throttle_integral_ + g.airspeed_integral * error * dt, 0.0, 1.0);
+  return std::clamp(throttle_integral_ + g.airspeed * error, 0.0, 1.0);
+}
+
+void Autopilot::update(const AutopilotSensors& s, double dt, Controls& c) {
+  if (!alpha_initialised_) {
+    alpha_filtered_ = s.alpha;
+    alpha_initialised_ = true;
+  }
+  alpha_filtered_ += (s.alpha - alpha_filtered_) * std::min(dt / kAlphaFilterTime, 1.0);
+  if (!engaged()) return;
+  if (status_.route) advance_route(s);
+  const double k = std::clamp(gains_.reference_dynamic_pressure / std::max(s.dynamic_pressure, 1.0), 0.25, 4.0);
+  if (status_.altitude_hold) c.elevator = std::clamp(pitch_axis(s, dt, k), -1.0, 1.0);
+  if (status_.heading_hold) {
+    lateral_axes(s, dt, k, c);
+    c.aileron = std::clamp(c.aileron, -1.0, 1.0);
+    c.rudder = std::clamp(c.rudder, -1.0, 1.0);
+  }
+  if (status_.airspeed_hold) c.throttle = throttle_axis(s, dt, c.throttle);
+}
+
+}  // namespace fvss::fdm

@@ -1,0 +1,84 @@
+// The autopilot: altitude hold, heading hold, airspeed hold, and waypoint following over a
+// route of local north/east/altitude waypoints, flying a route hands-off. Each held axis
+// overrides the pilot's control on that axis only:
+//   altitude -> climb rate -> flight-path angle -> pitch (PI + pitch-rate damping) -> elevator
+//   heading (or, on a route, ground track with a cross-track correction) -> roll -> aileron,
+//   rudder against sideslip and excess yaw rate; airspeed -> throttle (PI).
+// Gains come with the vehicle (vehicle.h) and are scheduled with dynamic pressure.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "runtime/fdm/controls.h"
+#include "runtime/fdm/rotation.h"
+#include "runtime/fdm/vehicle.h"
+
+namespace fvss::fdm {
+
+struct Waypoint {
+  double north = 0, east = 0;  // m, local frame
+  double altitude = 0;         // m MSL
+  double airspeed = 0;         // m/s true from this waypoint on; 0 keeps the current target
+};
+
+// What the autopilot senses (a subset of the Simulation's outputs).
+struct AutopilotSensors {
+  Eigen::Vector3d position_ned = Eigen::Vector3d::Zero();
+  double altitude = 0, vertical_speed = 0;  // m, m/s up
+  EulerAngles euler;
+  Eigen::Vector3d omega_body = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_ned = Eigen::Vector3d::Zero();
+  double airspeed = 0, alpha = 0, beta = 0, dynamic_pressure = 0;
+  double gravity = 9.80665;
+};
+
+struct AutopilotStatus {
+  bool altitude_hold = false, heading_hold = false, airspeed_hold = false, route = false;
+  double target_altitude = 0, target_heading = 0, target_airspeed = 0;  // m, rad (course on a route), m/s
+  int waypoint = -1;           // index of the waypoint flown to, -1 without a route
+  bool route_complete = false;
+  double cross_track_error = 0;       // m, right of the leg positive
+  double distance_to_waypoint = 0;    // m, horizontal
+};
+
+class Autopilot {
+ public:
+  Autopilot() = default;
+  explicit Autopilot(const AutopilotGains& gains) : gains_(gains) {}
+
+  void hold_altitude(double altitude);
+  void hold_heading(double heading);
+  void hold_airspeed(double airspeed);
+  // Engages all three axes along the route (altitude and airspeed from its waypoints). An
+  // empty route disengages the route mode.
+  void follow_route(const std::vector<Waypoint>& route);
+  void release_altitude();
+  void release_heading();
+  void release_airspeed();
+  void disengage();
+  bool engaged() const { return status_.altitude_hold || status_.heading_hold || status_.airspeed_hold; }
+
+  // Writes the held axes into `controls`; the others are left as the pilot set them.
+  void update(const AutopilotSensors& s, double dt, Controls& controls);
+  const AutopilotStatus& status() const { return status_; }
+  const std::vector<Waypoint>& route() const { return route_; }
+
+ private:
+  void advance_route(const AutopilotSensors& s);
+  double pitch_axis(const AutopilotSensors& s, double dt, double gain_schedule);
+  void lateral_axes(const AutopilotSensors& s, double dt, double gain_schedule, Controls& c);
+  double throttle_axis(const AutopilotSensors& s, double dt, double current);
+
+  AutopilotGains gains_;
+  AutopilotStatus status_;
+  std::vector<Waypoint> route_;
+  Eigen::Vector2d leg_start_ = Eigen::Vector2d::Zero();
+  bool leg_start_set_ = false;
+  double climb_integral_ = 0, pitch_integral_ = 0, throttle_integral_ = 0;
+  bool throttle_initialised_ = false;
+  double alpha_filtered_ = 0;
+  bool alpha_initialised_ = false;
+};
+
+}  // namespace fvss::fdm

@@ -1,0 +1,40 @@
+// Landing gear as spring-dampers with friction, brakes and nose-wheel steering.
+// Each wheel's contact point is tested against the terrain height under it (held for the
+// step); the normal force k d + c d' acts along the local vertical and never pulls; friction
+// acts in the wheel's rolling and sideways directions on the ground plane, viscous below a
+// small slip speed (so a wheel at rest has no chatter) and Coulomb above it.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "runtime/fdm/vehicle.h"
+
+namespace fvss::fdm {
+
+// Where the body is and how it moves, Earth-relative.
+struct BodyKinematics {
+  Eigen::Matrix3d c_ned_body = Eigen::Matrix3d::Identity();
+  double altitude = 0;                                    // m MSL of the centre of mass
+  Eigen::Vector3d v_body = Eigen::Vector3d::Zero();       // m/s, Earth-relative, body axes
+  Eigen::Vector3d omega_body = Eigen::Vector3d::Zero();   // rad/s, relative to the Earth
+};
+
+struct WheelLoad {
+  Eigen::Vector3d force_body = Eigen::Vector3d::Zero();   // N
+  Eigen::Vector3d moment_body = Eigen::Vector3d::Zero();  // N m about the centre of mass
+  double compression = 0;   // m, positive into the ground
+  double normal_force = 0;  // N
+};
+
+// The slip speed below which friction is viscous, m/s.
+inline constexpr double kFrictionSlipSpeed = 0.2;
+
+// r_body: the contact point relative to the centre of mass. brake 0..1, steering in rad.
+WheelLoad wheel_load(const GearLeg& leg, const Eigen::Vector3d& r_body, const BodyKinematics& k,
+                     double terrain_height, double brake, double steering);
+
+// Height of a point of the body above the terrain height given (negative: below ground).
+double point_height(const Eigen::Vector3d& r_body, const BodyKinematics& k, double terrain_height);
+
+}  // namespace fvss::fdm

@@ -1,0 +1,65 @@
+#include "runtime/fdm/propulsion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace fvss::fdm {
+
+namespace {
+constexpr double kSeaLevelDensity = 1.225;  // kg/m^3, US76
+}  // namespace
+
+double gagg_ferrar(double sigma) { return std::max(0.0, (sigma - 0.117) / 0.883); }
+
+PropulsionOutput propulsion(const Powerplant& p, const PropulsionInput& in, PropellerCursors& cur) {
+  const Engine& e = p.engine;
+  const Propeller& prop = p.propeller;
+  PropulsionOutput out;
+  const double omega = std::max(in.engine_speed, 0.0);
+  const double speed_ratio = omega / e.rated_speed;
+
+  // Torques rather than powers, so they stay finite at standstill.
+  const double indicated_torque_max = e.max_power * (1.0 + e.friction_fraction) / e.rated_speed;
+  const double throttle = std::clamp(in.throttle, 0.0, 1.0);
+  const double charge = in.ignition ? e.idle_fraction + (1.0 - e.idle_fraction) * throttle : 0.0;
+  const double indicated = indicated_torque_max * charge * gagg_ferrar(in.density / kSeaLevelDensity);
+  const double friction = e.friction_fraction * e.max_power / e.rated_speed * speed_ratio;
+  out.engine_torque = indicated - friction;
+  out.engine_power = out.engine_torque * omega;
+
+  const double n = omega / (2 * std::numbers::pi);  // rev/s
+  if (n > 1e-3) {
+    const double d = prop.diameter;
+    out.advance_ratio = in.axial_airspeed / (n * d);
+    const double ct = prop.thrust_coefficient(out.advance_ratio, cur.thrust);
+    const double cp = prop.power_coefficient(out.advance_ratio, cur.power);
+    const double rho_n2_d4 = in.density * n * n * d * d * d * d;
+    out.thrust = ct * rho_n2_d4;
+    out.propeller_torque = cp * rho_n2_d4 * d / (2 * std::numbers::pi);
+  }
+  out.engine_acceleration = (out.engine_torque - out.propeller_torque) / e.inertia;
+  // A stopped engine does not turn backwards.
+  if (omega <= 0 && out.engine_acceleration < 0) out.engine_acceleration = 0;
+  return out;
+}
+
+double equilibrium_engine_speed(const Powerplant& p, double throttle, bool ignition, double density,
+                                double axial_airspeed) {
+  PropellerCursors cursors;
+  auto net = [&](double omega) {
+    PropulsionInput in{throttle, ignition, omega, density, axial_airspeed};
+    const PropulsionOutput out = propulsion(p, in, cursors);
+    return out.engine_torque - out.propeller_torque;
+  };
+  double lo = 1e-3, hi = 2.0 * p.engine.rated_speed;
+  if (net(lo) <= 0) return 0.0;
+  if (net(hi) > 0) return hi;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (net(mid) > 0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace fvss::fdm

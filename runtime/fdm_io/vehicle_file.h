@@ -1,0 +1,24 @@
+// Vehicle definition files (data/aircraft/*.json) parsed into fdm::Vehicle. Keys carry their
+// units (mass_kg, span_m, alpha_deg, spring_N_m); every value is converted to SI here and the
+// result is checked with fdm::validate(). Any problem is one line naming the file and the
+// field: "kitty_hawk_500.json: aerodynamics.lift.cl: expected an array of at least 2 numbers".
+// The format is described in data/aircraft/README.md.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "formats/result.h"
+#include "runtime/fdm/vehicle.h"
+
+namespace fvss::fdm_io {
+
+inline constexpr const char* kVehicleFormat = "fvss-vehicle-1";
+
+Result<fdm::Vehicle> parse_vehicle(const std::string& json_text, const std::string& source_name);
+Result<fdm::Vehicle> load_vehicle_file(const std::filesystem::path& path);
+
+// Reads a whole text file, or says why not ("cannot read FILE: ...").
+Result<std::string> read_text_file(const std::filesystem::path& path);
+
+}  // namespace fvss::fdm_io
