@@ -1,3 +1,5 @@
+add_subdirectory(paging)
+
 # The light runtime: scene (OSG), pager, application. Links formats and fdm, never GDAL,
 # CGAL or assimp: whatever needs those happens in the pipeline.
 add_library(fvss_runtime

@@ -1,1 +1,8 @@
+# Test databases from an analytic height function, shared by the runtime's tests and benchmarks.
+add_library(fvss_test_terrain STATIC support/analytic_database.cpp)
+target_link_libraries(fvss_test_terrain PUBLIC fvss_paging fvss_formats PRIVATE fvss_warnings)
+
 fvss_add_test(runtime_render_tests SOURCES offscreen_render_test.cpp LIBS fvss_runtime XVFB)
+fvss_add_test(runtime_paging_tests
+  SOURCES selection_test.cpp pager_test.cpp pager_policy_test.cpp request_queue_test.cpp
+  LIBS fvss_paging fvss_test_terrain)

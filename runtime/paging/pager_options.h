@@ -1,0 +1,43 @@
+// How a pager pages: its policy, its hard memory budget, its level-selection threshold, and
+// whether loads run on threads or in modelled time.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "runtime/paging/load_executor.h"
+#include "runtime/paging/selection.h"
+
+namespace fvss::paging {
+
+enum class PagerPolicy {
+  // Tiles needed now, then along the predicted path, then all around the aircraft; a tile stays
+  // resident until the budget needs its room.
+  kPredictive,
+  // What the camera sees, nothing more, like OpenSceneGraph's DatabasePager with its defaults:
+  // requests for the current frame only, and tiles unused for a frame and 0.1 s expire once more
+  // than 300 are resident (osgDB/DatabasePager.cpp: _targetMaximumNumberOfPageLOD = 300,
+  // expiryTime = now - 0.1, expiryFrame = frame - 1).
+  kReactive,
+};
+
+inline constexpr std::size_t kReactiveMaxResidentTiles = 300;
+inline constexpr double kReactiveExpiryDelayS = 0.1;
+
+struct PagerOptions {
+  PagerPolicy policy = PagerPolicy::kPredictive;
+  // Resident tiles' CPU + estimated GPU bytes (tile_memory.h) never exceed this by more than the
+  // one tile the current view needs most.
+  std::uint64_t budget_bytes = std::uint64_t{512} << 20;
+  SelectionOptions selection;
+  int workers = 2;
+  std::optional<LoadModel> deterministic;  // set: loads complete in modelled time
+  double background_radius_m = 5000;       // predictive: the box around the aircraft
+  // One line per tile that cannot be loaded; by default printed on stderr.
+  std::function<void(const std::string&)> warn;
+};
+
+}  // namespace fvss::paging

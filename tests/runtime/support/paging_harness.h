@@ -1,0 +1,69 @@
+// A pager over an analytic database, with its warnings captured and a simulated clock, and the
+// cameras the paging tests fly.
+#pragma once
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "runtime/paging/pager.h"
+#include "tests/runtime/support/analytic_database.h"
+
+namespace fvss::test {
+
+struct PagerRig {
+  std::shared_ptr<AnalyticLoader> loader;
+  std::shared_ptr<std::vector<std::string>> warnings = std::make_shared<std::vector<std::string>>();
+  std::unique_ptr<paging::Pager> pager;
+  double time_s = 0;
+  bool threaded = false;
+
+  // Advances the clock by dt_s and updates; threaded rigs give the workers a moment.
+  void step(const paging::ViewCamera& camera, double dt_s = 1.0 / 60, std::span<const paging::ViewCamera> predicted = {}) {
+    if (threaded) std::this_thread::sleep_for(std::chrono::microseconds(500));
+    time_s += dt_s;
+    pager->update({time_s, camera, predicted});
+  }
+  // Updates until the view has every tile it needs; false if that takes more than max_frames.
+  bool settle(const paging::ViewCamera& camera, int max_frames = 20000) {
+    for (int i = 0; i < max_frames; ++i) {
+      step(camera);
+      if (pager->view_complete() && pager->stats().in_flight == 0) return true;
+    }
+    return false;
+  }
+};
+
+// The loader is configured (missing / corrupt keys) through `setup` before the pager starts.
+template <class Setup>
+PagerRig make_rig(const AnalyticDatabase& db, paging::PagerOptions options, Setup setup) {
+  PagerRig rig;
+  rig.loader = std::make_shared<AnalyticLoader>(db);
+  setup(*rig.loader);
+  options.warn = [warnings = rig.warnings](const std::string& line) { warnings->push_back(line); };
+  rig.threaded = !options.deterministic;
+  rig.pager = std::make_unique<paging::Pager>(paging::QuadtreeLayout::from_manifest(db.manifest()).value(),
+                                              rig.loader, std::move(options));
+  return rig;
+}
+
+inline PagerRig make_rig(const AnalyticDatabase& db, paging::PagerOptions options) {
+  return make_rig(db, std::move(options), [](AnalyticLoader&) {});
+}
+
+// A pilot's view `agl_m` above the analytic terrain at (x, y), heading `heading_rad` (0 = east,
+// counter-clockwise), looking `pitch_down_rad` below the horizon.
+inline paging::ViewCamera pilot_view(const AnalyticDatabase& db, double x, double y, double agl_m,
+                                     double heading_rad, double pitch_down_rad = 0.15) {
+  const paging::Vec3 eye{x, y, db.spec().height_m(x, y) + agl_m};
+  const paging::Vec3 forward{std::cos(heading_rad) * std::cos(pitch_down_rad),
+                             std::sin(heading_rad) * std::cos(pitch_down_rad), -std::sin(pitch_down_rad)};
+  paging::ViewCamera camera = paging::look_along(eye, forward, {0, 0, 1}, 50 * M_PI / 180, 16.0 / 9, 720);
+  camera.far_m = 30000;
+  return camera;
+}
+
+}  // namespace fvss::test
