@@ -4,9 +4,12 @@ add_subdirectory(paging)
 # CGAL or assimp: whatever needs those happens in the pipeline.
 add_library(fvss_runtime
   scene/offscreen_render.cpp
+  terrain/osg_view.cpp
+  terrain/terrain_scene.cpp
+  terrain/tile_geometry.cpp
 )
 target_link_libraries(fvss_runtime
-  PUBLIC fvss_formats fvss_fdm fvss_osg
+  PUBLIC fvss_formats fvss_fdm fvss_paging fvss_osg
   PRIVATE fvss_warnings Threads::Threads)
 
 add_executable(fvss-fly app/main.cpp)

@@ -6,3 +6,10 @@ fvss_add_test(runtime_render_tests SOURCES offscreen_render_test.cpp LIBS fvss_r
 fvss_add_test(runtime_paging_tests
   SOURCES selection_test.cpp pager_test.cpp pager_policy_test.cpp request_queue_test.cpp
   LIBS fvss_paging fvss_test_terrain)
+fvss_add_test(runtime_terrain_tests
+  SOURCES tile_geometry_test.cpp
+  LIBS fvss_runtime fvss_test_terrain)
+fvss_add_test(runtime_terrain_render_tests
+  SOURCES terrain_render_test.cpp
+  LIBS fvss_runtime fvss_test_terrain
+  XVFB)

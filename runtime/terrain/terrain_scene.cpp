@@ -1,0 +1,101 @@
+#include "runtime/terrain/terrain_scene.h"
+
+#include <atomic>
+
+#include "runtime/terrain/tile_geometry.h"
+
+namespace fvss::terrain {
+namespace {
+
+// A tile's node and whether its GL objects are compiled. The flag is set from the draw thread
+// (the compile operation runs there), read on the update thread.
+class RenderPayload final : public paging::TilePayload {
+ public:
+  explicit RenderPayload(osg::ref_ptr<osg::MatrixTransform> node) : node_(std::move(node)) {}
+  bool ready() const override { return compiled_.load(std::memory_order_acquire); }
+  void mark_compiled() { compiled_.store(true, std::memory_order_release); }
+  osg::MatrixTransform* node() const { return node_.get(); }
+
+ private:
+  osg::ref_ptr<osg::MatrixTransform> node_;
+  std::atomic<bool> compiled_{false};
+};
+
+class MarkCompiled final : public osgUtil::IncrementalCompileOperation::CompileCompletedCallback {
+ public:
+  explicit MarkCompiled(std::shared_ptr<RenderPayload> payload) : payload_(std::move(payload)) {}
+  // True: we merge the subgraph ourselves, in update().
+  bool compileCompleted(osgUtil::IncrementalCompileOperation::CompileSet*) override {
+    payload_->mark_compiled();
+    return true;
+  }
+
+ private:
+  std::shared_ptr<RenderPayload> payload_;
+};
+
+RenderPayload* payload_of(const paging::Pager& pager, const formats::TileKey& key) {
+  const paging::LoadedTile* loaded = pager.tile(key);
+  return loaded ? static_cast<RenderPayload*>(loaded->payload.get()) : nullptr;
+}
+
+}  // namespace
+
+// Reads and decodes through the inner loader, then builds the node, all on the worker.
+class TerrainScene::RenderingLoader final : public paging::TileLoader {
+ public:
+  explicit RenderingLoader(std::shared_ptr<paging::TileLoader> inner) : inner_(std::move(inner)) {}
+  Result<paging::LoadedTile> load(const formats::TileKey& key) override {
+    Result<paging::LoadedTile> loaded = inner_->load(key);
+    if (!loaded) return loaded;
+    loaded->payload = std::make_shared<RenderPayload>(build_tile_node(*loaded->tile));
+    loaded->memory = paging::tile_memory(*loaded->tile);
+    return loaded;
+  }
+
+ private:
+  std::shared_ptr<paging::TileLoader> inner_;
+};
+
+TerrainScene::TerrainScene(paging::QuadtreeLayout layout, std::shared_ptr<paging::TileLoader> tiles,
+                           paging::PagerOptions options)
+    : loader_(std::make_shared<RenderingLoader>(std::move(tiles))),
+      pager_(std::make_unique<paging::Pager>(std::move(layout), loader_, std::move(options))),
+      root_(new osg::Group) {
+  root_->setName("fvss terrain");
+  root_->setStateSet(make_terrain_state());
+}
+
+TerrainScene::~TerrainScene() = default;
+
+void TerrainScene::set_incremental_compile(osgUtil::IncrementalCompileOperation* compile) { compile_ = compile; }
+
+void TerrainScene::update(const paging::PagingFrame& frame) {
+  pager_->update(frame);
+  start_compiling(pager_->admitted());
+  merge(pager_->drawn());
+}
+
+void TerrainScene::start_compiling(const std::vector<formats::TileKey>& admitted) {
+  for (const formats::TileKey& key : admitted) {
+    const paging::LoadedTile* loaded = pager_->tile(key);
+    auto payload = std::static_pointer_cast<RenderPayload>(loaded->payload);
+    if (!compile_ || !compile_->isActive()) {
+      payload->mark_compiled();  // compiled by the first draw instead
+      continue;
+    }
+    osg::ref_ptr<osgUtil::IncrementalCompileOperation::CompileSet> set =
+        new osgUtil::IncrementalCompileOperation::CompileSet(payload->node());
+    set->_compileCompletedCallback = new MarkCompiled(payload);
+    compile_->add(set.get());
+  }
+}
+
+void TerrainScene::merge(const std::vector<formats::TileKey>& drawn) {
+  if (drawn == attached_) return;
+  root_->removeChildren(0, root_->getNumChildren());
+  for (const formats::TileKey& key : drawn) root_->addChild(payload_of(*pager_, key)->node());
+  attached_ = drawn;
+}
+
+}  // namespace fvss::terrain

@@ -1,0 +1,59 @@
+// The terrain as the viewer shows it: a paging::Pager whose workers also build each tile's
+// OpenSceneGraph node, whose tiles reach the scene graph only once their GL objects are
+// compiled (osgUtil::IncrementalCompileOperation, when the viewer has one), and whose drawn set
+// is merged into root() in one place: update(), called from the update traversal. A missing or
+// corrupt tile is one warning line; its parent stays on screen.
+//
+// Use: add root() to the scene; each frame call update() with the camera (and the predicted
+// path for the predictive policy); read stats() for the HUD; hand heights() to the flight model.
+#pragma once
+
+#include <osg/Group>
+#include <osg/ref_ptr>
+#include <osgUtil/IncrementalCompileOperation>
+
+#include <map>
+#include <memory>
+
+#include "formats/manifest.h"
+#include "runtime/paging/pager.h"
+
+namespace fvss::terrain {
+
+class TerrainScene {
+ public:
+  // `tiles` reads and decodes tiles (thread-safe); the scene adds the node building.
+  TerrainScene(paging::QuadtreeLayout layout, std::shared_ptr<paging::TileLoader> tiles,
+               paging::PagerOptions options);
+  ~TerrainScene();
+  TerrainScene(const TerrainScene&) = delete;
+  TerrainScene& operator=(const TerrainScene&) = delete;
+
+  // The node to add to the scene: the drawn tiles, under the terrain's shared state.
+  osg::Group* root() const { return root_.get(); }
+
+  // With a compile operation whose contexts are assigned (osgViewer does it on realize), tiles
+  // are drawn only once their VBOs are compiled; without one they compile at first draw.
+  void set_incremental_compile(osgUtil::IncrementalCompileOperation* compile);
+
+  // Pages and merges; the only call that changes root()'s children.
+  void update(const paging::PagingFrame& frame);
+
+  const paging::PagerStats& stats() const { return pager_->stats(); }
+  const paging::Pager& pager() const { return *pager_; }
+  paging::Pager& pager() { return *pager_; }
+  std::shared_ptr<const paging::TerrainHeightQuery> heights() const { return pager_->heights(); }
+
+ private:
+  class RenderingLoader;
+  void start_compiling(const std::vector<formats::TileKey>& admitted);
+  void merge(const std::vector<formats::TileKey>& drawn);
+
+  std::shared_ptr<RenderingLoader> loader_;
+  std::unique_ptr<paging::Pager> pager_;
+  osg::ref_ptr<osg::Group> root_;
+  osg::ref_ptr<osgUtil::IncrementalCompileOperation> compile_;
+  std::vector<formats::TileKey> attached_;  // root_'s children, in order
+};
+
+}  // namespace fvss::terrain
