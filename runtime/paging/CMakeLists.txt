@@ -8,7 +8,6 @@ add_library(fvss_paging
   request_queue.cpp
   resident_set.cpp
   selection.cpp
-  tile_height.cpp
   tile_memory.cpp
   view.cpp
 )

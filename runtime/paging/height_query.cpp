@@ -2,7 +2,6 @@
 
 #include <mutex>
 
-#include "runtime/paging/tile_height.h"
 
 namespace fvss::paging {
 
@@ -11,7 +10,7 @@ TerrainHeightQuery::TerrainHeightQuery(QuadtreeLayout layout)
 
 std::optional<TerrainHeight> TerrainHeightQuery::height_at(double x_m, double y_m) const {
   for (int level = layout_.finest_level(); level >= 0; --level) {
-    std::shared_ptr<const formats::Tile> tile;
+    std::shared_ptr<const formats::TileHeightField> field;
     {
       std::shared_lock lock(mutex_);
       if (tiles_per_level_[static_cast<std::size_t>(level)] == 0) continue;
@@ -19,16 +18,16 @@ std::optional<TerrainHeight> TerrainHeightQuery::height_at(double x_m, double y_
       if (!key) return std::nullopt;
       const auto it = tiles_.find(*key);
       if (it == tiles_.end()) continue;
-      tile = it->second;
+      field = it->second;
     }
-    if (const auto h = tile_height_at(*tile, x_m, y_m)) return TerrainHeight{*h, level};
+    if (const auto sample = field->sample(x_m, y_m)) return TerrainHeight{*sample, level};
   }
   return std::nullopt;
 }
 
-void TerrainHeightQuery::insert(const formats::TileKey& key, std::shared_ptr<const formats::Tile> tile) {
+void TerrainHeightQuery::insert(const formats::TileKey& key, std::shared_ptr<const formats::TileHeightField> ground) {
   std::unique_lock lock(mutex_);
-  if (tiles_.insert_or_assign(key, std::move(tile)).second) ++tiles_per_level_[static_cast<std::size_t>(key.level)];
+  if (tiles_.insert_or_assign(key, std::move(ground)).second) ++tiles_per_level_[static_cast<std::size_t>(key.level)];
 }
 
 void TerrainHeightQuery::erase(const formats::TileKey& key) {

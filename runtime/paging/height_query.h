@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "formats/tile.h"
+#include "formats/height_query.h"
 #include "formats/tile_key.h"
 #include "runtime/paging/quadtree_layout.h"
 #include "runtime/paging/tile_key_hash.h"
@@ -17,8 +17,8 @@
 namespace fvss::paging {
 
 struct TerrainHeight {
-  double height_m = 0;  // above mean sea level, on the tile's mesh
-  int level = 0;        // of the tile that answered: finer is closer to the source
+  formats::GroundSample ground;  // height above mean sea level and normal, on the tile's mesh
+  int level = 0;                 // of the tile that answered: finer is closer to the source
 };
 
 class TerrainHeightQuery {
@@ -29,13 +29,13 @@ class TerrainHeightQuery {
   std::optional<TerrainHeight> height_at(double x_m, double y_m) const;
 
   // The pager's side.
-  void insert(const formats::TileKey& key, std::shared_ptr<const formats::Tile> tile);
+  void insert(const formats::TileKey& key, std::shared_ptr<const formats::TileHeightField> ground);
   void erase(const formats::TileKey& key);
 
  private:
   QuadtreeLayout layout_;
   mutable std::shared_mutex mutex_;
-  std::unordered_map<formats::TileKey, std::shared_ptr<const formats::Tile>, TileKeyHash> tiles_;
+  std::unordered_map<formats::TileKey, std::shared_ptr<const formats::TileHeightField>, TileKeyHash> tiles_;
   std::vector<int> tiles_per_level_;
 };
 

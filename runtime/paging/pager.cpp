@@ -13,6 +13,24 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The tile without its mesh and sections: those now live in the ground field and the
+// renderer's payload.
+formats::Tile header_of(const formats::Tile& tile) {
+  formats::Tile header;
+  header.key = tile.key;
+  header.origin_x_m = tile.origin_x_m;
+  header.origin_y_m = tile.origin_y_m;
+  header.sample_spacing_m = tile.sample_spacing_m;
+  header.post_step = tile.post_step;
+  header.posts_per_side = tile.posts_per_side;
+  header.error_budget_m = tile.error_budget_m;
+  header.measured_error_m = tile.measured_error_m;
+  header.min_height_m = tile.min_height_m;
+  header.max_height_m = tile.max_height_m;
+  header.child_paths = tile.child_paths;
+  return header;
+}
+
 }  // namespace
 
 Pager::Pager(QuadtreeLayout layout, std::shared_ptr<TileLoader> loader, PagerOptions options)
@@ -41,6 +59,9 @@ Result<LoadedTile> Pager::load_checked(const formats::TileKey& key) const {
   assert(loaded->tile && "a loader that succeeds returns a tile");
   const Status fits = layout_.check_tile(key, *loaded->tile);
   if (!fits) return Error{formats::tile_path(key) + ": " + fits.error()};
+  loaded->ground = std::make_shared<const formats::TileHeightField>(*loaded->tile);
+  loaded->memory = tile_memory(*loaded->tile);
+  loaded->tile = std::make_shared<const formats::Tile>(header_of(*loaded->tile));
   return loaded;
 }
 
@@ -88,7 +109,7 @@ void Pager::deliver(LoadCompletion completion, double now_s) {
   resident.use = use;
   resident.last_used_s = now_s;
   resident.last_used_frame = frame_;
-  heights_->insert(key, loaded.tile);
+  heights_->insert(key, loaded.ground);
   stats_.bytes_read += loaded.bytes_read;
   stats_.load_time_s.push_back(completion.load_time_s);
   ++stats_.requests_completed;

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "formats/result.h"
+#include "formats/height_query.h"
 #include "formats/tile.h"
 #include "formats/tile_key.h"
 #include "runtime/paging/tile_memory.h"
@@ -21,9 +22,12 @@ class TilePayload {
 };
 
 struct LoadedTile {
+  // The decoded tile. Once the pager has it, only its header and child references remain: the
+  // mesh lives on in the renderer's arrays (payload) and the ground field.
   std::shared_ptr<const formats::Tile> tile;
   std::shared_ptr<TilePayload> payload;  // null: ready as soon as loaded (headless)
-  TileMemory memory;
+  std::shared_ptr<const formats::TileHeightField> ground;  // built by the pager, on the worker
+  TileMemory memory;             // set by the pager (tile_memory.h)
   std::uint64_t bytes_read = 0;  // of the tile file; the deterministic load model charges for them
 };
 

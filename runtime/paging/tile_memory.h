@@ -1,6 +1,7 @@
-// What a resident tile costs, in bytes, as the viewer holds it: the decoded tile (kept for height
-// queries) and the render arrays on the CPU side, the same arrays again in GPU buffers. Headless
-// runs charge the same amounts, so their budgets and figures mean what they mean in the viewer.
+// What a resident tile costs, in bytes, as the viewer holds it: on the CPU side the tile's header,
+// its ground field (formats/height_query.h, for the gear) and the render arrays; on the GPU side
+// the same arrays in buffers. Headless runs charge the same amounts, so their budgets and
+// figures mean what they mean in the viewer.
 #pragma once
 
 #include <cstddef>
@@ -24,7 +25,10 @@ inline constexpr std::size_t kRenderVertexBytes = 12 + 12 + 4;
 inline constexpr std::size_t kRenderNodeOverheadBytes = 2048;
 
 std::uint64_t render_array_bytes(std::size_t vertex_count, std::size_t index_count);
-std::uint64_t decoded_tile_bytes(const formats::Tile& tile);
-TileMemory tile_memory(const formats::Tile& tile);
+// formats::TileHeightField: 24 bytes a surface vertex, 12 a triangle, and its grid of about two
+// triangles a cell with each triangle listed in about three cells (an estimate).
+std::uint64_t ground_field_bytes(std::size_t surface_vertex_count, std::size_t surface_triangle_count);
+// Precondition: `decoded` still has its mesh.
+TileMemory tile_memory(const formats::Tile& decoded);
 
 }  // namespace fvss::paging

@@ -49,7 +49,6 @@ class TerrainScene::RenderingLoader final : public paging::TileLoader {
     Result<paging::LoadedTile> loaded = inner_->load(key);
     if (!loaded) return loaded;
     loaded->payload = std::make_shared<RenderPayload>(build_tile_node(*loaded->tile));
-    loaded->memory = paging::tile_memory(*loaded->tile);
     return loaded;
   }
 

@@ -127,7 +127,7 @@ TEST(PagerPolicy, HeightQueryIsRightWhileAnotherThreadReadsDuringPaging) {
       if (const auto h = heights->height_at(x, y)) {
         ++answered;
         // Within the answering level's worst measured error of the source.
-        if (std::abs(h->height_m - fvss::test::hills_m(x, y)) > db().manifest().levels[h->level].max_measured_error_m + 1e-3)
+        if (std::abs(h->ground.height_m - fvss::test::hills_m(x, y)) > db().manifest().levels[h->level].max_measured_error_m + 1e-3)
           ++wrong;
       }
     }

@@ -96,7 +96,7 @@ TEST_P(PagerLoads, EveryTileTheViewNeedsLoadsAndTheViewIsTheIdealOne) {
   for (const TileKey& key : drawn) EXPECT_NE(rig.pager->tile(key), nullptr);
   const auto h = rig.pager->heights()->height_at(camera.position_m.x, camera.position_m.y);
   ASSERT_TRUE(h.has_value());
-  EXPECT_NEAR(h->height_m, fvss::test::hills_m(camera.position_m.x, camera.position_m.y),
+  EXPECT_NEAR(h->ground.height_m, fvss::test::hills_m(camera.position_m.x, camera.position_m.y),
               db().manifest().levels[h->level].max_measured_error_m + 1e-3);
 }
 

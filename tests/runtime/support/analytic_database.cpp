@@ -5,7 +5,6 @@
 #include <cmath>
 #include <vector>
 
-#include "runtime/paging/tile_memory.h"
 
 namespace fvss::test {
 
@@ -238,7 +237,6 @@ Result<paging::LoadedTile> AnalyticLoader::load(const formats::TileKey& key) {
   if (found == database_.tiles().end()) return Error{path + ": no such file"};
   paging::LoadedTile loaded;
   loaded.tile = std::make_shared<const formats::Tile>(found->second);
-  loaded.memory = paging::tile_memory(found->second);
   loaded.bytes_read = approximate_file_bytes(found->second);
   return loaded;
 }
