@@ -30,6 +30,15 @@ if(FVSS_SANITIZE)
                                                  -fno-sanitize-recover=undefined)
   target_link_options(fvss_warnings INTERFACE -fsanitize=address,undefined)
 endif()
+# Fuzzing: our code gets libFuzzer's coverage plus ASan/UBSan; tests/fuzz links the fuzzers.
+if(FVSS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FVSS_FUZZ needs clang: -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  target_compile_options(fvss_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                 -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(fvss_warnings INTERFACE -fsanitize=address,undefined)
+endif()
 
 # Third-party libraries (Debian packages; `make deps` installs them).
 find_package(GDAL CONFIG REQUIRED)

@@ -1,6 +1,8 @@
 # FVSS: thin wrapper over CMake and ctest. `make demo` runs the main job, `make test` the tests.
 BUILD      ?= build
 SAN_BUILD  ?= build-sanitize
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
 MAKEFLAGS  += --no-print-directory
@@ -17,7 +19,7 @@ DEBIAN_PACKAGES := \
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test bench sanitize demo clean
+.PHONY: all deps build test bench sanitize fuzz demo clean
 
 all: build
 
@@ -52,9 +54,28 @@ sanitize: deps
 	ASAN_OPTIONS=detect_leaks=0:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS)
 
+# libFuzzer with ASan/UBSan (clang), one fuzzer per decoder, FUZZ_SECONDS each; the corpora grow
+# under $(FUZZ_BUILD)/fuzz-corpus. A finding stops the run non-zero and leaves the input as
+# $(FUZZ_BUILD)/crash-*; replay it with `$(FUZZ_BUILD)/tests/fuzz/fuzz_tile FILE`.
+FUZZERS := fuzz_tile fuzz_manifest
+fuzz: deps
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+	  -DCMAKE_CXX_COMPILER=clang++ -DFVSS_FUZZ=ON $(CMAKE_ARGS)
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fvss_fuzz_seeds $(FUZZERS)
+	$(FUZZ_BUILD)/tests/fuzz/fvss_fuzz_seeds $(FUZZ_BUILD)/fuzz-corpus
+	@for f in $(FUZZERS); do \
+	  name=$${f#fuzz_}; log=$(FUZZ_BUILD)/$$f.log; mkdir -p $(FUZZ_BUILD)/fuzz-corpus/$$name-work; \
+	  echo "make fuzz: $$f for $(FUZZ_SECONDS) s"; \
+	  $(FUZZ_BUILD)/tests/fuzz/$$f -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	    -artifact_prefix=$(FUZZ_BUILD)/ $(FUZZ_BUILD)/fuzz-corpus/$$name-work \
+	    $(FUZZ_BUILD)/fuzz-corpus/$$name-seeds > $$log 2>&1; status=$$?; \
+	  grep -E '^stat::(number_of_executed_units|average_exec_per_sec|new_units_added|peak_rss_mb)' $$log; \
+	  if [ $$status != 0 ]; then tail -n 40 $$log; echo "make fuzz: $$f found a defect (see $$log)"; exit 1; fi; \
+	done
+
 demo: deps
 	$(MAKE) build
 	@echo "make demo: the Shenyang flight is not built yet (issues 4 and 5 add it)"
 
 clean:
-	rm -rf $(BUILD) $(SAN_BUILD)
+	rm -rf $(BUILD) $(SAN_BUILD) $(FUZZ_BUILD)

@@ -13,6 +13,7 @@ add_library(fvss_formats
   tile_codec.cpp
   tile_directory.cpp
   tile_key.cpp
+  vertex_attributes.cpp
 )
 target_link_libraries(fvss_formats
   PRIVATE fvss_warnings meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::ZSTD)

@@ -42,35 +42,44 @@ TileHeightField::TileHeightField(const Tile& tile)
   build_grid();
 }
 
+std::array<int, 4> TileHeightField::cell_box(std::uint32_t t) const {
+  const Corner &a = corners_[triangles_[t][0]], &b = corners_[triangles_[t][1]], &c = corners_[triangles_[t][2]];
+  const int last = cells_per_side_ - 1;
+  auto cell = [&](double samples) { return std::clamp(static_cast<int>(samples * cells_per_sample_), 0, last); };
+  return {cell(std::min({a.u, b.u, c.u})), cell(std::min({a.v, b.v, c.v})), cell(std::max({a.u, b.u, c.u})),
+          cell(std::max({a.v, b.v, c.v}))};
+}
+
 void TileHeightField::build_grid() {
-  // About two triangles per cell keeps a query to a handful of edge tests.
-  const double side = std::ceil(std::sqrt(static_cast<double>(triangles_.size()) / 2));
-  cells_per_side_ = static_cast<int>(std::clamp(side, 1.0, 512.0));
-  cells_per_sample_ = extent_ > 0 ? cells_per_side_ / extent_ : 0;
-  auto cell_range = [&](double lo, double hi) {
-    const int last = cells_per_side_ - 1;
-    return std::pair{std::clamp(static_cast<int>(lo * cells_per_sample_), 0, last),
-                     std::clamp(static_cast<int>(hi * cells_per_sample_), 0, last)};
-  };
+  // About two triangles per cell keeps a query to a handful of edge tests. A mesh whose
+  // triangles overlap many cells each (not a height field: hostile or broken) gets coarser
+  // cells instead of a grid quadratic in its size.
+  const std::size_t budget = 16 * triangles_.size() + 1024;
+  cells_per_side_ = static_cast<int>(std::clamp(std::ceil(std::sqrt(triangles_.size() / 2.0)), 1.0, 512.0));
+  for (;; cells_per_side_ = std::max(1, cells_per_side_ / 2)) {
+    cells_per_sample_ = extent_ > 0 ? cells_per_side_ / extent_ : 0;
+    std::size_t entries = 0;
+    for (std::uint32_t t = 0; t < triangles_.size() && entries <= budget; ++t) {
+      const auto [u0, v0, u1, v1] = cell_box(t);
+      entries += static_cast<std::size_t>(u1 - u0 + 1) * (v1 - v0 + 1);
+    }
+    if (entries <= budget || cells_per_side_ == 1) break;
+  }
   const std::size_t cells = static_cast<std::size_t>(cells_per_side_) * cells_per_side_;
   cell_start_.assign(cells + 1, 0);
-  // Two passes over the triangles' bounding boxes: count per cell, then fill (CSR layout).
-  for (int pass = 0; pass < 2; ++pass) {
-    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    if (pass == 1) cell_triangles_.resize(cell_start_.back());
-    for (std::uint32_t t = 0; t < triangles_.size(); ++t) {
-      const Corner &a = corners_[triangles_[t][0]], &b = corners_[triangles_[t][1]], &c = corners_[triangles_[t][2]];
-      const auto [u0, u1] = cell_range(std::min({a.u, b.u, c.u}), std::max({a.u, b.u, c.u}));
-      const auto [v0, v1] = cell_range(std::min({a.v, b.v, c.v}), std::max({a.v, b.v, c.v}));
-      for (int cv = v0; cv <= v1; ++cv)
-        for (int cu = u0; cu <= u1; ++cu) {
-          const std::size_t cell = static_cast<std::size_t>(cv) * cells_per_side_ + cu;
-          if (pass == 0) ++cell_start_[cell + 1];
-          else cell_triangles_[fill[cell]++] = t;
-        }
-    }
-    if (pass == 0)
-      for (std::size_t i = 0; i < cells; ++i) cell_start_[i + 1] += cell_start_[i];
+  // Count per cell, prefix-sum, fill: the CSR layout.
+  for (std::uint32_t t = 0; t < triangles_.size(); ++t) {
+    const auto [u0, v0, u1, v1] = cell_box(t);
+    for (int cv = v0; cv <= v1; ++cv)
+      for (int cu = u0; cu <= u1; ++cu) ++cell_start_[static_cast<std::size_t>(cv) * cells_per_side_ + cu + 1];
+  }
+  for (std::size_t i = 0; i < cells; ++i) cell_start_[i + 1] += cell_start_[i];
+  cell_triangles_.resize(cell_start_.back());
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::uint32_t t = 0; t < triangles_.size(); ++t) {
+    const auto [u0, v0, u1, v1] = cell_box(t);
+    for (int cv = v0; cv <= v1; ++cv)
+      for (int cu = u0; cu <= u1; ++cu) cell_triangles_[fill[static_cast<std::size_t>(cv) * cells_per_side_ + cu]++] = t;
   }
 }
 

@@ -49,6 +49,7 @@ class TileHeightField {
 
   std::optional<Hit> locate(double u, double v) const;
   void build_grid();
+  std::array<int, 4> cell_box(std::uint32_t triangle) const;  // u0, v0, u1, v1 cells of its bounds
 
   double origin_x_m_ = 0, origin_y_m_ = 0, sample_spacing_m_ = 1;
   double extent_ = 0;  // tile side in finest samples

@@ -208,8 +208,9 @@ Result<Manifest> parse_manifest_json(std::string_view text) {
   Value json;
   try {
     json = Value::parse(text);
-  } catch (const Value::parse_error& e) {
-    // e.what() is "[json.exception.parse_error.101] parse error at line 3, column 5: ...".
+  } catch (const Value::exception& e) {
+    // Syntax errors are parse_error, a number beyond double is out_of_range (found by
+    // fuzz_manifest); e.what() is "[json.exception.parse_error.101] parse error at line 3, ...".
     std::string what = e.what();
     const auto start = what.find("] ");
     if (start != std::string::npos) what.erase(0, start + 2);

@@ -126,3 +126,10 @@ TEST(ManifestIo, NotJsonIsOneLine) {
   }
   EXPECT_NE(error_of("{\n  \"name\": \n}").find("line 3"), std::string::npos) << error_of("{\n  \"name\": \n}");
 }
+
+TEST(ManifestIo, NumbersBeyondDoubleAreAnError) {
+  // Found by fuzz_manifest: nlohmann reports an overflowing number with another exception type.
+  const std::string error = error_of(edited("/name", "x").replace(1, 0, "\"big\": 1e999999, "));
+  EXPECT_EQ(error.rfind("manifest.json is not JSON: ", 0), 0u) << error;
+  EXPECT_NE(error.find("number overflow"), std::string::npos) << error;
+}

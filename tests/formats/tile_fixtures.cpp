@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "formats/tile_check.h"
+#include "formats/vertex_attributes.h"
 #include "tests/formats/rtin_fixture.h"
 
 namespace fvss::test {
@@ -76,18 +77,6 @@ double fractal_height_m(double u, double v, std::uint32_t seed) {
   return 600 + height;
 }
 
-void octahedral_encode(double nx, double ny, double nz, std::int8_t out[2]) {
-  const double sum = std::abs(nx) + std::abs(ny) + std::abs(nz);
-  double ox = nx / sum, oy = ny / sum;
-  if (nz < 0) {
-    const double tx = (1 - std::abs(oy)) * (ox >= 0 ? 1 : -1), ty = (1 - std::abs(ox)) * (oy >= 0 ? 1 : -1);
-    ox = tx;
-    oy = ty;
-  }
-  out[0] = static_cast<std::int8_t>(std::lround(std::clamp(ox, -1.0, 1.0) * 127));
-  out[1] = static_cast<std::int8_t>(std::lround(std::clamp(oy, -1.0, 1.0) * 127));
-}
-
 struct Grid {
   std::vector<MeshVertex> vertices;
   std::vector<double> heights_m;
@@ -104,8 +93,10 @@ Grid make_grid(const Tile& tile, std::uint32_t seed) {
                         static_cast<std::uint16_t>(std::lround((h - tile.mesh.height_offset_m) / tile.mesh.height_step_m)),
                         {}};
       const double spacing = tile.sample_spacing_m;
-      octahedral_encode(-(height(i + 1, j) - height(i - 1, j)) / (2 * spacing),
-                        -(height(i, j + 1) - height(i, j - 1)) / (2 * spacing), 1.0, vertex.normal_oct);
+      const auto normal = formats::encode_oct_normal(-(height(i + 1, j) - height(i - 1, j)) / (2 * spacing),
+                                                     -(height(i, j + 1) - height(i, j - 1)) / (2 * spacing), 1.0);
+      vertex.normal_oct[0] = normal[0];
+      vertex.normal_oct[1] = normal[1];
       grid.vertices.push_back(vertex);
       grid.heights_m.push_back(h);
     }

@@ -1,0 +1,55 @@
+// Writes the fuzzers' seed corpora: valid tiles (golden, terrain, random, with extra sections)
+// and manifests, so mutations start from files that reach deep into the decoders.
+//   fvss_fuzz_seeds OUT   ->   OUT/tile-seeds/*.fvt, OUT/manifest-seeds/*.json
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "formats/manifest_io.h"
+#include "formats/tile_codec.h"
+#include "tests/formats/manifest_fixtures.h"
+#include "tests/formats/tile_fixtures.h"
+
+namespace fs = std::filesystem;
+using namespace fvss::formats;
+
+namespace {
+
+void write(const fs::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out << bytes;
+}
+
+void write(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
+  write(path, std::string(bytes.begin(), bytes.end()));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: fvss_fuzz_seeds OUT\n");
+    return 2;
+  }
+  const fs::path out = argv[1];
+  fs::create_directories(out / "tile-seeds");
+  fs::create_directories(out / "manifest-seeds");
+  write(out / "tile-seeds/golden.fvt", encode_tile(fvss::test::golden_tile()));
+  write(out / "tile-seeds/terrain-17.fvt", encode_tile(fvss::test::terrain_tile(17, 60, 1)));
+  write(out / "tile-seeds/terrain-33.fvt", encode_tile(fvss::test::terrain_tile(33, 300, 2)));
+  Tile canonical = fvss::test::terrain_tile(33, 200, 3);
+  canonicalise_triangle_rotation(canonical.mesh);
+  write(out / "tile-seeds/terrain-33-canonical.fvt", encode_tile(canonical));
+  std::mt19937 rng(1);
+  for (int i = 0; i < 8; ++i) write(out / ("tile-seeds/random-" + std::to_string(i) + ".fvt"), encode_tile(fvss::test::random_tile(rng)));
+
+  Manifest manifest = fvss::test::sample_manifest();
+  write(out / "manifest-seeds/sample.json", write_manifest_json(manifest));
+  manifest.levels.clear();
+  manifest.sources.clear();
+  manifest.name.clear();
+  write(out / "manifest-seeds/minimal.json", write_manifest_json(manifest));
+  std::printf("fvss_fuzz_seeds: wrote seeds to %s\n", out.c_str());
+  return 0;
+}
