@@ -1,19 +1,25 @@
 # Everything that makes a database: GDAL ingest, planning, meshing, textures, culture, models,
 # exporters, the validator, and the fvss-db tool.
 add_library(fvss_pipeline
+  ingest/atomic_output.cpp
+  ingest/dem_convert.cpp
+  ingest/dted_cells.cpp
   ingest/fractal_detail.cpp
+  ingest/fractal_synth.cpp
   ingest/gdal_session.cpp
   ingest/local_frame.cpp
   ingest/mosaic_surface.cpp
   ingest/open_surface.cpp
   ingest/pixel_mapper.cpp
   ingest/raster_probe.cpp
+  ingest/raster_warp.cpp
   ingest/region_plan.cpp
   ingest/sha256.cpp
   ingest/source_files.cpp
   ingest/source_georef.cpp
   ingest/source_reader.cpp
   ingest/source_sampler.cpp
+  ingest/source_vrt.cpp
   ingest/vertical_units.cpp
   ingest/void_fill.cpp
   plan/quadtree_plan.cpp
@@ -42,9 +48,12 @@ target_link_libraries(fvss_pipeline
           nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(fvss-db
+  tool/convert_command.cpp
   tool/main.cpp
   tool/probe_command.cpp
+  tool/progress.cpp
   tool/surface_cli.cpp
+  tool/synth_command.cpp
   tool/build_command.cpp
   tool/info_command.cpp
   tool/check_command.cpp

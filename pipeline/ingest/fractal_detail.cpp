@@ -28,14 +28,17 @@ long long wrap(long long v, long long n) { return n > 0 ? ((v % n) + n) % n : v;
 
 }  // namespace
 
+double hash_unit(std::uint64_t seed, long long level, long long col, long long row) {
+  std::uint64_t h = mix64(seed ^ 0x9e3779b97f4a7c15ULL);
+  h = mix64(h ^ static_cast<std::uint64_t>(level));
+  h = mix64(h ^ static_cast<std::uint64_t>(col));
+  h = mix64(h ^ static_cast<std::uint64_t>(row));
+  return static_cast<double>(h >> 11) * (2.0 / 9007199254740992.0) - 1.0;  // [-1, 1) from 53 bits
+}
+
 double FractalDetail::noise(int level, long long col, long long row) const {
   const long long abs_col = wrap((at_.origin_col << level) + col, at_.wrap_columns << level);
-  const long long abs_row = (at_.origin_row << level) + row;
-  std::uint64_t h = mix64(p_.seed ^ 0x9e3779b97f4a7c15ULL);
-  h = mix64(h ^ static_cast<std::uint64_t>(level));
-  h = mix64(h ^ static_cast<std::uint64_t>(abs_col));
-  h = mix64(h ^ static_cast<std::uint64_t>(abs_row));
-  return static_cast<double>(h >> 11) * (2.0 / 9007199254740992.0) - 1.0;  // [-1, 1) from 53 bits
+  return hash_unit(p_.seed, level, abs_col, (at_.origin_row << level) + row);
 }
 
 PixelRect FractalDetail::coarse_needed(const PixelRect& fine) const {

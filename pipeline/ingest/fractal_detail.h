@@ -42,6 +42,9 @@ struct DetailPlacement {
   long long wrap_columns = 0;
 };
 
+// A reproducible number in [-1, 1) for (seed, level, col, row): the detail's displacements.
+double hash_unit(std::uint64_t seed, long long level, long long col, long long row);
+
 class FractalDetail {
  public:
   FractalDetail(DetailParams params, DetailPlacement placement) : p_(params), at_(placement) {}

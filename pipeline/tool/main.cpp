@@ -13,7 +13,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("fvss-db ") + FVSS_VERSION);
   app.require_subcommand(1);
   int exit_code = 0;
+  fvss::pipeline::tool::add_convert_command(app, exit_code);
   fvss::pipeline::tool::add_probe_command(app, exit_code);
+  fvss::pipeline::tool::add_synth_command(app, exit_code);
   fvss::pipeline::tool::add_build_command(app, exit_code);
   fvss::pipeline::tool::add_info_command(app, exit_code);
   fvss::pipeline::tool::add_check_command(app, exit_code);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "pipeline/ingest/open_surface.h"
 #include "tests/pipeline/test_rasters.h"
@@ -127,6 +128,28 @@ TEST(VerticalUnits, FeetBecomeMetres) {
     EXPECT_NEAR(height_at(*s, kX0 + 200, kY0 - 200), 1000.0 * metres, 1e-4) << unit;
     EXPECT_NEAR(s->info().max_height_m, 1000.0 * metres, 1e-4) << unit;
   }
+  // A USGS DEM in feet, as many 7.5' quads are: GDAL writes metres, so set the A record's
+  // elevation unit code (bytes 535-540, I6: 1 = feet, 2 = metres) to feet.
+  // Posts on multiples of 30 m, as USGS DEMs have them (4599990 = 30 x 153333).
+  constexpr double kYa = 4599990.0;
+  RasterSpec posts = spec_at(kX0 - 15, kYa + 15, 30, 16);
+  posts.nodata.reset();
+  write_raster((dir / "posts.tif").string(), posts, [](int c, int r) { return 1000.0 + 10 * c + r; });
+  const auto feet = dir / "feet.dem";
+  fvss::test::gdal_translate((dir / "posts.tif").string(), feet.string(), {"-of", "USGSDEM"});
+  {
+    std::fstream f(feet, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(539);
+    ASSERT_EQ(f.get(), '2') << "metres, as GDAL wrote it";
+    f.seekp(539);
+    f.put('1');
+  }
+  auto in_feet = open_in_utm({feet.string()});
+  ASSERT_TRUE(in_feet);
+  EXPECT_EQ(in_feet->info().sources[0].driver, "USGSDEM");
+  EXPECT_NEAR(height_at(*in_feet, kX0 + 5 * 30, kYa - 7 * 30), (1000.0 + 50 + 7) * 0.3048, 1e-4);
+  EXPECT_NEAR(in_feet->info().max_height_m, (1000.0 + 150 + 15) * 0.3048, 1e-4);
+
   RasterSpec odd = spec_at(kX0, kY0, 30, 16);
   odd.unit = "fathoms";
   write_raster((dir / "odd.tif").string(), odd, [](int, int) { return 10.0; });
