@@ -24,21 +24,34 @@ PixelRect parents_needed(const PixelRect& r, long long parent_w, long long paren
 // cells p[-2..2] around the parent (coefficients from integrating the interpolating quartic).
 double quartic_half(const double* p) { return 11.0 / 64.0 * (p[3] - p[1]) - 3.0 / 128.0 * (p[4] - p[0]); }
 
-long long wrap(long long v, long long n) { return n > 0 ? ((v % n) + n) % n : v; }
+
+struct Tap {
+  long long lo, hi;
+  double f;
+};
+
+// Bilinear taps, in coarse cells, of the centres of cells [i0, i1) of a level whose cells are
+// `to_coarse` coarse cells wide (clamped to the n coarse cells).
+std::vector<Tap> coarse_taps(long long i0, long long i1, double to_coarse, long long n) {
+  std::vector<Tap> taps;
+  taps.reserve(static_cast<std::size_t>(i1 - i0));
+  for (long long i = i0; i < i1; ++i) {
+    const double x = std::clamp((i + 0.5) * to_coarse - 0.5, 0.0, static_cast<double>(n - 1));
+    const long long lo = static_cast<long long>(std::floor(x));
+    taps.push_back({lo, std::min(lo + 1, n - 1), x - static_cast<double>(lo)});
+  }
+  return taps;
+}
 
 }  // namespace
 
-double hash_unit(std::uint64_t seed, long long level, long long col, long long row) {
-  std::uint64_t h = mix64(seed ^ 0x9e3779b97f4a7c15ULL);
-  h = mix64(h ^ static_cast<std::uint64_t>(level));
-  h = mix64(h ^ static_cast<std::uint64_t>(col));
-  h = mix64(h ^ static_cast<std::uint64_t>(row));
-  return static_cast<double>(h >> 11) * (2.0 / 9007199254740992.0) - 1.0;  // [-1, 1) from 53 bits
+std::uint64_t level_key(std::uint64_t seed, long long level) {
+  return mix64(mix64(seed ^ 0x9e3779b97f4a7c15ULL) ^ static_cast<std::uint64_t>(level));
 }
 
-double FractalDetail::noise(int level, long long col, long long row) const {
-  const long long abs_col = wrap((at_.origin_col << level) + col, at_.wrap_columns << level);
-  return hash_unit(p_.seed, level, abs_col, (at_.origin_row << level) + row);
+double hash_unit(std::uint64_t key, long long col, long long row) {
+  const std::uint64_t h = mix64(key ^ (static_cast<std::uint64_t>(col) + (static_cast<std::uint64_t>(row) << 32)));
+  return static_cast<double>(h >> 11) * (2.0 / 9007199254740992.0) - 1.0;  // [-1, 1) from 53 bits
 }
 
 PixelRect FractalDetail::coarse_needed(const PixelRect& fine) const {
@@ -74,48 +87,66 @@ void FractalDetail::synthesize(const RectGrid<float>& coarse, const PixelRect& f
     }
 
   for (int level = 1; level <= m; ++level) {
-    const long long pw = cw << (level - 1), ph = ch << (level - 1);
-    const double decay = std::pow(2.0, -level * p_.hurst);
-    const double to_coarse = std::ldexp(1.0, -(level - 1));
-    const PixelRect& cr = need[level];
-    next.reset(cr);
-    const auto nb = [&](long long c, long long r) { return current.at(std::clamp(c, 0LL, pw - 1), std::clamp(r, 0LL, ph - 1)); };
-    const PixelRect pr = clamp_rect({floor_half(cr.c0), floor_half(cr.r0), floor_half(cr.c1 - 1) + 1, floor_half(cr.r1 - 1) + 1}, pw, ph);
-    for (long long pr_r = pr.r0; pr_r < pr.r1; ++pr_r)
-      for (long long pr_c = pr.c0; pr_c < pr.c1; ++pr_c) {
-        // Rows -2..2 around the parent, each split in x; then the parent's column split in y.
-        double row_mid[5], row_half[5];
-        for (int dy = 0; dy < 5; ++dy) {
-          double p[5];
-          for (int dx = 0; dx < 5; ++dx) p[dx] = nb(pr_c + dx - 2, pr_r + dy - 2);
-          row_mid[dy] = p[2];
-          row_half[dy] = quartic_half(p);
-        }
-        const double y_of_mid = quartic_half(row_mid), y_of_half = quartic_half(row_half);
-        double u[4];
-        for (int k = 0; k < 4; ++k) u[k] = noise(level, 2 * pr_c + (k & 1), 2 * pr_r + (k >> 1));
-        const double mean_u = 0.25 * (u[0] + u[1] + u[2] + u[3]);
-        const double amp = relief_at(relief, (pr_c + 0.5) * to_coarse - 0.5, (pr_r + 0.5) * to_coarse - 0.5) * decay;
-        for (int k = 0; k < 4; ++k) {
-          const long long c = 2 * pr_c + (k & 1), r = 2 * pr_r + (k >> 1);
-          if (c < cr.c0 || c >= cr.c1 || r < cr.r0 || r >= cr.r1) continue;
-          const double sx = (k & 1) ? 1.0 : -1.0, sy = (k >> 1) ? 1.0 : -1.0;
-          next.at(c, r) = row_mid[2] + sx * row_half[2] + sy * (y_of_mid + sx * y_of_half) + amp * (u[k] - mean_u);
-        }
-      }
+    split_level(level, current, relief, need[level], next);
     std::swap(current, next);
   }
   out = std::move(current);
 }
 
-double FractalDetail::relief_at(const RectGrid<double>& relief, double col, double row) const {
-  const long long cw = at_.coarse_width, ch = at_.coarse_height;
-  const double cc = std::clamp(col, 0.0, static_cast<double>(cw - 1)), rc = std::clamp(row, 0.0, static_cast<double>(ch - 1));
-  const long long c0 = static_cast<long long>(std::floor(cc)), r0 = static_cast<long long>(std::floor(rc));
-  const long long c1 = std::min(c0 + 1, cw - 1), r1 = std::min(r0 + 1, ch - 1);
-  const double fx = cc - c0, fy = rc - r0;
-  return (1 - fy) * ((1 - fx) * relief.at(c0, r0) + fx * relief.at(c1, r0)) +
-         fy * ((1 - fx) * relief.at(c0, r1) + fx * relief.at(c1, r1));
+// One subdivision: the quartic split is separable, so each parent row is split in x once
+// (mid value and half-difference per parent), then each parent column of those in y.
+void FractalDetail::split_level(int level, const RectGrid<double>& parents, const RectGrid<double>& relief,
+                                const PixelRect& cr, RectGrid<double>& out) const {
+  const long long pw = at_.coarse_width << (level - 1), ph = at_.coarse_height << (level - 1);
+  const double decay = std::pow(2.0, -level * p_.hurst);
+  const double to_coarse = std::ldexp(1.0, -(level - 1));
+  const std::uint64_t key = level_key(p_.seed, level);
+  const long long wrap = at_.wrap_columns << level, col_origin = at_.origin_col << level, row_origin = at_.origin_row << level;
+  const PixelRect pr = clamp_rect({floor_half(cr.c0), floor_half(cr.r0), floor_half(cr.c1 - 1) + 1, floor_half(cr.r1 - 1) + 1}, pw, ph);
+  // x split of rows pr.r0 - 2 .. pr.r1 + 1 (clamped to the level), at the parents' columns.
+  const PixelRect rows = clamp_rect({pr.c0, pr.r0 - 2, pr.c1, pr.r1 + 2}, pw, ph);
+  RectGrid<double> mid, half;
+  mid.reset(rows);
+  half.reset(rows);
+  for (long long r = rows.r0; r < rows.r1; ++r)
+    for (long long c = rows.c0; c < rows.c1; ++c) {
+      double p[5];
+      for (int d = 0; d < 5; ++d) p[d] = parents.at(std::clamp(c + d - 2, 0LL, pw - 1), r);
+      mid.at(c, r) = p[2];
+      half.at(c, r) = quartic_half(p);
+    }
+  // The amplitude's bilinear taps between coarse cells, per parent column and per parent row.
+  const std::vector<Tap> tap_x = coarse_taps(pr.c0, pr.c1, to_coarse, at_.coarse_width);
+  const std::vector<Tap> tap_y = coarse_taps(pr.r0, pr.r1, to_coarse, at_.coarse_height);
+  out.reset(cr);
+  for (long long r = pr.r0; r < pr.r1; ++r)
+    for (long long c = pr.c0; c < pr.c1; ++c) {
+      double m5[5], h5[5];
+      for (int d = 0; d < 5; ++d) {
+        const long long rr = std::clamp(r + d - 2, 0LL, ph - 1);
+        m5[d] = mid.at(c, rr);
+        h5[d] = half.at(c, rr);
+      }
+      const double y_of_mid = quartic_half(m5), y_of_half = quartic_half(h5);
+      double u[4];
+      for (int k = 0; k < 4; ++k) {
+        long long abs_col = col_origin + 2 * c + (k & 1);
+        if (wrap > 0) abs_col += abs_col < 0 ? wrap : abs_col >= wrap ? -wrap : 0;
+        u[k] = hash_unit(key, abs_col, row_origin + 2 * r + (k >> 1));
+      }
+      const double mean_u = 0.25 * (u[0] + u[1] + u[2] + u[3]);
+      const Tap& tx = tap_x[c - pr.c0];
+      const Tap& ty = tap_y[r - pr.r0];
+      const double amp = ((1 - ty.f) * ((1 - tx.f) * relief.at(tx.lo, ty.lo) + tx.f * relief.at(tx.hi, ty.lo)) +
+                          ty.f * ((1 - tx.f) * relief.at(tx.lo, ty.hi) + tx.f * relief.at(tx.hi, ty.hi))) *
+                         decay;
+      for (int k = 0; k < 4; ++k) {
+        const long long cc = 2 * c + (k & 1), rc = 2 * r + (k >> 1);
+        if (cc < cr.c0 || cc >= cr.c1 || rc < cr.r0 || rc >= cr.r1) continue;
+        const double sx = (k & 1) ? 1.0 : -1.0, sy = (k >> 1) ? 1.0 : -1.0;
+        out.at(cc, rc) = mid.at(c, r) + sx * half.at(c, r) + sy * (y_of_mid + sx * y_of_half) + amp * (u[k] - mean_u);
+      }
+    }
 }
 
 }  // namespace fvss::pipeline

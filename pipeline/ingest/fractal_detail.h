@@ -43,7 +43,9 @@ struct DetailPlacement {
 };
 
 // A reproducible number in [-1, 1) for (seed, level, col, row): the detail's displacements.
-double hash_unit(std::uint64_t seed, long long level, long long col, long long row);
+// One 64-bit mix of the level's key and the packed cell index (distinct for |col| < 2^32).
+std::uint64_t level_key(std::uint64_t seed, long long level);
+double hash_unit(std::uint64_t key, long long col, long long row);
 
 class FractalDetail {
  public:
@@ -60,8 +62,8 @@ class FractalDetail {
   void synthesize(const RectGrid<float>& coarse, const PixelRect& fine, RectGrid<double>& out) const;
 
  private:
-  double noise(int level, long long col, long long row) const;
-  double relief_at(const RectGrid<double>& relief, double col, double row) const;
+  void split_level(int level, const RectGrid<double>& parents, const RectGrid<double>& relief, const PixelRect& children,
+                   RectGrid<double>& out) const;
   DetailParams p_;
   DetailPlacement at_;
 };

@@ -26,9 +26,9 @@ class SyntheticTerrain {
   SyntheticTerrain(int size, std::uint64_t seed)
       : detail_({levels_for(size), seed, kRoughness, kHurst}, DetailPlacement{kSeedCells, kSeedCells, 0, 0, 0}) {
     seed_.reset({0, 0, kSeedCells, kSeedCells});
+    const std::uint64_t key = level_key(seed, -1);
     for (int r = 0; r < kSeedCells; ++r)
-      for (int c = 0; c < kSeedCells; ++c)
-        seed_.at(c, r) = static_cast<float>(kBaseM + kSeedReliefM * hash_unit(seed, -1, c, r));
+      for (int c = 0; c < kSeedCells; ++c) seed_.at(c, r) = static_cast<float>(kBaseM + kSeedReliefM * hash_unit(key, c, r));
   }
   void block(const PixelRect& rect, RectGrid<double>& out) const { detail_.synthesize(seed_, rect, out); }
 

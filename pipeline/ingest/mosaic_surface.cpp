@@ -1,5 +1,6 @@
 #include "pipeline/ingest/mosaic_surface.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -16,39 +17,44 @@ Status check_window(const GridWindow& w) {
   return Ok{};
 }
 
+Result<HeightGrid> finished(HeightGrid grid) {
+  for (float h : grid.heights_m)
+    if (!std::isfinite(h)) return Error{"a post of the window cannot be placed in any source's coordinate system"};
+  return grid;
+}
+
 }  // namespace
 
 Result<HeightGrid> MosaicSurface::sample(const GridWindow& window) const {
   if (Status st = check_window(window); !st) return st.take_error();
   const std::size_t posts = static_cast<std::size_t>(window.columns) * window.rows;
-  HeightGrid grid{window, std::vector<float>(posts, 0.0f)};
+  HeightGrid grid{window, std::vector<float>(posts)};
+  if (sources_.size() == 1) {  // one source: every post is its, whatever its state
+    if (Status st = sources_.front()->sample(window, {grid.heights_m.data()}); !st) return st.take_error();
+    return finished(std::move(grid));
+  }
   // Per post: the best source so far (a valid one ends the search; then a filled one; then the
   // nearest one beyond which the post lies).
-  std::vector<PostState> best_state(posts, PostState::kOutside);
-  std::vector<float> best_outside(posts, INFINITY);
-  std::vector<unsigned char> placed(posts, 0);
-  SourcePosts from;
+  std::vector<PostState> best_state(posts, PostState::kOutside), state(posts);
+  std::vector<float> best_outside(posts, INFINITY), outside(posts), height(posts);
+  std::fill(grid.heights_m.begin(), grid.heights_m.end(), NAN);
   std::size_t unresolved = posts;
   for (const auto& source : sources_) {
-    if (Status st = source->sample(window, from); !st) return st.take_error();
+    if (Status st = source->sample(window, {height.data(), state.data(), outside.data()}); !st) return st.take_error();
     for (std::size_t k = 0; k < posts; ++k) {
-      if (best_state[k] == PostState::kValid) continue;
-      const PostState s = from.state[k];
-      const bool better = s > best_state[k] || (s == PostState::kOutside && best_state[k] == PostState::kOutside &&
-                                                from.outside_m[k] < best_outside[k]);
+      if (best_state[k] == PostState::kValid || std::isnan(height[k])) continue;
+      const PostState s = state[k];
+      const bool better = s > best_state[k] || std::isnan(grid.heights_m[k]) ||
+                          (s == PostState::kOutside && best_state[k] == PostState::kOutside && outside[k] < best_outside[k]);
       if (!better) continue;
-      grid.heights_m[k] = from.height_m[k];
+      grid.heights_m[k] = height[k];
       best_state[k] = s;
-      best_outside[k] = from.outside_m[k];
-      placed[k] = 1;
+      best_outside[k] = outside[k];
       if (s == PostState::kValid) --unresolved;
     }
     if (unresolved == 0) break;
   }
-  for (std::size_t k = 0; k < posts; ++k)
-    if (!placed[k] || !std::isfinite(grid.heights_m[k]))
-      return Error{"a post of the window cannot be placed in any source's coordinate system"};
-  return grid;
+  return finished(std::move(grid));
 }
 
 }  // namespace fvss::pipeline

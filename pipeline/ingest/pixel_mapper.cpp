@@ -90,17 +90,17 @@ double choose_lattice_step(const PixelMapper& mapper, const FrameBox& region) {
   return 1.0;
 }
 
-void map_grid(const PixelMapper& mapper, double step, double min_x, double min_y, double spacing, int columns,
-              int rows, PostPixels& out) {
+void map_grid(const PixelMapper& mapper, double step, const GridRange& g, PostPixels& out) {
+  const int columns = g.i1 - g.i0, rows = g.j1 - g.j0;
   std::vector<long long> cell_x(columns), cell_y(rows);
   std::vector<double> frac_x(columns), frac_y(rows);
   for (int i = 0; i < columns; ++i) {
-    const double x = snap_position(min_x + i * spacing) / step;
+    const double x = snap_position(g.min_x + (g.i0 + i) * g.spacing) / step;
     cell_x[i] = static_cast<long long>(std::floor(x));
     frac_x[i] = x - std::floor(x);
   }
   for (int j = 0; j < rows; ++j) {
-    const double y = snap_position(min_y + j * spacing) / step;
+    const double y = snap_position(g.min_y + (g.j0 + j) * g.spacing) / step;
     cell_y[j] = static_cast<long long>(std::floor(y));
     frac_y[j] = y - std::floor(y);
   }
@@ -116,6 +116,10 @@ void map_grid(const PixelMapper& mapper, double step, double min_x, double min_y
     }
   mapper.map_points(node_count, xs.data(), ys.data(), nc.data(), nr.data());
 
+  out.i0 = g.i0;
+  out.j0 = g.j0;
+  out.columns = columns;
+  out.rows = rows;
   const std::size_t posts = static_cast<std::size_t>(columns) * rows;
   out.col.resize(posts);
   out.row.resize(posts);

@@ -54,15 +54,21 @@ class PixelMapper {
   double crop_col_ = 0, crop_row_ = 0;
 };
 
-// Pixel coordinates of every post of a grid, through the lattice.
+// Pixel coordinates of posts [i0, i1) x [j0, j1) of a grid (post (i, j) at min + (i, j) * spacing,
+// computed from the whole grid's origin so a post is the same number in every sub-range).
 struct PostPixels {
-  std::vector<double> col, row;  // row-major, j = 0 the southern row
+  int i0 = 0, j0 = 0, columns = 0, rows = 0;
+  std::vector<double> col, row;  // row-major over the sub-range, j0 first (the southern row)
+};
+
+struct GridRange {
+  double min_x, min_y, spacing;
+  int i0, j0, i1, j1;
 };
 
 // Chooses the lattice step for a mapper over a region of the frame.
 double choose_lattice_step(const PixelMapper& mapper, const FrameBox& region);
 
-void map_grid(const PixelMapper& mapper, double lattice_step_m, double min_x, double min_y, double spacing,
-              int columns, int rows, PostPixels& out);
+void map_grid(const PixelMapper& mapper, double lattice_step_m, const GridRange& range, PostPixels& out);
 
 }  // namespace fvss::pipeline

@@ -72,103 +72,116 @@ RawReader SourceSampler::reader(SourceHandle& h) const {
   return [this, &h](const PixelRect& rect, std::vector<float>& out) { return pool_.read(h, rect, out); };
 }
 
-int SourceSampler::group_side(const GridWindow& window, const PostPixels& px) const {
-  const int ic = std::min(window.columns / 2, window.columns - 2), jc = std::min(window.rows / 2, window.rows - 2);
-  double per_post = 1.0;
-  if (ic >= 0 && jc >= 0) {
-    const std::size_t k = static_cast<std::size_t>(jc) * window.columns + ic;
-    per_post = std::max({std::abs(px.col[k + 1] - px.col[k]), std::abs(px.row[k + 1] - px.row[k]),
-                         std::abs(px.col[k + window.columns] - px.col[k]), std::abs(px.row[k + window.columns] - px.row[k])});
-  }
+int SourceSampler::group_side(const SourceHandle& h, const GridWindow& window) const {
+  const int ic = std::max(0, std::min(window.columns / 2, window.columns - 2));
+  const int jc = std::max(0, std::min(window.rows / 2, window.rows - 2));
+  PostPixels px;
+  map_grid(h.mapper, plan_.lattice_step_m, {window.min_x_m, window.min_y_m, window.spacing_m, ic, jc, ic + 2, jc + 2}, px);
+  const double per_post = std::max({std::abs(px.col[1] - px.col[0]), std::abs(px.row[1] - px.row[0]),
+                                    std::abs(px.col[2] - px.col[0]), std::abs(px.row[2] - px.row[0])});
   const double cells = detail_ ? kGroupDetailCells / std::ldexp(1.0, detail_->levels()) : kGroupPixels;
   if (!std::isfinite(per_post) || per_post <= 0) return 64;
   return static_cast<int>(std::clamp(std::floor(cells / per_post), 1.0, 4096.0));
 }
 
-Status SourceSampler::sample(const GridWindow& window, SourcePosts& out) const {
+Status SourceSampler::sample(const GridWindow& window, const PostsOut& out) const {
   auto lease = pool_.acquire();
   if (!lease) return lease.take_error();
+  const int side = group_side(**lease, window);
   PostPixels px;
-  map_grid((*lease)->mapper, plan_.lattice_step_m, window.min_x_m, window.min_y_m, window.spacing_m, window.columns,
-           window.rows, px);
-  const std::size_t posts = px.col.size();
-  out.height_m.assign(posts, 0.0f);
-  out.state.assign(posts, PostState::kOutside);
-  out.outside_m.assign(posts, std::numeric_limits<float>::infinity());
-  const int side = group_side(window, px);
   for (int j0 = 0; j0 < window.rows; j0 += side)
     for (int i0 = 0; i0 < window.columns; i0 += side) {
-      const Group g{i0, j0, std::min(i0 + side, window.columns), std::min(j0 + side, window.rows)};
-      Status st = detail_ ? sample_group_detail(**lease, window, px, g, out) : sample_group(**lease, window, px, g, out);
+      const GridRange range{window.min_x_m, window.min_y_m, window.spacing_m, i0, j0,
+                            std::min(i0 + side, window.columns), std::min(j0 + side, window.rows)};
+      map_grid((*lease)->mapper, plan_.lattice_step_m, range, px);
+      Status st = detail_ ? sample_group_detail(**lease, window.columns, px, out) : sample_group(**lease, window.columns, px, out);
       if (!st) return st;
     }
   return Ok{};
 }
 
-Status SourceSampler::sample_group(SourceHandle& h, const GridWindow& window, const PostPixels& px, const Group& g,
-                                   SourcePosts& out) const {
+void SourceSampler::classify(int stride, const PostPixels& px, std::size_t k, bool void_touched,
+                             const PostsOut& out) const {
+  const std::size_t at = static_cast<std::size_t>(px.j0 + static_cast<int>(k) / px.columns) * stride + px.i0 +
+                         static_cast<int>(k) % px.columns;
+  const double beyond = outside_px(px.col[k], px.row[k], plan_.crop.width, plan_.crop.height);
+  out.outside_m[at] = static_cast<float>(beyond * plan_.pixel_size_m);
+  out.state[at] = beyond > 0 ? PostState::kOutside : void_touched ? PostState::kFilled : PostState::kValid;
+}
+
+namespace {
+
+// Index in the window's arrays of post k of a group.
+std::size_t window_index(const PostPixels& px, int stride, std::size_t k) {
+  return static_cast<std::size_t>(px.j0 + static_cast<int>(k) / px.columns) * stride + px.i0 + static_cast<int>(k) % px.columns;
+}
+
+bool unplaced(const PostPixels& px, std::size_t k) { return std::isnan(px.col[k]) || std::isnan(px.row[k]); }
+
+void mark_unplaced(const PostPixels& px, int stride, std::size_t k, const PostsOut& out) {
+  const std::size_t at = window_index(px, stride, k);
+  out.height_m[at] = NAN;
+  if (out.state) {
+    out.state[at] = PostState::kOutside;
+    out.outside_m[at] = INFINITY;
+  }
+}
+
+}  // namespace
+
+Status SourceSampler::sample_group(SourceHandle& h, int stride, const PostPixels& px, const PostsOut& out) const {
   const long long w = plan_.crop.width, ht = plan_.crop.height;
+  const std::size_t n = px.col.size();
+  std::vector<Footprint> taps(n);
   PixelRect rect{std::numeric_limits<long long>::max(), std::numeric_limits<long long>::max(), 0, 0};
-  bool any = false;
-  for (int j = g.j0; j < g.j1; ++j)
-    for (int i = g.i0; i < g.i1; ++i) {
-      const std::size_t k = static_cast<std::size_t>(j) * window.columns + i;
-      if (std::isnan(px.col[k]) || std::isnan(px.row[k])) continue;
-      const Footprint f = footprint(px.col[k], px.row[k], w, ht);
-      rect = {std::min(rect.c0, f.c0), std::min(rect.r0, f.r0), std::max(rect.c1, f.c1 + 1), std::max(rect.r1, f.r1 + 1)};
-      any = true;
-    }
-  if (!any) return Ok{};
+  for (std::size_t k = 0; k < n; ++k) {
+    if (unplaced(px, k)) continue;
+    const Footprint& f = taps[k] = footprint(px.col[k], px.row[k], w, ht);
+    rect = {std::min(rect.c0, f.c0), std::min(rect.r0, f.r0), std::max(rect.c1, f.c1 + 1), std::max(rect.r1, f.r1 + 1)};
+  }
   RectGrid<float> heights;
   RectGrid<unsigned char> was_void;
-  if (Status st = fill_.filled(reader(h), rect, heights, &was_void); !st) return st;
-  for (int j = g.j0; j < g.j1; ++j)
-    for (int i = g.i0; i < g.i1; ++i) {
-      const std::size_t k = static_cast<std::size_t>(j) * window.columns + i;
-      if (std::isnan(px.col[k]) || std::isnan(px.row[k])) continue;
-      const Footprint f = footprint(px.col[k], px.row[k], w, ht);
-      out.height_m[k] = static_cast<float>(bilinear(heights, f));
-      const double beyond = outside_px(px.col[k], px.row[k], w, ht);
-      out.outside_m[k] = static_cast<float>(beyond * plan_.pixel_size_m);
-      out.state[k] = beyond > 0 ? PostState::kOutside : touches_void(was_void, f) ? PostState::kFilled : PostState::kValid;
+  if (!rect.empty())
+    if (Status st = fill_.filled(reader(h), rect, heights, out.state ? &was_void : nullptr); !st) return st;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (unplaced(px, k)) {
+      mark_unplaced(px, stride, k, out);
+      continue;
     }
+    out.height_m[window_index(px, stride, k)] = static_cast<float>(bilinear(heights, taps[k]));
+    if (out.state) classify(stride, px, k, touches_void(was_void, taps[k]), out);
+  }
   return Ok{};
 }
 
-Status SourceSampler::sample_group_detail(SourceHandle& h, const GridWindow& window, const PostPixels& px,
-                                          const Group& g, SourcePosts& out) const {
+Status SourceSampler::sample_group_detail(SourceHandle& h, int stride, const PostPixels& px, const PostsOut& out) const {
   const long long w = plan_.crop.width, ht = plan_.crop.height;
   const long long fw = detail_->fine_width(), fh = detail_->fine_height();
   const double scale = std::ldexp(1.0, detail_->levels());
-  const auto fine_of = [&](std::size_t k) {
-    return footprint((px.col[k] + 0.5) * scale - 0.5, (px.row[k] + 0.5) * scale - 0.5, fw, fh);
-  };
+  const std::size_t n = px.col.size();
+  std::vector<Footprint> taps(n);
   PixelRect fine{std::numeric_limits<long long>::max(), std::numeric_limits<long long>::max(), 0, 0};
-  bool any = false;
-  for (int j = g.j0; j < g.j1; ++j)
-    for (int i = g.i0; i < g.i1; ++i) {
-      const std::size_t k = static_cast<std::size_t>(j) * window.columns + i;
-      if (std::isnan(px.col[k]) || std::isnan(px.row[k])) continue;
-      const Footprint f = fine_of(k);
-      fine = {std::min(fine.c0, f.c0), std::min(fine.r0, f.r0), std::max(fine.c1, f.c1 + 1), std::max(fine.r1, f.r1 + 1)};
-      any = true;
-    }
-  if (!any) return Ok{};
+  for (std::size_t k = 0; k < n; ++k) {
+    if (unplaced(px, k)) continue;
+    const Footprint& f = taps[k] = footprint((px.col[k] + 0.5) * scale - 0.5, (px.row[k] + 0.5) * scale - 0.5, fw, fh);
+    fine = {std::min(fine.c0, f.c0), std::min(fine.r0, f.r0), std::max(fine.c1, f.c1 + 1), std::max(fine.r1, f.r1 + 1)};
+  }
   RectGrid<float> coarse;
   RectGrid<unsigned char> was_void;
-  if (Status st = fill_.filled(reader(h), detail_->coarse_needed(fine), coarse, &was_void); !st) return st;
   RectGrid<double> detailed;
-  detail_->synthesize(coarse, fine, detailed);
-  for (int j = g.j0; j < g.j1; ++j)
-    for (int i = g.i0; i < g.i1; ++i) {
-      const std::size_t k = static_cast<std::size_t>(j) * window.columns + i;
-      if (std::isnan(px.col[k]) || std::isnan(px.row[k])) continue;
-      out.height_m[k] = static_cast<float>(bilinear(detailed, fine_of(k)));
-      const double beyond = outside_px(px.col[k], px.row[k], w, ht);
-      out.outside_m[k] = static_cast<float>(beyond * plan_.pixel_size_m);
-      const Footprint c = footprint(px.col[k], px.row[k], w, ht);
-      out.state[k] = beyond > 0 ? PostState::kOutside : touches_void(was_void, c) ? PostState::kFilled : PostState::kValid;
+  if (!fine.empty()) {
+    if (Status st = fill_.filled(reader(h), detail_->coarse_needed(fine), coarse, out.state ? &was_void : nullptr); !st)
+      return st;
+    detail_->synthesize(coarse, fine, detailed);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (unplaced(px, k)) {
+      mark_unplaced(px, stride, k, out);
+      continue;
     }
+    out.height_m[window_index(px, stride, k)] = static_cast<float>(bilinear(detailed, taps[k]));
+    if (out.state) classify(stride, px, k, touches_void(was_void, footprint(px.col[k], px.row[k], w, ht)), out);
+  }
   return Ok{};
 }
 

@@ -30,10 +30,12 @@ enum class PostState : std::uint8_t {
   kValid,    // inside, from real samples
 };
 
-struct SourcePosts {
-  std::vector<float> height_m;     // row-major, south row first (as GridWindow)
-  std::vector<PostState> state;
-  std::vector<float> outside_m;    // distance beyond the crop's edge, 0 inside
+// Where a window's results go, row-major from the south row (as GridWindow): heights always;
+// the state and the distance beyond the crop's edge (0 inside) only when the mosaic needs them.
+struct PostsOut {
+  float* height_m = nullptr;
+  PostState* state = nullptr;
+  float* outside_m = nullptr;
 };
 
 // Everything decided about a source when the surface is opened.
@@ -55,18 +57,14 @@ class SourceSampler {
   static Result<std::unique_ptr<SourceSampler>> open(SourcePlan plan, const OGRSpatialReference& frame);
 
   const SourcePlan& plan() const { return plan_; }
-  Status sample(const GridWindow& window, SourcePosts& out) const;
+  Status sample(const GridWindow& window, const PostsOut& out) const;
 
  private:
   SourceSampler(SourcePlan plan, const OGRSpatialReference& frame);
-  struct Group {
-    int i0, j0, i1, j1;
-  };
-  Status sample_group(SourceHandle& h, const GridWindow& window, const PostPixels& px, const Group& g,
-                      SourcePosts& out) const;
-  Status sample_group_detail(SourceHandle& h, const GridWindow& window, const PostPixels& px, const Group& g,
-                             SourcePosts& out) const;
-  int group_side(const GridWindow& window, const PostPixels& px) const;
+  Status sample_group(SourceHandle& h, int stride, const PostPixels& px, const PostsOut& out) const;
+  Status sample_group_detail(SourceHandle& h, int stride, const PostPixels& px, const PostsOut& out) const;
+  void classify(int stride, const PostPixels& px, std::size_t k, bool touches_void, const PostsOut& out) const;
+  int group_side(const SourceHandle& h, const GridWindow& window) const;
   RawReader reader(SourceHandle& h) const;
 
   SourcePlan plan_;
