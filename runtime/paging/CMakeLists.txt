@@ -1,5 +1,6 @@
 # Level selection and paging without OpenSceneGraph: the viewer and headless runs share it.
 add_library(fvss_paging
+  database_loader.cpp
   height_query.cpp
   load_executor.cpp
   pager.cpp

@@ -56,10 +56,17 @@ class TerrainScene::RenderingLoader final : public paging::TileLoader {
   std::shared_ptr<paging::TileLoader> inner_;
 };
 
-TerrainScene::TerrainScene(paging::QuadtreeLayout layout, std::shared_ptr<paging::TileLoader> tiles,
-                           paging::PagerOptions options)
-    : loader_(std::make_shared<RenderingLoader>(std::move(tiles))),
-      pager_(std::make_unique<paging::Pager>(std::move(layout), loader_, std::move(options))),
+Result<std::unique_ptr<TerrainScene>> TerrainScene::open(const std::filesystem::path& directory,
+                                                          paging::PagerOptions options) {
+  auto database = paging::open_paged_database(directory);
+  if (!database) return database.take_error();
+  return std::make_unique<TerrainScene>(std::move(*database), std::move(options));
+}
+
+TerrainScene::TerrainScene(paging::PagedDatabase database, paging::PagerOptions options)
+    : manifest_(std::move(database.manifest)),
+      loader_(std::make_shared<RenderingLoader>(std::move(database.loader))),
+      pager_(std::make_unique<paging::Pager>(std::move(database.layout), loader_, std::move(options))),
       root_(new osg::Group) {
   root_->setName("fvss terrain");
   root_->setStateSet(make_terrain_state());

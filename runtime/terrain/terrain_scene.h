@@ -12,19 +12,22 @@
 #include <osg/ref_ptr>
 #include <osgUtil/IncrementalCompileOperation>
 
-#include <map>
+#include <filesystem>
 #include <memory>
 
 #include "formats/manifest.h"
+#include "runtime/paging/database_loader.h"
 #include "runtime/paging/pager.h"
 
 namespace fvss::terrain {
 
 class TerrainScene {
  public:
-  // `tiles` reads and decodes tiles (thread-safe); the scene adds the node building.
-  TerrainScene(paging::QuadtreeLayout layout, std::shared_ptr<paging::TileLoader> tiles,
-               paging::PagerOptions options);
+  // One error line when the directory cannot be paged (not a database, bad manifest).
+  static Result<std::unique_ptr<TerrainScene>> open(const std::filesystem::path& directory,
+                                                    paging::PagerOptions options);
+  // The database's loader reads and decodes tiles; the scene adds the node building.
+  TerrainScene(paging::PagedDatabase database, paging::PagerOptions options);
   ~TerrainScene();
   TerrainScene(const TerrainScene&) = delete;
   TerrainScene& operator=(const TerrainScene&) = delete;
@@ -39,6 +42,7 @@ class TerrainScene {
   // Pages and merges; the only call that changes root()'s children.
   void update(const paging::PagingFrame& frame);
 
+  const formats::Manifest& manifest() const { return manifest_; }
   const paging::PagerStats& stats() const { return pager_->stats(); }
   const paging::Pager& pager() const { return *pager_; }
   paging::Pager& pager() { return *pager_; }
@@ -49,6 +53,7 @@ class TerrainScene {
   void start_compiling(const std::vector<formats::TileKey>& admitted);
   void merge(const std::vector<formats::TileKey>& drawn);
 
+  formats::Manifest manifest_;
   std::shared_ptr<RenderingLoader> loader_;
   std::unique_ptr<paging::Pager> pager_;
   osg::ref_ptr<osg::Group> root_;

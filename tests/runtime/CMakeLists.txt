@@ -5,11 +5,12 @@ target_link_libraries(fvss_test_terrain PUBLIC fvss_paging fvss_formats PRIVATE 
 fvss_add_test(runtime_render_tests SOURCES offscreen_render_test.cpp LIBS fvss_runtime XVFB)
 fvss_add_test(runtime_paging_tests
   SOURCES selection_test.cpp pager_test.cpp pager_policy_test.cpp request_queue_test.cpp
+          database_paging_test.cpp
   LIBS fvss_paging fvss_test_terrain)
 fvss_add_test(runtime_terrain_tests
   SOURCES tile_geometry_test.cpp
   LIBS fvss_runtime fvss_test_terrain)
 fvss_add_test(runtime_terrain_render_tests
-  SOURCES terrain_render_test.cpp
+  SOURCES terrain_render_test.cpp terrain_scene_test.cpp
   LIBS fvss_runtime fvss_test_terrain
   XVFB)

@@ -141,7 +141,8 @@ TEST(TerrainCracks, NoRedShowsThroughThePagersOwnCutWithFailedTiles) {
   options.deterministic = fvss::paging::LoadModel{};
   std::vector<std::string> warnings;
   options.warn = [&](const std::string& line) { warnings.push_back(line); };
-  fvss::terrain::TerrainScene terrain(fvss::paging::QuadtreeLayout::from_manifest(db.manifest()).value(), loader, options);
+  fvss::terrain::TerrainScene terrain(
+      {db.manifest(), fvss::paging::QuadtreeLayout::from_manifest(db.manifest()).value(), loader}, options);
   double t = 0;
   const auto settle = [&](const fvss::runtime::OffscreenView& view) {
     const auto camera = fvss::terrain::view_camera(view.view, view.projection, kHeight);

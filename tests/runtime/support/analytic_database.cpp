@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <vector>
 
+#include "formats/manifest_io.h"
+#include "formats/tile_codec.h"
 
 namespace fvss::test {
 
@@ -216,6 +220,21 @@ AnalyticDatabase::AnalyticDatabase(AnalyticSpec spec) : spec_(std::move(spec)) {
     manifest_.levels.push_back(info);
   }
   for (auto& [key, tile] : tiles_) tile.error_budget_m = static_cast<float>(manifest_.levels[key.level].error_budget_m);
+}
+
+void write_database(const AnalyticDatabase& database, const std::filesystem::path& directory) {
+  formats::Manifest manifest = database.manifest();
+  for (auto& level : manifest.levels) level.bytes = 0;
+  for (const auto& [key, tile] : database.tiles()) {
+    const std::vector<std::uint8_t> bytes = formats::encode_tile(tile);
+    const auto path = directory / formats::tile_path(key);
+    std::filesystem::create_directories(path.parent_path());
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    if (!out) std::abort();
+    manifest.levels[key.level].bytes += bytes.size();
+  }
+  std::ofstream(directory / "manifest.json") << formats::write_manifest_json(manifest);
 }
 
 std::uint64_t approximate_file_bytes(const formats::Tile& tile) {

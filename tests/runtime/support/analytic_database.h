@@ -6,6 +6,7 @@
 #pragma once
 
 #include <atomic>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -48,6 +49,10 @@ class AnalyticDatabase {
   std::map<formats::TileKey, formats::Tile> tiles_;
   formats::Manifest manifest_;
 };
+
+// Writes the database as fvss-db would: tiles/L/X/Y.fvt through the codec, manifest.json last.
+// Programmer errors (an unwritable scratch directory) abort the test that asked.
+void write_database(const AnalyticDatabase& database, const std::filesystem::path& directory);
 
 // About what the codec writes for the tile: the deterministic load model charges for it.
 std::uint64_t approximate_file_bytes(const formats::Tile& tile);

@@ -14,6 +14,22 @@
 
 namespace fvss::test {
 
+// Updates a pager with a fixed camera until the view is complete and nothing is loading or
+// compiling (prefetch the budget holds back may stay queued).
+// Threaded pagers get a millisecond between updates and up to two minutes of wall time: the
+// test machines are shared and loaded, and this bounds a hang, it measures nothing.
+inline bool settle_pager(paging::Pager& pager, const paging::ViewCamera& camera, double& time_s, bool threaded,
+                         int max_frames = 20000) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+  for (int i = 0; threaded ? std::chrono::steady_clock::now() < deadline : i < max_frames; ++i) {
+    if (threaded) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    pager.update({time_s += 1.0 / 60, camera, {}});
+    const paging::PagerStats& stats = pager.stats();
+    if (pager.view_complete() && stats.in_flight == 0 && stats.tiles_compiling == 0) return true;
+  }
+  return false;
+}
+
 struct PagerRig {
   std::shared_ptr<AnalyticLoader> loader;
   std::shared_ptr<std::vector<std::string>> warnings = std::make_shared<std::vector<std::string>>();
@@ -27,14 +43,7 @@ struct PagerRig {
     time_s += dt_s;
     pager->update({time_s, camera, predicted});
   }
-  // Updates until the view has every tile it needs; false if that takes more than max_frames.
-  bool settle(const paging::ViewCamera& camera, int max_frames = 20000) {
-    for (int i = 0; i < max_frames; ++i) {
-      step(camera);
-      if (pager->view_complete() && pager->stats().in_flight == 0) return true;
-    }
-    return false;
-  }
+  bool settle(const paging::ViewCamera& camera) { return settle_pager(*pager, camera, time_s, threaded); }
 };
 
 // The loader is configured (missing / corrupt keys) through `setup` before the pager starts.

@@ -1,0 +1,37 @@
+// Paging a database directory: its manifest gives the layout, its tile files are read and
+// decoded on the pager's workers (formats::Database is immutable, so any number of them share
+// it). A tile that is absent, truncated, corrupt or not the tile its path names is an error
+// naming the file; the pager reports it once and keeps the parent on screen.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+
+#include "formats/database.h"
+#include "formats/result.h"
+#include "runtime/paging/quadtree_layout.h"
+#include "runtime/paging/tile_loader.h"
+
+namespace fvss::paging {
+
+class DatabaseTileLoader final : public TileLoader {
+ public:
+  explicit DatabaseTileLoader(std::shared_ptr<const formats::Database> database) : database_(std::move(database)) {}
+  Result<LoadedTile> load(const formats::TileKey& key) override;
+
+ private:
+  std::shared_ptr<const formats::Database> database_;
+};
+
+// What a pager needs of a database: the manifest (frame, levels), its layout, a loader.
+struct PagedDatabase {
+  formats::Manifest manifest;
+  QuadtreeLayout layout;
+  std::shared_ptr<TileLoader> loader;
+};
+
+// Fails with one line when the directory is not a database, its manifest is bad, or its root
+// tile is not tiles/0/0/0.fvt (the quadtree the layout assumes).
+Result<PagedDatabase> open_paged_database(const std::filesystem::path& directory);
+
+}  // namespace fvss::paging
