@@ -20,3 +20,9 @@ function(fvss_add_benchmark name)
 endfunction()
 fvss_add_benchmark(formats_bench SOURCES formats_bench.cpp LIBS fvss_formats fvss_formats_fixtures)
 fvss_add_benchmark(sampling_bench SOURCES sampling_bench.cpp LIBS fvss_pipeline)
+
+fvss_add_benchmark(runtime_terrain_bench
+  SOURCES terrain_bench.cpp
+  LIBS fvss_runtime fvss_test_terrain)
+target_compile_definitions(runtime_terrain_bench PRIVATE FVSS_DB_EXE="$<TARGET_FILE:fvss-db>")
+add_dependencies(runtime_terrain_bench fvss-db)
