@@ -54,6 +54,15 @@ std::uint8_t rotation_of(const std::uint32_t* original, const std::uint32_t* dec
 
 }  // namespace
 
+std::size_t vertex_stream_bound(std::size_t vertex_count) {
+  return meshopt_encodeVertexBufferBound(vertex_count, kPackedVertexBytes);
+}
+
+std::size_t triangle_stream_bound(std::size_t index_count, std::size_t vertex_count) {
+  assert(index_count % 3 == 0);
+  return 4 + meshopt_encodeIndexBufferBound(index_count, vertex_count) + (index_count / 3 + 3) / 4;
+}
+
 std::vector<std::uint8_t> encode_vertex_stream(const std::vector<MeshVertex>& vertices) {
   pin_meshopt_versions();
   std::vector<std::uint8_t> packed(vertices.size() * kPackedVertexBytes);

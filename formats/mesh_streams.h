@@ -19,6 +19,12 @@
 
 namespace fvss::formats {
 
+// The largest stream a valid mesh of these counts can have (meshoptimizer's encode bounds plus
+// our framing): a section claiming more raw bytes is rejected before it is decompressed.
+std::size_t vertex_stream_bound(std::size_t vertex_count);
+// Precondition: index_count is a multiple of 3 (meshoptimizer asserts it).
+std::size_t triangle_stream_bound(std::size_t index_count, std::size_t vertex_count);
+
 std::vector<std::uint8_t> encode_vertex_stream(const std::vector<MeshVertex>& vertices);
 // `count` comes from the untrusted header: checked against the stream's size before allocating.
 Result<std::vector<MeshVertex>> decode_vertex_stream(std::span<const std::uint8_t> stream, std::uint32_t count);

@@ -80,9 +80,8 @@ Status decode_mesh(std::span<const std::uint8_t> file, const TileHeader& header,
 
   // Each triangle costs at least one byte of its section (see decode_triangle_stream), so the
   // counts are bounded by the sections' sizes before the index array is allocated.
-  const std::size_t skirt_count = header.index_count - std::min(header.index_count, header.surface_index_count);
-  if (header.index_count > kMaxTileIndices || header.surface_index_count > header.index_count ||
-      header.surface_index_count > 3 * std::size_t{header.sections[1].raw_size} ||
+  const std::size_t skirt_count = header.index_count - header.surface_index_count;
+  if (header.surface_index_count > 3 * std::size_t{header.sections[1].raw_size} ||
       skirt_count > 3 * std::size_t{header.sections[2].raw_size})
     return Error{"index counts " + std::to_string(header.surface_index_count) + " of " +
                  std::to_string(header.index_count) + " are impossible for their sections"};

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "formats/byte_io.h"
+#include "formats/mesh_streams.h"
 #include "formats/path_safety.h"
 
 namespace fvss::formats {
@@ -105,6 +106,18 @@ Status read_fixed_fields(ByteReader& in, TileHeader& header) {
     if (byte != 0) return Error{"reserved tile header bytes are not zero"};
   if (!header.key.is_valid())
     return Error{"tile key is outside the quadtree"};
+  if (header.vertex_count > kMaxTileVertices || header.surface_vertex_count > header.vertex_count)
+    return Error{"vertex count " + std::to_string(header.vertex_count) + " (" +
+                 std::to_string(header.surface_vertex_count) + " surface) is impossible (at most " +
+                 std::to_string(kMaxTileVertices) + ")"};
+  if (header.index_count > kMaxTileIndices || header.surface_index_count > header.index_count)
+    return Error{"index counts " + std::to_string(header.surface_index_count) + " of " +
+                 std::to_string(header.index_count) + " are impossible (at most " + std::to_string(kMaxTileIndices) + ")"};
+  // meshoptimizer asserts whole triangles (Debian builds it with assertions on), so this is
+  // checked before any count reaches it.
+  if (header.index_count % 3 != 0 || header.surface_index_count % 3 != 0)
+    return Error{"index counts " + std::to_string(header.surface_index_count) + " of " +
+                 std::to_string(header.index_count) + " are not whole triangles"};
   if (child_count > kMaxChildPaths) return Error{std::to_string(child_count) + " child references (at most 4)"};
   header.child_paths.resize(child_count);
   if (section_count < kCoreSectionCount)
@@ -128,7 +141,19 @@ Status read_child_paths(ByteReader& in, TileHeader& header) {
   return Ok{};
 }
 
-Status check_section_entry(const TileSectionInfo& info, std::size_t index, std::uint64_t expected_offset) {
+// The most raw bytes section `index` can hold for the header's counts; extra sections are
+// stored as given, so their raw size is their stored size.
+std::uint64_t raw_size_bound(const TileHeader& header, std::size_t index, const TileSectionInfo& info) {
+  switch (index) {
+    case 0: return vertex_stream_bound(header.vertex_count);
+    case 1: return triangle_stream_bound(header.surface_index_count, header.vertex_count);
+    case 2: return triangle_stream_bound(header.index_count - header.surface_index_count, header.vertex_count);
+    default: return info.stored_size;
+  }
+}
+
+Status check_section_entry(const TileHeader& header, const TileSectionInfo& info, std::size_t index,
+                           std::uint64_t expected_offset) {
   const std::string name = "section #" + std::to_string(index) + " (" + section_type_name(info.type) + ")";
   const bool core = index < kCoreSectionCount;
   constexpr std::array<std::uint32_t, kCoreSectionCount> kCore = {kSectionVertices, kSectionSurfaceIndices,
@@ -141,9 +166,14 @@ Status check_section_entry(const TileSectionInfo& info, std::size_t index, std::
                  std::to_string(expected_offset)};
   if (info.compression == SectionCompression::kStored && info.raw_size != info.stored_size)
     return Error{name + " is stored but its sizes differ"};
+  if (!core && info.compression != SectionCompression::kStored)
+    return Error{name + " is compressed (extra sections are stored as given)"};
   if (info.compression == SectionCompression::kZstd && info.raw_size > kMaxZstdRatio * info.stored_size)
     return Error{name + " claims " + std::to_string(info.raw_size) + " bytes from " +
                  std::to_string(info.stored_size) + " compressed (more than 64 to 1)"};
+  if (info.raw_size > raw_size_bound(header, index, info))
+    return Error{name + " claims " + std::to_string(info.raw_size) + " raw bytes, more than its counts allow (" +
+                 std::to_string(raw_size_bound(header, index, info)) + ")"};
   return Ok{};
 }
 
@@ -165,7 +195,7 @@ Status read_section_table(ByteReader& in, TileHeader& header) {
     if (reserved[0] != 0 || reserved[1] != 0 || reserved[2] != 0)
       return Error{"section " + section_type_name(info.type) + " has non-zero reserved bytes"};
     info.compression = static_cast<SectionCompression>(compression);
-    if (Status status = check_section_entry(info, i, offset); !status) return status;
+    if (Status status = check_section_entry(header, info, i, offset); !status) return status;
     offset += info.stored_size;
   }
   if (offset != header.file_size)

@@ -147,7 +147,7 @@ TEST(TileMalformed, AbsurdCountsAreRejectedBeforeAllocating) {
     std::uint32_t value;
     const char* expected;
   };
-  for (const Case& c : {Case{96, 0xffffffffu, "vertex count 4294967295 is impossible"},
+  for (const Case& c : {Case{96, 0xffffffffu, "vertex count 4294967295 (5 surface) is impossible (at most 4194304)"},
                         Case{96, 1000, "vertex count 1000 is impossible"},
                         Case{104, 0xfffffff0u, "index counts"},
                         Case{108, 0xffffffffu, "index counts"},
@@ -182,6 +182,20 @@ TEST(TileMalformed, HugeSizesAreRejected) {
   put_u32(bytes, section_entry(bytes, 3) + 16, 0x7fffffffu);
   reseal(bytes);
   EXPECT_EQ(decode_error(bytes), "section #3 (TEST) is stored but its sizes differ");
+
+  bytes = golden_bytes();
+  bytes[section_entry(bytes, 3) + 4] = 1;  // an extra section may not be compressed in version 1
+  reseal(bytes);
+  EXPECT_EQ(decode_error(bytes), "section #3 (TEST) is compressed (extra sections are stored as given)");
+
+  // A zstd VERT within 64:1 but beyond what 7 vertices can ever encode to: refused before
+  // decompressing (a 256 MiB file could otherwise claim 16 GiB).
+  bytes = golden_bytes();
+  put_u32(bytes, section_entry(bytes, 0) + 16, 64 * get_u32(bytes, section_entry(bytes, 0) + 12));
+  reseal(bytes);
+  EXPECT_NE(decode_error(bytes).find("section #0 (VERT) claims 4672 raw bytes, more than its counts allow"),
+            std::string::npos)
+      << decode_error(bytes);
 
   bytes = golden_bytes();
   const std::size_t entry = section_entry(bytes, 0);
