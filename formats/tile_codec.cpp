@@ -12,9 +12,10 @@ namespace fvss::formats {
 
 namespace {
 
-// zstd level for the mesh sections: level 9 gains most of what 19 gains on meshopt output at a
-// small fraction of its encode time (measured in tests/bench/tile_codec_bench.cpp).
-constexpr int kZstdLevel = 9;
+// zstd level for the mesh sections. On a 16k-triangle tile's meshopt streams (58.5 kB) level 3
+// gives 49.1 kB in 0.55 ms, level 9 48.5 kB in 2.0 ms, level 19 48.3 kB in 12.7 ms: beyond 3
+// the pipeline pays encode time for about 1%.
+constexpr int kZstdLevel = 3;
 
 // A core section's stored form: zstd when it is smaller and within the decoder's ratio limit.
 SectionPayload compress_core(std::uint32_t type, std::vector<std::uint8_t> raw) {

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <random>
 
+#include <time.h>
+
 #include "formats/database.h"
 #include "formats/height_query.h"
 #include "formats/manifest_io.h"
@@ -50,6 +52,12 @@ const fs::path& database_dir() {
   return dir;
 }
 
+double thread_cpu_ms() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return now.tv_sec * 1e3 + now.tv_nsec * 1e-6;
+}
+
 double percentile(std::vector<double> values, double p) {
   std::sort(values.begin(), values.end());
   return values[std::min(values.size() - 1, static_cast<std::size_t>(p * values.size()))];
@@ -61,16 +69,21 @@ void BM_ReadAndDecodeTile(benchmark::State& state) {
     state.SkipWithError(db.error().c_str());
     return;
   }
-  std::vector<double> times_ms;
+  // Wall time per call, and the thread's CPU time per call: on a loaded machine the wall p95
+  // measures preemption, the CPU p95 the work itself.
+  std::vector<double> wall_ms, cpu_ms;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = thread_cpu_ms();
     auto tile = db->read_tile(finest_tile().key);
     benchmark::DoNotOptimize(tile);
-    times_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    cpu_ms.push_back(thread_cpu_ms() - cpu_start);
+    wall_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     if (!tile) state.SkipWithError(tile.error().c_str());
   }
-  state.counters["p50_ms"] = percentile(times_ms, 0.50);
-  state.counters["p95_ms"] = percentile(times_ms, 0.95);
+  state.counters["p50_ms"] = percentile(wall_ms, 0.50);
+  state.counters["p95_ms"] = percentile(wall_ms, 0.95);
+  state.counters["p95_cpu_ms"] = percentile(cpu_ms, 0.95);
   state.counters["triangles"] = finest_tile().mesh.surface_index_count / 3.0;
 }
 BENCHMARK(BM_ReadAndDecodeTile)->Unit(benchmark::kMicrosecond);
