@@ -53,6 +53,12 @@ Status check_header_fields(const Tile& tile) {
 }
 
 Status check_indices(const TileMesh& mesh) {
+  if (mesh.vertices.size() > kMaxTileVertices)
+    return Error{std::to_string(mesh.vertices.size()) + " vertices, more than a tile may have (" +
+                 std::to_string(kMaxTileVertices) + ")"};
+  if (mesh.indices.size() > kMaxTileIndices)
+    return Error{std::to_string(mesh.indices.size()) + " indices, more than a tile may have (" +
+                 std::to_string(kMaxTileIndices) + ")"};
   if (mesh.surface_vertex_count > mesh.vertices.size())
     return Error{"surface vertex count " + std::to_string(mesh.surface_vertex_count) + " exceeds vertex count " +
                  std::to_string(mesh.vertices.size())};
@@ -88,9 +94,16 @@ Status check_references(const Tile& tile) {
     return Error{std::to_string(tile.child_paths.size()) + " child paths (at most 4)"};
   for (const std::string& path : tile.child_paths)
     if (Status status = check_reference_path(path); !status) return Error{"child " + status.error()};
-  for (const TileSection& section : tile.extra_sections)
+  if (tile.extra_sections.size() > kMaxExtraSections)
+    return Error{std::to_string(tile.extra_sections.size()) + " extra sections (at most 4096)"};
+  std::size_t extra_bytes = 0;
+  for (const TileSection& section : tile.extra_sections) {
     if (is_core_section_type(section.type))
       return Error{"extra section uses the core type " + section_type_name(section.type)};
+    extra_bytes += section.bytes.size();
+  }
+  if (extra_bytes > kMaxExtraSectionBytes)
+    return Error{"extra sections hold " + std::to_string(extra_bytes) + " bytes (at most 128 MiB)"};
   return Ok{};
 }
 

@@ -29,8 +29,15 @@ bool is_core_section_type(std::uint32_t type);
 std::string section_type_name(std::uint32_t type);
 
 inline constexpr std::size_t kMaxChildPaths = 4;
+// Limits of one tile: far above what a tile of 1025 x 1025 posts could need, far below what
+// would hurt a reader; with them a tile file stays well inside the 256 MiB a database file
+// may have (formats/database.h).
+inline constexpr std::uint32_t kMaxTileVertices = 1u << 22;
+inline constexpr std::uint32_t kMaxTileIndices = 3u << 23;
+inline constexpr std::size_t kMaxExtraSectionBytes = 128u << 20;  // all extra sections together
+inline constexpr std::size_t kMaxExtraSections = 4096;
 
-// Ok when: the key is valid; origin, spacings and heights are finite; sample_spacing_m and
+// Ok when: the counts are within the limits above; the key is valid; origin, spacings and heights are finite; sample_spacing_m and
 // height_step_m are positive; post_step is a power of two; posts_per_side >= 2; errors are >= 0
 // and min_height_m <= max_height_m; the surface counts fit the totals; index counts are whole
 // triangles; every index names a vertex (surface triangles only surface vertices); every vertex's

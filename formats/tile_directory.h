@@ -16,9 +16,6 @@ namespace fvss::formats {
 inline constexpr std::size_t kPackedVertexBytes = 12;  // u32 u, u32 v, u16 height_q, 2 x i8 normal
 inline constexpr std::size_t kSectionEntryBytes = 24;
 inline constexpr std::size_t kCoreSectionCount = 3;    // VERT, SURF, SKRT, always first, in this order
-// Far above what a tile of 1025 x 1025 posts could need, far below what would hurt a reader.
-inline constexpr std::uint32_t kMaxTileVertices = 1u << 22;
-inline constexpr std::uint32_t kMaxTileIndices = 3u << 23;
 // A zstd section may claim at most this many raw bytes per stored byte (the encoder obeys it too).
 inline constexpr std::size_t kMaxZstdRatio = 64;
 

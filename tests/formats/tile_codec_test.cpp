@@ -2,6 +2,7 @@
 // the pipeline writes tiles the runtime of any later build must still read.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "formats/tile_codec.h"
@@ -141,4 +142,39 @@ TEST(TileCodec, CanonicalRotationDropsTheRotationStreamAndKeepsTheMesh) {
   Tile twice = canonical;
   canonicalise_triangle_rotation(twice.mesh);
   EXPECT_EQ(twice.mesh.indices, canonical.mesh.indices);
+}
+
+TEST(TileCheck, EachRuleHasItsOwnError) {
+  struct Case {
+    const char* expected;
+    void (*edit)(Tile&);
+  };
+  const Case cases[] = {
+      {"tile key 2/4/0 is outside the quadtree", [](Tile& t) { t.key = {2, 4, 0}; }},
+      {"sample spacing is not a positive finite number", [](Tile& t) { t.sample_spacing_m = 0; }},
+      {"post step 3 is not a power of two", [](Tile& t) { t.post_step = 3; }},
+      {"posts per side 1 is below 2", [](Tile& t) { t.posts_per_side = 1; }},
+      {"measured error is not a finite number >= 0", [](Tile& t) { t.measured_error_m = std::nanf(""); }},
+      {"height range is not finite and ordered", [](Tile& t) { t.min_height_m = 200; }},
+      {"height step is not a positive finite number", [](Tile& t) { t.mesh.height_step_m = 0; }},
+      {"surface vertex count 8 exceeds vertex count 7", [](Tile& t) { t.mesh.surface_vertex_count = 8; }},
+      {"index counts are not whole triangles", [](Tile& t) { t.mesh.indices.pop_back(); }},
+      {"surface index 2 = 5 is out of range (5 surface vertices)", [](Tile& t) { t.mesh.indices[2] = 5; }},
+      {"skirt index 17 = 7 is out of range (7 vertices)", [](Tile& t) { t.mesh.indices[17] = 7; }},
+      {"vertex 2 u/v (9, 8) is outside the tile (0..8)", [](Tile& t) { t.mesh.vertices[2].u = 9; }},
+      {"5 child paths (at most 4)", [](Tile& t) { t.child_paths.resize(5, "tiles/3/2/6.fvt"); }},
+      {"child reference path \"../x\" leaves its directory (\".\" or \"..\")", [](Tile& t) { t.child_paths[0] = "../x"; }},
+      {"extra section uses the core type SURF", [](Tile& t) { t.extra_sections[0].type = fourcc("SURF"); }},
+      {"4097 extra sections (at most 4096)", [](Tile& t) { t.extra_sections.resize(4097, t.extra_sections[0]); }},
+      {"extra sections hold 134217729 bytes (at most 128 MiB)",
+       [](Tile& t) { t.extra_sections[0].bytes.resize((128u << 20) + 1); }},
+  };
+  EXPECT_TRUE(check_tile(golden_tile()).ok());
+  for (const Case& c : cases) {
+    Tile tile = golden_tile();
+    c.edit(tile);
+    const fvss::Status status = check_tile(tile);
+    ASSERT_FALSE(status.ok()) << c.expected;
+    EXPECT_EQ(status.error(), c.expected);
+  }
 }
