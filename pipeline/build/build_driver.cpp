@@ -123,6 +123,12 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   auto plan = make_plan(surface.info(), options.plan);
   if (!plan) return plan.take_error();
   const fs::path root(options.output_dir);
+  // A budget too small for the surface's declared height range is refused before anything is
+  // written; the steps used are then those of the declared range joined with the samples'
+  // (a resampling kernel may overshoot the sources' range).
+  for (int level = 0; level <= plan->finest_level; ++level)
+    if (auto p = level_params(*plan, level, surface.info().min_height_m, surface.info().max_height_m); !p)
+      return p.take_error();
   if (Status s = prepare_output(options.output_dir, build_fingerprint(*plan), options.resume); !s) return s.take_error();
 
   WorkerPool pool(options.threads);
@@ -132,14 +138,15 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
                                    [&](std::int64_t rows) { resampling.update(rows); });
   if (!cache) return cache.take_error();
   resampling.finish();
-  const double resample_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - resample_start).count();
-
   std::vector<LevelParams> levels;
   for (int level = 0; level <= plan->finest_level; ++level) {
-    auto p = level_params(*plan, level, cache->height_range().min_m, cache->height_range().max_m);
+    auto p = level_params(*plan, level, std::min(surface.info().min_height_m, cache->height_range().min_m),
+                          std::max(surface.info().max_height_m, cache->height_range().max_m));
     if (!p) return p.take_error();
     levels.push_back(*p);
   }
+  const double resample_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - resample_start).count();
+
   const std::vector<Job> jobs = plan_jobs(*plan, levels);
   if (Status s = make_tile_directories(root, jobs); !s) return s.take_error();
 

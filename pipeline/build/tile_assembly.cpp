@@ -99,7 +99,7 @@ void add_skirts(formats::TileMesh& mesh, std::uint32_t size, std::uint16_t depth
 
 }  // namespace
 
-formats::TileMesh assemble_mesh(const mesh::DelaunayTin& tin, const TileInputs& inputs, const AssemblyParams& params) {
+Result<formats::TileMesh> assemble_mesh(const mesh::DelaunayTin& tin, const TileInputs& inputs, const AssemblyParams& params) {
   formats::TileMesh out;
   const auto& points = tin.points();
   double z_min = points[0].z;
@@ -121,7 +121,7 @@ formats::TileMesh assemble_mesh(const mesh::DelaunayTin& tin, const TileInputs& 
     v.u = static_cast<std::uint32_t>(p.u);
     v.v = static_cast<std::uint32_t>(p.v);
     const double q = std::nearbyint((p.z - out.height_offset_m) / step);
-    assert(q >= 0 && q <= 65535);
+    if (q < 0 || q > 65535) return Error{"heights outside the range the elevation surface declared"};
     v.height_q = static_cast<std::uint16_t>(q);
     vertex_normal(inputs, p.u, p.v, params.post_spacing_m, v.normal_oct);
   }

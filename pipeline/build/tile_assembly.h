@@ -8,6 +8,7 @@
 // betray the simplification. Skirts hang from every border edge by `skirt_depth_m`.
 #pragma once
 
+#include "formats/result.h"
 #include "formats/tile.h"
 #include "pipeline/build/tile_inputs.h"
 #include "pipeline/mesh/delaunay_tin.h"
@@ -20,8 +21,8 @@ struct AssemblyParams {
   double post_spacing_m = 0;
 };
 
-// Precondition: every point of `tin` has a height that is a multiple of height_step_m and the
-// heights fit 16 bits above the offset (the build chose the step so).
-formats::TileMesh assemble_mesh(const mesh::DelaunayTin& tin, const TileInputs& inputs, const AssemblyParams& params);
+// Precondition: every point of `tin` has a height that is a multiple of height_step_m. Fails
+// when the heights do not fit 16 bits above the offset (the surface broke its declared range).
+Result<formats::TileMesh> assemble_mesh(const mesh::DelaunayTin& tin, const TileInputs& inputs, const AssemblyParams& params);
 
 }  // namespace fvss::pipeline

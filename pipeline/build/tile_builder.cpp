@@ -117,7 +117,9 @@ Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params
   tile.error_budget_m = static_cast<float>(params.budget_m);
   tile.measured_error_m = float_at_least(error->max_error_m);
   const AssemblyParams assembly{params.height_step_m, params.skirt_depth_m, plan.spacing_m * stride};
-  tile.mesh = assemble_mesh(mesher.tin(), *inputs, assembly);
+  auto mesh = assemble_mesh(mesher.tin(), *inputs, assembly);
+  if (!mesh) return mesh.take_error();
+  tile.mesh = std::move(*mesh);
   double z_min = std::numeric_limits<double>::infinity(), z_max = -z_min;
   for (const auto& p : mesher.tin().points()) {
     z_min = std::min(z_min, p.z);

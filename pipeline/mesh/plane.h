@@ -3,6 +3,9 @@
 // the last bit (a sample the measurement flags is one the simplifier also sees as over).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "pipeline/mesh/delaunay_tin.h"
 
 namespace fvss::pipeline::mesh {
@@ -29,7 +32,10 @@ inline Plane plane_through(const TinPoint& a, const TinPoint& b, const TinPoint&
 
 // Integer rows and exact column spans of the closed triangle (a, b, c): calls row(v, u_lo, u_hi)
 // for every row v in [v_lo, v_hi] that the triangle meets. Exact integer edge functions, so a
-// sample on an edge belongs to both triangles and no sample falls between two.
+// sample on an edge belongs to both triangles and no sample falls between two. A span end is
+// first estimated in floating point, then corrected with the exact integer predicate: no
+// division per row (rows of finest-level triangles are a few samples long, so per-row cost
+// is what scanning costs).
 template <class RowFn>
 void for_each_row(const TinPoint& a, const TinPoint& b, const TinPoint& c, std::int64_t v_lo, std::int64_t v_hi,
                   RowFn&& row) {
@@ -38,19 +44,38 @@ void for_each_row(const TinPoint& a, const TinPoint& b, const TinPoint& c, std::
   const std::int64_t umin = std::min({a.u, b.u, c.u}), umax = std::max({a.u, b.u, c.u});
   vmin = std::max(vmin, v_lo);
   vmax = std::min(vmax, v_hi);
-  auto floor_div = [](std::int64_t n, std::int64_t d) { return n / d - ((n % d != 0) && ((n < 0) != (d < 0))); };
-  auto ceil_div = [&](std::int64_t n, std::int64_t d) { return -floor_div(-n, d); };
+  struct Edge {
+    std::int64_t su, sv, dx, dy;
+    double slope;
+    // inside: dx (v - sv) - dy (u - su) >= 0
+    bool inside(std::int64_t u, std::int64_t v) const { return dx * (v - sv) - dy * (u - su) >= 0; }
+  };
+  Edge edges[3];
+  for (int k = 0; k < 3; ++k) {
+    const TinPoint& s = *p[k];
+    const TinPoint& e = *p[(k + 1) % 3];
+    edges[k] = {s.u, s.v, e.u - s.u, e.v - s.v, e.v != s.v ? static_cast<double>(e.u - s.u) / (e.v - s.v) : 0.0};
+  }
   for (std::int64_t v = vmin; v <= vmax; ++v) {
     std::int64_t lo = umin, hi = umax;
     bool empty = false;
-    for (int k = 0; k < 3 && !empty; ++k) {
-      const TinPoint& s = *p[k];
-      const TinPoint& e = *p[(k + 1) % 3];
-      const std::int64_t dx = e.u - s.u, dy = e.v - s.v;
-      const std::int64_t rhs = dx * (v - s.v);  // inside: dx (v - sv) - dy (u - su) >= 0
-      if (dy > 0) hi = std::min(hi, s.u + floor_div(rhs, dy));
-      else if (dy < 0) lo = std::max(lo, s.u + ceil_div(rhs, dy));
-      else if (rhs < 0) empty = true;
+    for (const Edge& e : edges) {
+      if (e.dy == 0) {
+        empty |= e.dx * (v - e.sv) < 0;
+        continue;
+      }
+      const double at = static_cast<double>(e.su) + e.slope * static_cast<double>(v - e.sv);
+      std::int64_t u = static_cast<std::int64_t>(std::floor(at));
+      if (e.dy > 0) {  // inside is u <= bound: the largest u inside
+        while (!e.inside(u, v)) --u;
+        while (e.inside(u + 1, v)) ++u;
+        hi = std::min(hi, u);
+      } else {  // inside is u >= bound: the smallest u inside
+        u += 1;
+        while (!e.inside(u, v)) ++u;
+        while (e.inside(u - 1, v)) --u;
+        lo = std::max(lo, u);
+      }
     }
     if (!empty && lo <= hi) row(v, lo, hi);
   }

@@ -18,6 +18,7 @@ function(fvss_add_benchmark name)
     DEPENDS ${name} USES_TERMINAL)
   add_dependencies(bench run_${name})
 endfunction()
+include(${CMAKE_CURRENT_SOURCE_DIR}/terrain.cmake)
 fvss_add_benchmark(formats_bench SOURCES formats_bench.cpp LIBS fvss_formats fvss_formats_fixtures)
 fvss_add_benchmark(sampling_bench SOURCES sampling_bench.cpp LIBS fvss_pipeline)
 

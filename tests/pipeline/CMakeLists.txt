@@ -3,3 +3,14 @@ fvss_add_test(pipeline_tests
           synth_test.cpp test_rasters.cpp
   LIBS fvss_pipeline GDAL::GDAL)
 add_dependencies(pipeline_tests fvss-db)
+
+# The database build: planning, meshing, tiles, the driver, check and info.
+add_library(fvss_test_surfaces STATIC analytic_surface.cpp)
+target_link_libraries(fvss_test_surfaces PUBLIC fvss_pipeline PRIVATE fvss_warnings)
+add_executable(terrain_build_child build_child.cpp)
+target_link_libraries(terrain_build_child PRIVATE fvss_pipeline fvss_test_surfaces fvss_warnings)
+fvss_add_test(terrain_tests SOURCES tile_mesh_test.cpp build_test.cpp LIBS fvss_pipeline fvss_test_surfaces)
+add_dependencies(terrain_tests terrain_build_child)
+target_compile_definitions(terrain_tests PRIVATE FVSS_BUILD_CHILD_EXE="$<TARGET_FILE:terrain_build_child>")
+fvss_add_test(terrain_cli_tests SOURCES db_cli_test.cpp test_rasters.cpp LIBS fvss_pipeline GDAL::GDAL)
+add_dependencies(terrain_cli_tests fvss-db)

@@ -31,8 +31,13 @@ AnalyticSurface::AnalyticSurface(double width_m, double height_m, double spacing
   info_.data_max_x_m = width_m;
   info_.data_max_y_m = height_m;
   info_.native_spacing_m = spacing_m;
-  info_.min_height_m = -1e4;
-  info_.max_height_m = 1e4;
+  // The exact range over the native grid (what a real source's statistics scan gives).
+  info_.min_height_m = info_.max_height_m = height_(0, 0);
+  for (double y = 0; y <= height_m; y += spacing_m)
+    for (double x = 0; x <= width_m; x += spacing_m) {
+      info_.min_height_m = std::min(info_.min_height_m, height_(x, y));
+      info_.max_height_m = std::max(info_.max_height_m, height_(x, y));
+    }
   info_.sources.push_back({"analytic", "", "formula"});
 }
 

@@ -13,7 +13,8 @@ class AnalyticSurface final : public pipeline::ElevationSurface {
  public:
   using HeightFn = std::function<double(double x_m, double y_m)>;
   // Data over [0, width_m] x [0, height_m] at `spacing_m`; beyond it the height is held at the
-  // nearest data point, as the ElevationSurface contract says.
+  // nearest data point, as the ElevationSurface contract says. The declared height range is
+  // that of the native grid; builds must only sample that grid (or held values beyond it).
   AnalyticSurface(double width_m, double height_m, double spacing_m, HeightFn height);
   const pipeline::SurfaceInfo& info() const override { return info_; }
   Result<pipeline::HeightGrid> sample(const pipeline::GridWindow& window) const override;

@@ -1,0 +1,183 @@
+// fvss-db build / info / check as a user runs them, on the real DEMs of ../shared/data and on
+// ETOPO5: every tile within its budget (check --source re-measures each against the sources),
+// identical shared borders (check), byte-identical rebuilds, a killed build resumed, and each
+// kind of bad input answered with one error line, a non-zero exit and no manifest.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "tests/pipeline/db_files.h"
+#include "tests/pipeline/test_rasters.h"
+#include "tests/support/process.h"
+#include "tests/support/shared_data.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using fvss::test::count_lines;
+using fvss::test::run_process;
+
+const std::string kDb = FVSS_DB_EXE;
+
+// Builds, then checks with the sources; asserts both succeed and every level holds its budget.
+void build_and_check(const std::string& name, const std::vector<std::string>& inputs, const std::vector<std::string>& options) {
+  const fs::path dir = fvss::test::scratch_dir("cli_" + name) / "db";
+  std::vector<std::string> args{"build"};
+  args.insert(args.end(), inputs.begin(), inputs.end());
+  args.insert(args.end(), {"-o", dir.string(), "-q"});
+  args.insert(args.end(), options.begin(), options.end());
+  const auto built = run_process(kDb, args);
+  ASSERT_EQ(built.exit_code, 0) << built.err;
+  ASSERT_TRUE(fs::exists(dir / "manifest.json"));
+
+  std::vector<std::string> check{"check", dir.string(), "-q"};
+  for (const auto& in : inputs) check.insert(check.end(), {"--source", in});
+  for (std::size_t k = 0; k + 1 < options.size(); ++k)
+    if (options[k] == "--source-crs") check.insert(check.end(), {"--source-crs", options[k + 1]});
+  const auto checked = run_process(kDb, check);
+  EXPECT_EQ(checked.exit_code, 0) << checked.err;
+  EXPECT_NE(checked.out.find("re-measured against the sources within their recorded error"), std::string::npos) << checked.out;
+
+  const auto info = run_process(kDb, {"info", dir.string()});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("level"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("all"), std::string::npos) << info.out;
+}
+
+TEST(DbCli, SaintHelensUsgsDem) {
+  FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
+  build_and_check("sainthelens", {dem.string()}, {"--max-error", "2"});
+}
+
+TEST(DbCli, ShenyangHfaAndUsgsDemCrops) {
+  FVSS_SHARED_FILE_OR_SKIP(img, "dem/shenyang/etopo5_shenyang_40-44N_120-126E.img");
+  FVSS_SHARED_FILE_OR_SKIP(dem, "dem/shenyang/etopo5_shenyang_40-44N_120-126E.dem");
+  build_and_check("shenyang_img", {img.string()}, {});
+  build_and_check("shenyang_dem", {dem.string()}, {"--max-error", "20"});
+}
+
+TEST(DbCli, SrtmTile) {
+  FVSS_SHARED_FILE_OR_SKIP(hgt, "dem/hgt/N10W110.hgt");
+  build_and_check("srtm", {hgt.string()}, {"--max-error", "1"});
+}
+
+TEST(DbCli, GeoTiffs) {
+  FVSS_SHARED_FILE_OR_SKIP(elev, "dem/geotiff/elev16_wgs84_512x512.tif");
+  FVSS_SHARED_FILE_OR_SKIP(lux, "dem/geotiff/terra_elev_luxembourg.tif");
+  FVSS_SHARED_FILE_OR_SKIP(olinda, "dem/geotiff/olinda_dem_utm25s.tif");
+  build_and_check("elev16", {elev.string()}, {"--max-error", "8"});
+  build_and_check("luxembourg", {lux.string()}, {});
+  build_and_check("olinda", {olinda.string()}, {"--max-error", "0.5"});
+}
+
+TEST(DbCli, Etopo5ShenyangRegionWithExplicitCrs) {
+  build_and_check("etopo5", {fvss::test::etopo5_path().string()},
+                  {"--source-crs", "EPSG:4326", "--bounds", "120,40,126,44", "--max-error", "25"});
+}
+
+TEST(DbCli, SameInputAndOptionsGiveByteIdenticalDatabases) {
+  FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
+  const fs::path base = fvss::test::scratch_dir("cli_determinism");
+  for (const char* name : {"a", "b"}) {
+    const auto r = run_process(kDb, {"build", dem.string(), "-o", (base / name).string(), "-q", "--max-error", "3",
+                                     "--name", "helens", "--threads", name[0] == 'a' ? "1" : "2"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const auto a = fvss::test::read_tree(base / "a"), b = fvss::test::read_tree(base / "b");
+  ASSERT_EQ(a.size(), b.size());
+  for (const auto& [path, bytes] : a) EXPECT_TRUE(b.count(path) && b.at(path) == bytes) << path << " differs";
+}
+
+TEST(DbCli, KilledBuildIsNoDatabaseAndResumeFinishesIt) {
+  FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
+  const fs::path base = fvss::test::scratch_dir("cli_resume");
+  const fs::path dir = base / "db";
+  // 10 m posts (3x the source's) and one thread: long enough to be cut.
+  std::vector<std::string> args{kDb, "build", dem.string(), "-o", dir.string(), "-q", "--spacing", "10", "--max-error", "1",
+                                "--threads", "1", "--name", "cut"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, kDb.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  auto tiles_done = [&] {
+    std::size_t n = 0;
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(dir / "tiles", ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+      n += it->path().extension() == ".fvt";
+    return n;
+  };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (tiles_done() < 3 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the build finished before it could be killed";
+  EXPECT_FALSE(fs::exists(dir / "manifest.json"));
+  const auto info = run_process(kDb, {"info", dir.string()});
+  EXPECT_NE(info.exit_code, 0);
+  const auto check = run_process(kDb, {"check", dir.string()});
+  EXPECT_NE(check.exit_code, 0);
+  EXPECT_NE(check.err.find("unfinished build"), std::string::npos) << check.err;
+
+  std::vector<std::string> resume(args.begin() + 1, args.end());
+  resume.push_back("--resume");  // with --threads 1 still: the thread count is no part of the plan
+  const auto resumed = run_process(kDb, resume);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find(" kept)"), std::string::npos) << resumed.out;
+  const auto checked = run_process(kDb, {"check", dir.string(), "-q", "--source", dem.string()});
+  EXPECT_EQ(checked.exit_code, 0) << checked.err;
+}
+
+// One line on stderr, non-zero exit, and nothing that looks like a complete database.
+void expect_refused(const std::vector<std::string>& args, const fs::path& out, const std::string& says) {
+  const auto r = run_process(kDb, args);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("fvss-db: error:", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "manifest.json"));
+}
+
+TEST(DbCli, BadInputIsOneErrorLineAndNoDatabase) {
+  FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
+  const fs::path base = fvss::test::scratch_dir("cli_bad_input");
+  const fs::path out = base / "db";
+
+  const fs::path text = base / "notes.txt";
+  std::ofstream(text) << "this is not a raster\n";
+  expect_refused({"build", text.string(), "-o", out.string()}, out, "notes.txt");
+
+  const fs::path truncated = base / "truncated.dem";
+  fs::copy_file(dem, truncated);
+  fs::resize_file(truncated, fs::file_size(truncated) / 3);
+  expect_refused({"build", truncated.string(), "-o", out.string()}, out, "truncated.dem");
+
+  const fs::path empty = base / "all_nodata.tif";
+  fvss::test::RasterSpec spec;
+  spec.nodata = -9999;
+  fvss::test::write_raster(empty.string(), spec, [](int, int) { return -9999.0; });
+  expect_refused({"build", empty.string(), "-o", out.string()}, out, "no-data");
+
+  expect_refused({"build", fvss::test::etopo5_path().string(), "-o", out.string(), "--bounds", "120,40,126,44"}, out,
+                 "--source-crs");
+  expect_refused({"build", dem.string(), "-o", out.string(), "--bounds", "10,10,11,11"}, out, "outside");
+  expect_refused({"build", dem.string(), "-o", out.string(), "--spacing", "0.001"}, out, "absurd");
+  expect_refused({"build", dem.string(), "-o", out.string(), "--max-error", "0.00001"}, out, "too small");
+
+  const fs::path file = base / "a_file";
+  std::ofstream(file) << "x";
+  expect_refused({"build", dem.string(), "-o", (file / "db").string()}, file / "db", "cannot create");
+
+  expect_refused({"info", (base / "nothing_here").string()}, base / "nothing_here", "not a database");
+  expect_refused({"check", (base / "nothing_here").string()}, base / "nothing_here", "not a database");
+}
+
+}  // namespace
