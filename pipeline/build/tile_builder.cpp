@@ -19,6 +19,11 @@ namespace {
 // border sample over budget: 1 nm, far below any height step.
 constexpr double kBorderMargin_m = 1e-9;
 
+// A coarse cell whose samples all lie this close to the bilinear patch of its posts adds no
+// extra candidate (tile_inputs.h). A quarter of the budget: measured on St Helens 4096, it
+// drops most candidates of smooth cells while the measurement passes barely grow.
+constexpr double kCandidateThresholdPerBudget = 0.25;
+
 // Heights span at most this many steps, leaving room for rounding at both ends.
 constexpr double kUsableSteps = 65000;
 
@@ -97,7 +102,8 @@ Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params
   const std::int32_t stride = static_cast<std::int32_t>(plan.post_step(key.level));
   const std::int32_t size = static_cast<std::int32_t>(plan.tile_samples(key.level));
   const mesh::TileSamples samples{plan.first_column(key), plan.first_row(key), size};
-  auto inputs = read_tile_inputs(grid, samples.first_column, samples.first_row, size, stride);
+  auto inputs = read_tile_inputs(grid, samples.first_column, samples.first_row, size, stride,
+                                 kCandidateThresholdPerBudget * params.budget_m);
   if (!inputs) return inputs.take_error();
 
   mesh::GreedyMesher mesher(inputs->candidates(), border_vertices(*inputs, params.budget_m, params.height_step_m),

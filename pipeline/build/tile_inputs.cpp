@@ -24,7 +24,8 @@ Status read_post_rows(const SampleGrid& grid, std::int64_t first_column, std::in
 
 // West and east columns, and per cell the samples farthest above and below the bilinear
 // surface of the cell's corner posts (tile borders excluded: they are the polylines' business).
-Status stream_cells(const SampleGrid& grid, std::int64_t first_column, std::int64_t first_row, TileInputs& in) {
+Status stream_cells(const SampleGrid& grid, std::int64_t first_column, std::int64_t first_row, double threshold,
+                    TileInputs& in) {
   const std::int32_t p = in.stride, cells = in.posts - 1, width = in.size + 1;
   in.west_m.resize(static_cast<std::size_t>(width));
   in.east_m.resize(static_cast<std::size_t>(width));
@@ -63,6 +64,7 @@ Status stream_cells(const SampleGrid& grid, std::int64_t first_column, std::int6
   // One candidate per cell, the larger of the two departures: both would double the
   // candidates for a few percent fewer measurement passes (measured: slower overall).
   for (const Extremes& e : ext) {
+    if (std::max(e.above, -e.below) <= threshold) continue;
     if (e.high.u >= 0 && e.above >= -e.below) in.cell_extremes.push_back(e.high);
     else if (e.low.u >= 0) in.cell_extremes.push_back(e.low);
   }
@@ -80,7 +82,7 @@ mesh::Candidates TileInputs::candidates() const {
 }
 
 Result<TileInputs> read_tile_inputs(const SampleGrid& grid, std::int64_t first_column, std::int64_t first_row,
-                                    std::int32_t size, std::int32_t stride) {
+                                    std::int32_t size, std::int32_t stride, double candidate_threshold_m) {
   TileInputs in;
   in.size = size;
   in.stride = stride;
@@ -93,7 +95,7 @@ Result<TileInputs> read_tile_inputs(const SampleGrid& grid, std::int64_t first_c
     }
     return in;
   }
-  if (Status s = stream_cells(grid, first_column, first_row, in); !s) return s.take_error();
+  if (Status s = stream_cells(grid, first_column, first_row, candidate_threshold_m, in); !s) return s.take_error();
   return in;
 }
 

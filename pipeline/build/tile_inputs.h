@@ -3,8 +3,10 @@
 //  - its posts (every stride-th sample) with a one-post margin, for candidates and normals;
 //  - its four border lines at full resolution, for the locked border polylines;
 //  - for coarse tiles (stride > 1), per post cell the sample farthest (above or below) from
-//    the bilinear surface of the cell's corner posts: the likeliest place where the fine data
-//    escapes a coarse mesh, found in one streaming pass of row strips (about 1 MiB).
+//    the bilinear surface of the cell's corner posts, when it is farther than
+//    `candidate_threshold_m`: the likeliest place where the fine data escapes a coarse mesh,
+//    found in one streaming pass of row strips (about 1 MiB). Cells that the posts already
+//    describe that well add no candidate (the exact measurement still sees every sample).
 #pragma once
 
 #include <cstdint>
@@ -34,6 +36,6 @@ struct TileInputs {
 };
 
 Result<TileInputs> read_tile_inputs(const SampleGrid& grid, std::int64_t first_column, std::int64_t first_row,
-                                    std::int32_t size, std::int32_t stride);
+                                    std::int32_t size, std::int32_t stride, double candidate_threshold_m);
 
 }  // namespace fvss::pipeline
