@@ -2,7 +2,10 @@
 
 #include <meshoptimizer.h>
 
+#include <algorithm>
+#include <bit>
 #include <cassert>
+#include <cstddef>
 #include <mutex>
 
 #include "formats/byte_io.h"
@@ -31,6 +34,12 @@ void pack_vertex(const MeshVertex& vertex, std::uint8_t* out) {
   out[10] = static_cast<std::uint8_t>(vertex.normal_oct[0]);
   out[11] = static_cast<std::uint8_t>(vertex.normal_oct[1]);
 }
+
+// On a little-endian host MeshVertex (u32, u32, u16, i8[2], no padding) is byte for byte the
+// stream's record.
+constexpr bool kVertexIsItsRecord = std::endian::native == std::endian::little && sizeof(MeshVertex) == 12 &&
+                                    offsetof(MeshVertex, v) == 4 && offsetof(MeshVertex, height_q) == 8 &&
+                                    offsetof(MeshVertex, normal_oct) == 10;
 
 MeshVertex unpack_vertex(const std::uint8_t* in) {
   MeshVertex vertex;
@@ -81,10 +90,16 @@ Result<std::vector<MeshVertex>> decode_vertex_stream(std::span<const std::uint8_
   if (count > kMaxTileVertices || count > 6 * stream.size())
     return Error{"vertex count " + std::to_string(count) + " is impossible for a " + std::to_string(stream.size()) +
                  "-byte vertex section"};
+  std::vector<MeshVertex> vertices(count);
+  if constexpr (kVertexIsItsRecord) {
+    // The record is MeshVertex's own memory layout here: decode in place, no second buffer.
+    if (meshopt_decodeVertexBuffer(vertices.data(), count, kPackedVertexBytes, stream.data(), stream.size()) != 0)
+      return Error{"section VERT is not a valid meshoptimizer vertex stream"};
+    return vertices;
+  }
   std::vector<std::uint8_t> packed(std::size_t{count} * kPackedVertexBytes);
   if (meshopt_decodeVertexBuffer(packed.data(), count, kPackedVertexBytes, stream.data(), stream.size()) != 0)
     return Error{"section VERT is not a valid meshoptimizer vertex stream"};
-  std::vector<MeshVertex> vertices(count);
   for (std::size_t i = 0; i < vertices.size(); ++i) vertices[i] = unpack_vertex(&packed[i * kPackedVertexBytes]);
   return vertices;
 }
@@ -153,9 +168,10 @@ Status decode_triangle_stream(std::span<const std::uint8_t> stream, std::span<st
   const auto rotations = in.bytes(rotation_size);
   for (std::size_t t = 0; t < triangles; ++t) {
     const unsigned r = (rotations[t / 4] >> (2 * (t % 4))) & 3u;
-    if (r == 3) return Error{"section " + name + " rotation of triangle " + std::to_string(t) + " is 3"};
-    const std::uint32_t d[3] = {out[3 * t], out[3 * t + 1], out[3 * t + 2]};
-    for (unsigned k = 0; k < 3; ++k) out[3 * t + k] = d[(k + r) % 3];
+    std::uint32_t* tri = &out[3 * t];
+    if (r == 1) std::rotate(tri, tri + 1, tri + 3);
+    else if (r == 2) std::rotate(tri, tri + 2, tri + 3);
+    else if (r == 3) return Error{"section " + name + " rotation of triangle " + std::to_string(t) + " is 3"};
   }
   const unsigned used_bits = 2 * (triangles % 4);
   if (used_bits != 0 && (rotations.back() >> used_bits) != 0)

@@ -53,18 +53,30 @@ void canonicalise_triangle_rotation(TileMesh& mesh) {
 
 namespace {
 
-Result<std::vector<std::uint8_t>> section_raw_bytes(std::span<const std::uint8_t> file, const TileSectionInfo& info,
-                                                    const DecodeOptions& options) {
-  const auto stored = file.subspan(info.offset, info.stored_size);
-  if (options.verify_checksums && crc32_of(stored) != info.crc32)
+// A section's raw bytes: a view of the file when stored, its own buffer when decompressed.
+struct SectionBytes {
+  std::span<const std::uint8_t> stored;
+  std::vector<std::uint8_t> decompressed;
+  bool compressed = false;
+
+  std::span<const std::uint8_t> raw() const { return compressed ? std::span(decompressed) : stored; }
+};
+
+Result<SectionBytes> section_raw_bytes(std::span<const std::uint8_t> file, const TileSectionInfo& info,
+                                       const DecodeOptions& options) {
+  SectionBytes section;
+  section.stored = file.subspan(info.offset, info.stored_size);
+  if (options.verify_checksums && crc32_of(section.stored) != info.crc32)
     return Error{"section " + section_type_name(info.type) + " checksum mismatch"};
-  if (info.compression == SectionCompression::kStored) return std::vector<std::uint8_t>(stored.begin(), stored.end());
-  std::vector<std::uint8_t> raw(info.raw_size);
-  const std::size_t size = ZSTD_decompress(raw.data(), raw.size(), stored.data(), stored.size());
-  if (ZSTD_isError(size) || size != raw.size())
+  if (info.compression == SectionCompression::kStored) return section;
+  section.compressed = true;
+  section.decompressed.resize(info.raw_size);
+  const std::size_t size = ZSTD_decompress(section.decompressed.data(), section.decompressed.size(),
+                                           section.stored.data(), section.stored.size());
+  if (ZSTD_isError(size) || size != info.raw_size)
     return Error{"section " + section_type_name(info.type) + " does not decompress to its " +
                  std::to_string(info.raw_size) + " bytes"};
-  return raw;
+  return section;
 }
 
 Status decode_mesh(std::span<const std::uint8_t> file, const TileHeader& header, const DecodeOptions& options,
@@ -75,7 +87,7 @@ Status decode_mesh(std::span<const std::uint8_t> file, const TileHeader& header,
   mesh.surface_index_count = header.surface_index_count;
   auto vertex_bytes = section_raw_bytes(file, header.sections[0], options);
   if (!vertex_bytes) return vertex_bytes.take_error();
-  auto vertices = decode_vertex_stream(*vertex_bytes, header.vertex_count);
+  auto vertices = decode_vertex_stream(vertex_bytes->raw(), header.vertex_count);
   if (!vertices) return vertices.take_error();
   mesh.vertices = std::move(*vertices);
 
@@ -92,9 +104,9 @@ Status decode_mesh(std::span<const std::uint8_t> file, const TileHeader& header,
   if (!skirt) return skirt.take_error();
   mesh.indices.resize(header.index_count);
   const std::span<std::uint32_t> indices(mesh.indices);
-  if (Status status = decode_triangle_stream(*surface, indices.first(header.surface_index_count), "SURF"); !status)
+  if (Status status = decode_triangle_stream(surface->raw(), indices.first(header.surface_index_count), "SURF"); !status)
     return status;
-  return decode_triangle_stream(*skirt, indices.subspan(header.surface_index_count), "SKRT");
+  return decode_triangle_stream(skirt->raw(), indices.subspan(header.surface_index_count), "SKRT");
 }
 
 }  // namespace
@@ -112,7 +124,8 @@ Result<Tile> decode_tile(std::span<const std::uint8_t> bytes, const DecodeOption
   for (std::size_t i = 3; i < header->sections.size(); ++i) {
     auto raw = section_raw_bytes(bytes, header->sections[i], options);
     if (!raw) return raw.take_error();
-    tile.extra_sections.push_back({header->sections[i].type, std::move(*raw)});
+    const auto content = raw->raw();
+    tile.extra_sections.push_back({header->sections[i].type, std::vector<std::uint8_t>(content.begin(), content.end())});
   }
   if (Status status = check_tile(tile); !status) return status.take_error();
   return tile;
