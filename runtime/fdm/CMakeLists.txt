@@ -19,4 +19,7 @@ add_library(fvss_fdm
   vehicle.cpp
 )
 target_link_libraries(fvss_fdm PUBLIC Eigen3::Eigen PRIVATE fvss_warnings)
+# The model never reads errno after a math call: without it sqrt is one instruction, which
+# matters in a step that must take under a microsecond. Results are unchanged (IEEE as before).
+target_compile_options(fvss_fdm PRIVATE -fno-math-errno)
 target_include_directories(fvss_fdm PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,3 +1,4 @@
+#include "runtime/fdm/fast_math.h"
 #include "runtime/fdm/aerodynamics.h"
 
 #include <algorithm>
@@ -13,13 +14,13 @@ AeroOutput aerodynamic_loads(const Aerodynamics& a, const AeroInput& in, AeroCur
   const double speed = std::sqrt(speed2);
   out.airspeed = speed;
   out.dynamic_pressure = 0.5 * in.density * speed2;
-  if (!a.present) return out;
-
   // Angles from the components: at V = 0 atan2 gives 0 and the guarded speeds keep every
   // quotient finite; the forces vanish with the dynamic pressure anyway.
   const double uw = std::sqrt(uw2);
-  out.alpha = std::atan2(v.z(), v.x());
-  out.beta = std::atan2(v.y(), uw);
+  out.alpha = fast_atan2(v.z(), v.x());
+  out.beta = fast_atan2(v.y(), uw);
+  if (!a.present) return out;
+
   const double cos_a = uw > 0 ? v.x() / uw : 1.0, sin_a = uw > 0 ? v.z() / uw : 0.0;
   const double v_nd = std::max(speed, a.min_airspeed);
 

@@ -80,4 +80,30 @@ AirData air_data(double true_airspeed_m_s, const AtmosphereSample& air) {
           0.5 * air.density_kg_m3 * true_airspeed_m_s * true_airspeed_m_s};
 }
 
+// Rows every 10 m of geopotential altitude, so every layer base (a whole kilometre) is a row
+// and the temperature, linear in geopotential altitude within a layer, is interpolated exactly.
+AtmosphereTable::AtmosphereTable() {
+  const std::size_t n = static_cast<std::size_t>((kTopGeopotential - kBottom) / kSpacing) + 1;
+  rows_.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double h = kBottom + kSpacing * static_cast<double>(i);
+    rows_.push_back(standard_atmosphere(kEarthRadius * h / (kEarthRadius - h)));  // geometric of h
+  }
+}
+
+AtmosphereSample AtmosphereTable::operator()(double z) const {
+  const double h = kEarthRadius * z / (kEarthRadius + z);
+  const double f = (h - kBottom) / kSpacing;
+  if (!(f > 0)) return rows_.front();
+  const std::size_t last = rows_.size() - 1;
+  if (f >= static_cast<double>(last)) return rows_.back();
+  const std::size_t i = static_cast<std::size_t>(f);
+  const double t = f - static_cast<double>(i);
+  const AtmosphereSample& a = rows_[i];
+  const AtmosphereSample& b = rows_[i + 1];
+  return {a.temperature_K + t * (b.temperature_K - a.temperature_K), a.pressure_Pa + t * (b.pressure_Pa - a.pressure_Pa),
+          a.density_kg_m3 + t * (b.density_kg_m3 - a.density_kg_m3),
+          a.speed_of_sound_m_s + t * (b.speed_of_sound_m_s - a.speed_of_sound_m_s)};
+}
+
 }  // namespace fvss::fdm

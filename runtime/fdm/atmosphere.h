@@ -4,6 +4,8 @@
 // first layer is extrapolated (it is valid to the Dead Sea and beyond).
 #pragma once
 
+#include <vector>
+
 namespace fvss::fdm {
 
 struct AtmosphereSample {
@@ -21,6 +23,22 @@ struct AirData {
   double dynamic_pressure_Pa = 0;
 };
 AirData air_data(double true_airspeed_m_s, const AtmosphereSample& air);
+
+// The same atmosphere tabulated every 10 m of geopotential altitude from -500 m to the top
+// and interpolated linearly: no transcendental function per call, so the flight model can ask
+// at every integration stage. Layer bases fall on rows, so temperature is exact; pressure and
+// density are off by at most h^2 / (8 H^2) relative, below 4e-7 (scale height H >= 5.7 km).
+// Outside the range the end values are held (as standard_atmosphere does above its top).
+class AtmosphereTable {
+ public:
+  AtmosphereTable();
+  // Rows are equally spaced: the row is found by one division, no search.
+  AtmosphereSample operator()(double altitude_geometric_m) const;
+
+ private:
+  static constexpr double kBottom = -500.0, kSpacing = 10.0;
+  std::vector<AtmosphereSample> rows_;
+};
 
 namespace us76 {
 inline constexpr double kGasConstantStar = 8.31432;    // R*, J/(mol K)

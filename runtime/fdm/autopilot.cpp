@@ -96,7 +96,7 @@ double Autopilot::pitch_axis(const AutopilotSensors& s, double dt, double k) {
 
 void Autopilot::lateral_axes(const AutopilotSensors& s, double /*dt*/, double k, Controls& c) {
   const AutopilotGains& g = gains_;
-  const double ground_speed = std::hypot(s.v_ned.x(), s.v_ned.y());
+  const double ground_speed = std::sqrt(s.v_ned.x() * s.v_ned.x() + s.v_ned.y() * s.v_ned.y());
   // On a route the target is a ground track: crab into the wind instead of drifting.
   const double track = status_.route && ground_speed > 1 ? std::atan2(s.v_ned.y(), s.v_ned.x()) : s.euler.yaw;
   const double error = wrap_pi(status_.target_heading - track);

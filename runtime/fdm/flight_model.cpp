@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "runtime/fdm/atmosphere.h"
 #include "runtime/fdm/rotation.h"
 
 namespace fvss::fdm {
@@ -12,7 +11,7 @@ namespace {
 // C_frame_body of an unnormalised quaternion: an RK stage's q is off unit length by rounding.
 Eigen::Matrix3d dcm_of(const StateVector& x) {
   const Eigen::Quaterniond q = attitude_quaternion(x);
-  return dcm_from_quaternion(q) / q.squaredNorm();
+  return dcm_from_quaternion(q) * (1.0 / q.squaredNorm());
 }
 
 }  // namespace
@@ -64,7 +63,7 @@ void FlightModel::derivatives(double t, const StateVector& x, const StepInputs& 
   const Eigen::Vector3d w = omega(x);
   const double mass = vehicle_.mass.mass;
 
-  const AtmosphereSample air = standard_atmosphere(l.geodetic.altitude);
+  const AtmosphereSample air = atmosphere_(l.geodetic.altitude);
   l.density = air.density_kg_m3;
   l.speed_of_sound = air.speed_of_sound_m_s;
   l.pressure = air.pressure_Pa;
@@ -117,7 +116,7 @@ void FlightModel::derivatives(double t, const StateVector& x, const StepInputs& 
   const Eigen::Vector3d& va = l.v_air_body;
   const Eigen::Vector3d accel_air = force / mass + gravity_body - l.omega_earth_body.cross(va + in.gust_body);
   const double v_min = vehicle_.aero.min_airspeed;
-  const double uw = std::max(std::hypot(va.x(), va.z()), v_min);
+  const double uw = std::max(std::sqrt(va.x() * va.x() + va.z() * va.z()), v_min);
   const double alpha_dot0 = (va.x() * accel_air.z() - va.z() * accel_air.x()) / (uw * uw);
   l.alpha_dot = alpha_dot0 / (1.0 + l.aero.lift_per_alpha_dot / (mass * uw));
   const Eigen::Vector3d lift_lag = l.aero.lift_per_alpha_dot * l.alpha_dot * l.aero.lift_direction_body;

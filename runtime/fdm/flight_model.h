@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "runtime/fdm/aerodynamics.h"
+#include "runtime/fdm/atmosphere.h"
 #include "runtime/fdm/earth.h"
 #include "runtime/fdm/gear.h"
 #include "runtime/fdm/propulsion.h"
@@ -68,6 +69,8 @@ class FlightModel {
 
   // The Earth-relative frame quantities alone (no forces): for outputs and placement.
   void kinematics(double t, const StateVector& x, Loads& loads) const;
+  // The tabulated US76 atmosphere the model flies in.
+  AtmosphereSample air(double altitude) const { return atmosphere_(altitude); }
 
  private:
   Vehicle vehicle_;
@@ -78,6 +81,7 @@ class FlightModel {
   std::vector<Eigen::Vector3d> legs_;
   std::vector<Eigen::Vector3d> structure_;
   double retractable_share_ = 0;  // 1 / number of retractable legs (0: none)
+  AtmosphereTable atmosphere_;
   AeroCursors aero_cursors_;
   PropellerCursors propeller_cursors_;
   Loads scratch_;  // used when the caller wants no loads, so evaluation never allocates

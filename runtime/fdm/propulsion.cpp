@@ -17,26 +17,28 @@ PropulsionOutput propulsion(const Powerplant& p, const PropulsionInput& in, Prop
   const Propeller& prop = p.propeller;
   PropulsionOutput out;
   const double omega = std::max(in.engine_speed, 0.0);
-  const double speed_ratio = omega / e.rated_speed;
+  const double inverse_rated = 1.0 / e.rated_speed;
 
   // Torques rather than powers, so they stay finite at standstill.
-  const double indicated_torque_max = e.max_power * (1.0 + e.friction_fraction) / e.rated_speed;
+  const double torque_scale = e.max_power * inverse_rated;
   const double throttle = std::clamp(in.throttle, 0.0, 1.0);
   const double charge = in.ignition ? e.idle_fraction + (1.0 - e.idle_fraction) * throttle : 0.0;
-  const double indicated = indicated_torque_max * charge * gagg_ferrar(in.density / kSeaLevelDensity);
-  const double friction = e.friction_fraction * e.max_power / e.rated_speed * speed_ratio;
+  const double indicated = torque_scale * (1.0 + e.friction_fraction) * charge * gagg_ferrar(in.density * (1.0 / kSeaLevelDensity));
+  const double friction = torque_scale * e.friction_fraction * omega * inverse_rated;
   out.engine_torque = indicated - friction;
   out.engine_power = out.engine_torque * omega;
 
-  const double n = omega / (2 * std::numbers::pi);  // rev/s
+  constexpr double kInverseTwoPi = 0.5 / std::numbers::pi;
+  const double n = omega * kInverseTwoPi;  // rev/s
   if (n > 1e-3) {
     const double d = prop.diameter;
     out.advance_ratio = in.axial_airspeed / (n * d);
     const double ct = prop.thrust_coefficient(out.advance_ratio, cur.thrust);
     const double cp = prop.power_coefficient(out.advance_ratio, cur.power);
-    const double rho_n2_d4 = in.density * n * n * d * d * d * d;
+    const double d2 = d * d;
+    const double rho_n2_d4 = in.density * n * n * d2 * d2;
     out.thrust = ct * rho_n2_d4;
-    out.propeller_torque = cp * rho_n2_d4 * d / (2 * std::numbers::pi);
+    out.propeller_torque = cp * rho_n2_d4 * d * kInverseTwoPi;
   }
   out.engine_acceleration = (out.engine_torque - out.propeller_torque) / e.inertia;
   // A stopped engine does not turn backwards.

@@ -1,3 +1,4 @@
+#include "runtime/fdm/fast_math.h"
 #include "runtime/fdm/rotation.h"
 
 #include <cmath>
@@ -34,9 +35,10 @@ EulerAngles euler_from_dcm(const Eigen::Matrix3d& c) {
     e.yaw = std::atan2(-c(0, 1), c(1, 1));
     return e;
   }
-  e.pitch = std::asin(s);
-  e.yaw = std::atan2(c(1, 0), c(0, 0));
-  e.roll = std::atan2(c(2, 1), c(2, 2));
+  // atan2 of sin and cos of pitch is well conditioned everywhere, unlike asin near +-1.
+  e.pitch = fast_atan2(s, std::sqrt(c(2, 1) * c(2, 1) + c(2, 2) * c(2, 2)));
+  e.yaw = fast_atan2(c(1, 0), c(0, 0));
+  e.roll = fast_atan2(c(2, 1), c(2, 2));
   return e;
 }
 

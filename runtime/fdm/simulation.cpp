@@ -1,3 +1,4 @@
+#include "runtime/fdm/fast_math.h"
 #include "runtime/fdm/simulation.h"
 
 #include <algorithm>
@@ -5,7 +6,6 @@
 #include <cmath>
 #include <limits>
 
-#include "runtime/fdm/atmosphere.h"
 #include "runtime/fdm/simulation_impl.h"
 
 namespace fvss::fdm {
@@ -134,8 +134,8 @@ AutopilotSensors Simulation::Impl::sensors(const Loads& k, double density) const
   a.v_ned = k.v_ned;
   const Eigen::Vector3d v_air = k.c_ned_body.transpose() * (k.v_ned - options.wind_ned) - s.turbulence.gust().velocity_body;
   a.airspeed = v_air.norm();
-  a.alpha = std::atan2(v_air.z(), v_air.x());
-  a.beta = a.airspeed > 0 ? std::asin(std::clamp(v_air.y() / a.airspeed, -1.0, 1.0)) : 0.0;
+  a.alpha = fast_atan2(v_air.z(), v_air.x());
+  a.beta = fast_atan2(v_air.y(), std::sqrt(v_air.x() * v_air.x() + v_air.z() * v_air.z()));
   a.dynamic_pressure = 0.5 * density * a.airspeed * a.airspeed;
   a.gravity = k.gravity;
   return a;
@@ -153,7 +153,7 @@ void Simulation::step() {
   m.outputs_valid = false;
   m.model.kinematics(m.s.time, m.s.x, m.kin);
   m.s.applied = m.s.pilot;
-  const AutopilotSensors sensed = m.sensors(m.kin, standard_atmosphere(m.kin.geodetic.altitude).density_kg_m3);
+  const AutopilotSensors sensed = m.sensors(m.kin, m.model.air(m.kin.geodetic.altitude).density_kg_m3);
   m.s.autopilot.update(sensed, m.dt, m.s.applied);
   m.s.gear_previous = m.s.actuators.gear();
   m.s.surfaces_previous = m.s.surfaces;

@@ -122,6 +122,8 @@ struct Outputs {
   Eigen::Vector3d v_body = Eigen::Vector3d::Zero();       // m/s, Earth-relative, body axes
   Eigen::Vector3d v_ned = Eigen::Vector3d::Zero();        // m/s, Earth-relative
   Eigen::Vector3d omega_body = Eigen::Vector3d::Zero();   // rad/s p, q, r (w.r.t. the Earth)
+  Eigen::Vector3d omega_body_inertial = Eigen::Vector3d::Zero();  // rad/s (NASA's bodyAngularRateWrtEi)
+  double gravity = 0;             // m/s^2, local gravitation (J2 on WGS-84)
   double airspeed = 0;            // m/s true
   double equivalent_airspeed = 0; // m/s (what an airspeed indicator shows, near enough)
   double alpha = 0, beta = 0;     // rad

@@ -110,11 +110,12 @@ void Simulation::Impl::compute_outputs() {
   o.v_ned = l.v_ned;
   o.v_body = l.c_ned_body.transpose() * l.v_ned;
   o.omega_body = l.omega_earth_body;
+  o.omega_body_inertial = omega(s.x);
+  o.gravity = l.gravity;
   o.airspeed = l.aero.airspeed;
   o.equivalent_airspeed = o.airspeed * std::sqrt(l.density / 1.225);
-  const Eigen::Vector3d& va = l.v_air_body;
-  o.alpha = std::atan2(va.z(), va.x());
-  o.beta = o.airspeed > 0 ? std::asin(std::clamp(va.y() / o.airspeed, -1.0, 1.0)) : 0.0;
+  o.alpha = l.aero.alpha;
+  o.beta = l.aero.beta;
   o.alpha_dot = l.alpha_dot;
   o.mach = o.airspeed / l.speed_of_sound;
   o.dynamic_pressure = l.aero.dynamic_pressure;

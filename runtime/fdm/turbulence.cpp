@@ -58,60 +58,81 @@ DrydenParameters dryden_parameters(TurbulenceSeverity severity, double height_ag
 DrydenTurbulence::DrydenTurbulence(const TurbulenceOptions& options, double span)
     : options_(options), span_(span > 0 ? span : 1.0), rng_(options.seed) {}
 
-// splitmix64 + Box-Muller: fast, portable, and the same sequence on every machine.
+// splitmix64 and Marsaglia's polar method: fast, portable, the same sequence on every machine.
 double DrydenTurbulence::normal() {
   if (has_spare_) {
     has_spare_ = false;
     return spare_;
   }
-  auto next = [this] {
+  auto uniform = [this] {  // in [-1, 1)
     std::uint64_t z = (rng_ += 0x9e3779b97f4a7c15ULL);
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
     z ^= z >> 31;
-    return (static_cast<double>(z >> 11) + 0.5) * 0x1.0p-53;  // (0, 1)
+    return static_cast<double>(z >> 11) * 0x1.0p-52 - 1.0;
   };
-  const double r = std::sqrt(-2.0 * std::log(next()));
-  const double a = 2.0 * kPi * next();
-  spare_ = r * std::sin(a);
+  double x, y, r2;
+  do {
+    x = uniform();
+    y = uniform();
+    r2 = x * x + y * y;
+  } while (r2 >= 1.0 || r2 == 0.0);
+  const double scale = std::sqrt(-2.0 * std::log(r2) / r2);
+  spare_ = y * scale;
   has_spare_ = true;
-  return r * std::cos(a);
+  return x * scale;
+}
+
+void DrydenTurbulence::update_filters(double dt, double v, double h) {
+  const bool same = dt == f_.dt && std::abs(v - f_.airspeed) <= 1e-3 * f_.airspeed &&
+                    std::abs(h - f_.height) <= std::max(1.0, 1e-3 * f_.height);
+  if (same) return;
+  f_.airspeed = v;
+  f_.height = h;
+  f_.dt = dt;
+  const DrydenParameters d = dryden_parameters(options_.severity, h);
+  // White noise of two-sided intensity pi held over the step: with the specification's
+  // transfer functions this gives the specification's variances.
+  const double noise = std::sqrt(kPi / dt);
+  // u: first order, discretised exactly (variance sigma_u^2 at any step).
+  f_.u_pole = std::exp(-dt * v / d.scale_length.x());
+  f_.u_gain = d.sigma.x() * std::sqrt(1.0 - f_.u_pole * f_.u_pole);
+  f_.v_pole = std::exp(-dt * v / d.scale_length.y());
+  f_.v_gain = d.sigma.y() * std::sqrt(d.scale_length.y() / (kPi * v)) * noise;
+  f_.w_pole = std::exp(-dt * v / d.scale_length.z());
+  f_.w_gain = d.sigma.z() * std::sqrt(d.scale_length.z() / (kPi * v)) * noise;
+  // p: sigma_w sqrt(0.8 / V) (pi / 4b)^(1/6) / Lw^(1/3) / (1 + 4b/(pi V) s).
+  const double tp = 4.0 * span_ / (kPi * v);
+  f_.p_pole = std::exp(-dt / tp);
+  f_.p_gain = d.sigma.z() * std::sqrt(0.8 / v) * std::pow(kPi / (4.0 * span_), 1.0 / 6.0) /
+              std::cbrt(d.scale_length.z()) * noise;
+  // q = (s / V) / (1 + 4b/(pi V) s) w_g and r = -(s / V) / (1 + 3b/(pi V) s) v_g.
+  const double tr = 3.0 * span_ / (kPi * v);
+  f_.q_pole = f_.p_pole;
+  f_.q_scale = 1.0 / (v * tp);
+  f_.r_pole = std::exp(-dt / tr);
+  f_.r_scale = -1.0 / (v * tr);
 }
 
 const Gust& DrydenTurbulence::step(double dt, double airspeed, double height_agl) {
   if (!options_.enabled) return gust_;
-  const double v = std::max(airspeed, kMinAirspeed);
-  const DrydenParameters d = dryden_parameters(options_.severity, height_agl);
-  // White noise of two-sided intensity pi held over the step: with the specification's
-  // transfer functions this gives the specification's variances.
-  const double noise = std::sqrt(kPi / dt);
-
-  // u: first order, discretised exactly (variance sigma_u^2 at any step).
-  const double au = std::exp(-dt * v / d.scale_length.x());
-  u_ = au * u_ + d.sigma.x() * std::sqrt(1.0 - au * au) * normal();
-
+  update_filters(dt, std::max(airspeed, kMinAirspeed), height_agl);
+  u_ = f_.u_pole * u_ + f_.u_gain * normal();
   // v, w: K (1 + sqrt3 T s) / (1 + T s)^2 = K [sqrt3 + (1 - sqrt3) / (1 + T s)] / (1 + T s).
-  auto second_order = [&](double& s1, double& s2, double sigma, double length) {
-    const double k = sigma * std::sqrt(length / (kPi * v)) * noise * normal();
-    const double a = std::exp(-dt * v / length);
-    s1 = lag(s1, k, a);
-    s2 = lag(s2, std::sqrt(3.0) * k + (1.0 - std::sqrt(3.0)) * s1, a);
+  constexpr double kRoot3 = 1.7320508075688772;
+  auto second_order = [&](double& s1, double& s2, double gain, double pole) {
+    const double k = gain * normal();
+    s1 = lag(s1, k, pole);
+    s2 = lag(s2, kRoot3 * k + (1.0 - kRoot3) * s1, pole);
     return s2;
   };
-  const double vg = second_order(v1_, v2_, d.sigma.y(), d.scale_length.y());
-  const double wg = second_order(w1_, w2_, d.sigma.z(), d.scale_length.z());
-
-  // p: sigma_w sqrt(0.8 / V) (pi / 4b)^(1/6) / Lw^(1/3) / (1 + 4b/(pi V) s).
-  const double tp = 4.0 * span_ / (kPi * v);
-  const double kp = d.sigma.z() * std::sqrt(0.8 / v) * std::pow(kPi / (4.0 * span_), 1.0 / 6.0) /
-                    std::cbrt(d.scale_length.z());
-  p_ = lag(p_, kp * noise * normal(), std::exp(-dt / tp));
-  // q = (s / V) / (1 + 4b/(pi V) s) w_g and r = -(s / V) / (1 + 3b/(pi V) s) v_g.
-  const double tr = 3.0 * span_ / (kPi * v);
-  q_lag_ = lag(q_lag_, wg, std::exp(-dt / tp));
-  r_lag_ = lag(r_lag_, vg, std::exp(-dt / tr));
+  const double vg = second_order(v1_, v2_, f_.v_gain, f_.v_pole);
+  const double wg = second_order(w1_, w2_, f_.w_gain, f_.w_pole);
+  p_ = lag(p_, f_.p_gain * normal(), f_.p_pole);
+  q_lag_ = lag(q_lag_, wg, f_.q_pole);
+  r_lag_ = lag(r_lag_, vg, f_.r_pole);
   gust_.velocity_body = {u_, vg, wg};
-  gust_.rate_body = {p_, (wg - q_lag_) / (v * tp), -(vg - r_lag_) / (v * tr)};
+  gust_.rate_body = {p_, (wg - q_lag_) * f_.q_scale, (vg - r_lag_) * f_.r_scale};
   return gust_;
 }
 

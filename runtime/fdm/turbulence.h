@@ -42,7 +42,17 @@ class DrydenTurbulence {
  private:
   double normal();
 
+  // The discrete filters' coefficients, recomputed only when airspeed or height change by
+  // more than 0.1% (the spectra move by less than that; it saves a dozen exp/pow a step).
+  struct Filters {
+    double airspeed = -1, height = -1, dt = -1;
+    double u_pole = 0, u_gain = 0, v_pole = 0, v_gain = 0, w_pole = 0, w_gain = 0;
+    double p_pole = 0, p_gain = 0, q_pole = 0, q_scale = 0, r_pole = 0, r_scale = 0;
+  };
+  void update_filters(double dt, double airspeed, double height_agl);
+
   TurbulenceOptions options_;
+  Filters f_;
   double span_;
   std::uint64_t rng_;
   bool has_spare_ = false;

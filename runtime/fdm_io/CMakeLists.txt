@@ -1,6 +1,7 @@
 # The flight model's files at the edge: vehicle definitions and initial states (JSON) parsed
 # into runtime/fdm's typed structs. Kept apart so runtime/fdm itself depends on Eigen only.
 add_library(fvss_fdm_io
+  initial_state_file.cpp
   json_reader.cpp
   vehicle_file.cpp
 )
