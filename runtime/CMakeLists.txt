@@ -12,5 +12,5 @@ target_link_libraries(fvss_runtime
   PUBLIC fvss_formats fvss_fdm fvss_paging fvss_osg
   PRIVATE fvss_warnings Threads::Threads)
 
-add_executable(fvss-fly app/main.cpp)
-target_link_libraries(fvss-fly PRIVATE fvss_runtime fvss_version fvss_warnings CLI11::CLI11)
+add_executable(fvss-fly app/main.cpp app/fdm_command.cpp app/fdm_plots.cpp app/flight_recorder.cpp app/control_inputs.cpp)
+target_link_libraries(fvss-fly PRIVATE fvss_runtime fvss_fdm_io fvss_report fvss_version fvss_warnings CLI11::CLI11)

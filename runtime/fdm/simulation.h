@@ -134,6 +134,8 @@ struct Outputs {
   double ground_speed = 0;        // m/s
   double course = 0;              // rad, direction of the ground track
   double load_factor = 0;         // g along -z body (1 in level flight)
+  Eigen::Vector3d aero_force_body = Eigen::Vector3d::Zero();   // N
+  Eigen::Vector3d aero_moment_body = Eigen::Vector3d::Zero();  // N m about the centre of mass
   double air_density = 0, air_pressure = 0, air_temperature = 0, speed_of_sound = 0;
   double engine_rpm = 0;
   double engine_power = 0;        // W, shaft

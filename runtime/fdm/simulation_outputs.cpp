@@ -123,6 +123,8 @@ void Simulation::Impl::compute_outputs() {
   o.ground_speed = std::hypot(l.v_ned.x(), l.v_ned.y());
   o.course = o.ground_speed > 0 ? std::atan2(l.v_ned.y(), l.v_ned.x()) : o.euler.yaw;
   o.load_factor = -l.specific_force_body.z() / kStandardGravity;
+  o.aero_force_body = l.aero_force_body;
+  o.aero_moment_body = l.aero_moment_body;
   o.air_density = l.density;
   o.air_pressure = l.pressure;
   o.air_temperature = l.temperature;

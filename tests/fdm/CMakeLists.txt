@@ -1,3 +1,8 @@
 fvss_add_test(fdm_tests
-  SOURCES atmosphere_test.cpp checkcase_test.cpp fast_math_test.cpp rigid_body_test.cpp rotation_test.cpp simulation_test.cpp trim_test.cpp vehicle_file_test.cpp
+  SOURCES atmosphere_test.cpp checkcase_test.cpp fast_math_test.cpp rigid_body_test.cpp rotation_test.cpp
+          simulation_test.cpp trim_test.cpp vehicle_file_test.cpp
   LIBS fvss_fdm fvss_fdm_io)
+
+# `fvss-fly fdm` end to end (runs the executable, gnuplot for the figures).
+fvss_add_test(fdm_command_tests SOURCES fdm_command_test.cpp)
+add_dependencies(fdm_command_tests fvss-fly)
