@@ -36,7 +36,6 @@ add_library(fvss_pipeline
   build/tile_builder.cpp
   build/atomic_file.cpp
   build/progress.cpp
-  build/manifest_json.cpp
   build/build_output.cpp
   build/build_driver.cpp
   check/surface_grid.cpp

@@ -12,7 +12,7 @@
 #include "formats/tile_key.h"
 #include "pipeline/build/atomic_file.h"
 #include "pipeline/build/build_output.h"
-#include "pipeline/build/manifest_json.h"
+#include "formats/manifest_io.h"
 #include "pipeline/build/progress.h"
 #include "pipeline/build/sample_cache.h"
 #include "pipeline/build/tile_builder.h"
@@ -186,7 +186,7 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   report.source_samples = (plan->last_data_column + 1) * (plan->last_data_row + 1);
   std::error_code ec;
   fs::remove(root / kBuildStateDir / "samples.f32", ec);
-  if (Status w = write_file_atomically((root / kManifestFile).string(), manifest_to_json(report.manifest)); !w)
+  if (Status w = write_file_atomically((root / kManifestFile).string(), formats::write_manifest_json(report.manifest)); !w)
     return w.take_error();
   fs::remove_all(root / kBuildStateDir, ec);
   return report;

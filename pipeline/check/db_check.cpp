@@ -14,7 +14,7 @@
 #include "formats/tile_key.h"
 #include "pipeline/build/atomic_file.h"
 #include "pipeline/build/build_driver.h"
-#include "pipeline/build/manifest_json.h"
+#include "formats/manifest_io.h"
 #include "pipeline/build/progress.h"
 #include "pipeline/build/worker_pool.h"
 #include "pipeline/check/surface_grid.h"
@@ -148,7 +148,7 @@ Result<CheckReport> check_database(const std::string& dir, const CheckOptions& o
     if (fs::exists(root / kBuildStateDir, ec)) return Error{dir + " is an unfinished build (no manifest.json): finish it with fvss-db build --resume"};
     return Error{dir + " is not a database: " + text.error()};
   }
-  auto manifest = manifest_from_json(std::string(text->begin(), text->end()));
+  auto manifest = formats::parse_manifest_json(std::string(text->begin(), text->end()));
   if (!manifest) return Error{dir + "/manifest.json: " + manifest.error()};
   auto plan = plan_from_manifest(*manifest);
   if (!plan) return Error{dir + "/manifest.json: " + plan.error()};

@@ -8,7 +8,7 @@
 
 #include "pipeline/build/atomic_file.h"
 #include "pipeline/build/build_driver.h"
-#include "pipeline/build/manifest_json.h"
+#include "formats/manifest_io.h"
 #include "pipeline/check/db_check.h"
 #include "pipeline/ingest/open_surface.h"
 #include "pipeline/tool/commands.h"
@@ -32,7 +32,7 @@ int fail(const std::string& message) {
 Result<std::unique_ptr<ElevationSurface>> open_sources(const CheckCli& cli) {
   auto text = read_whole_file(cli.database + "/" + kManifestFile);
   if (!text) return Error{cli.database + " is not a database: " + text.error()};
-  auto m = manifest_from_json(std::string(text->begin(), text->end()));
+  auto m = formats::parse_manifest_json(std::string(text->begin(), text->end()));
   if (!m) return Error{cli.database + "/manifest.json: " + m.error()};
   SurfaceOptions o = cli.sources;
   o.frame = m->frame.proj_definition;

@@ -5,7 +5,7 @@
 
 #include "pipeline/build/atomic_file.h"
 #include "pipeline/build/build_driver.h"
-#include "pipeline/build/manifest_json.h"
+#include "formats/manifest_io.h"
 #include "pipeline/tool/commands.h"
 
 namespace fvss::pipeline::tool {
@@ -17,7 +17,7 @@ int run_info(const std::string& dir) {
     std::fprintf(stderr, "fvss-db: error: %s is not a database: %s\n", dir.c_str(), text.error().c_str());
     return 1;
   }
-  auto m = manifest_from_json(std::string(text->begin(), text->end()));
+  auto m = formats::parse_manifest_json(std::string(text->begin(), text->end()));
   if (!m) {
     std::fprintf(stderr, "fvss-db: error: %s/manifest.json: %s\n", dir.c_str(), m.error().c_str());
     return 1;

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "pipeline/build/atomic_file.h"
-#include "pipeline/build/manifest_json.h"
+#include "formats/manifest_io.h"
 #include "tests/bench/bench_inputs.h"
 
 namespace {
@@ -58,7 +58,7 @@ ChildRun run_child(std::vector<std::string> args) {
 std::uint64_t finest_triangles(const fs::path& db) {
   auto text = fvss::pipeline::read_whole_file((db / "manifest.json").string());
   if (!text) return 0;
-  auto m = fvss::pipeline::manifest_from_json(std::string(text->begin(), text->end()));
+  auto m = fvss::formats::parse_manifest_json(std::string(text->begin(), text->end()));
   return m ? m->levels.back().triangle_count : 0;
 }
 

@@ -38,7 +38,9 @@ AnalyticSurface::AnalyticSurface(double width_m, double height_m, double spacing
       info_.min_height_m = std::min(info_.min_height_m, height_(x, y));
       info_.max_height_m = std::max(info_.max_height_m, height_(x, y));
     }
-  info_.sources.push_back({"analytic", "", "formula"});
+  // No file backs a formula: the checksum field (64 hex digits, as the manifest requires) is
+  // all zeros, which no real file has.
+  info_.sources.push_back({"analytic", std::string(64, '0'), "formula"});
 }
 
 Result<pipeline::HeightGrid> AnalyticSurface::sample(const pipeline::GridWindow& w) const {
