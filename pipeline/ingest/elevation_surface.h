@@ -35,6 +35,7 @@ struct SurfaceInfo {
   // the nearest data, so borders stay continuous) but the build writes no tile wholly outside.
   double data_min_x_m = 0, data_min_y_m = 0, data_max_x_m = 0, data_max_y_m = 0;
   double native_spacing_m = 0;  // the sources' own post spacing in the frame (finest source)
+  // Range of the source samples in the region; synthetic detail can reach slightly beyond it.
   double min_height_m = 0, max_height_m = 0;
   bool synthetic_detail = false;
   // With synthetic detail: the size of the finest detail cells (the spacing asked for, or finer);

@@ -79,9 +79,13 @@ int SourceSampler::group_side(const SourceHandle& h, const GridWindow& window) c
   map_grid(h.mapper, plan_.lattice_step_m, {window.min_x_m, window.min_y_m, window.spacing_m, ic, jc, ic + 2, jc + 2}, px);
   const double per_post = std::max({std::abs(px.col[1] - px.col[0]), std::abs(px.row[1] - px.row[0]),
                                     std::abs(px.col[2] - px.col[0]), std::abs(px.row[2] - px.row[0])});
-  const double cells = detail_ ? kGroupDetailCells / std::ldexp(1.0, detail_->levels()) : kGroupPixels;
+  const double scale = detail_ ? std::ldexp(1.0, detail_->levels()) : 1.0;
+  const double cells = detail_ ? kGroupDetailCells : kGroupPixels;
   if (!std::isfinite(per_post) || per_post <= 0) return 64;
-  return static_cast<int>(std::clamp(std::floor(cells / per_post), 1.0, 4096.0));
+  // Sparse posts are sampled one by one: a group spanning them would compute every detail cell
+  // (or read every pixel) in between. Computing a cell costs about as much as copying 30 pixels.
+  if (per_post * scale > (detail_ ? 2.0 : 16.0)) return 1;
+  return static_cast<int>(std::clamp(std::floor(cells / (per_post * scale)), 1.0, 4096.0));
 }
 
 Status SourceSampler::sample(const GridWindow& window, const PostsOut& out) const {

@@ -133,39 +133,51 @@ Result<VoidFill> VoidFill::scan(const RawReader& read, long long width, long lon
   f.stored_level_ = k;
 
   CropStats s{std::numeric_limits<double>::max(), std::numeric_limits<double>::lowest(), 0, 0};
-  Level coarse;
-  coarse.value.reset({0, 0, f.level_w_[k], f.level_h_[k]});
-  coarse.weight.reset(coarse.value.rect);
-  f.void_blocks_.reset(coarse.value.rect);
+  f.void_blocks_.reset({0, 0, f.level_w_[k], f.level_h_[k]});
   const long long block = 1LL << k;
   const long long chunk_rows = std::max(block, kScanRows), chunk_cols = std::max(block * 64, kScanColumns);
-  std::vector<float> raw;
-  for (long long r0 = 0; r0 < height; r0 += chunk_rows)
-    for (long long c0 = 0; c0 < width; c0 += chunk_cols) {
-      const PixelRect rect{c0, r0, std::min(width, c0 + chunk_cols), std::min(height, r0 + chunk_rows)};
-      if (Status st = read(rect, raw); !st) return st.take_error();
-      const long long voids_before = s.voids;
-      accumulate_stats(rect, raw, inner, s);
-      Level base;
-      seed_level(rect, raw, base);
-      const Level up = pull_block(std::move(base), f.level_w_, f.level_h_, k);
-      for (long long r = up.value.rect.r0; r < up.value.rect.r1; ++r)
-        for (long long c = up.value.rect.c0; c < up.value.rect.c1; ++c) {
-          coarse.value.at(c, r) = up.value.at(c, r);
-          coarse.weight.at(c, r) = up.weight.at(c, r);
-        }
-      if (s.voids == voids_before) continue;
-      for (long long r = rect.r0; r < rect.r1; ++r)
-        for (long long c = rect.c0; c < rect.c1; ++c)
-          if (std::isnan(raw[static_cast<std::size_t>(r - rect.r0) * rect.width() + (c - rect.c0)]))
-            f.void_blocks_.at(c >> k, r >> k) = 1;
-    }
+  const auto for_each_chunk = [&](const std::function<void(const PixelRect&, const std::vector<float>&)>& visit) -> Status {
+    std::vector<float> raw;
+    for (long long r0 = 0; r0 < height; r0 += chunk_rows)
+      for (long long c0 = 0; c0 < width; c0 += chunk_cols) {
+        const PixelRect rect{c0, r0, std::min(width, c0 + chunk_cols), std::min(height, r0 + chunk_rows)};
+        if (Status st = read(rect, raw); !st) return st;
+        visit(rect, raw);
+      }
+    return Ok{};
+  };
+  // First pass: statistics and where the voids are. Most sources have none and stop here.
+  Status first = for_each_chunk([&](const PixelRect& rect, const std::vector<float>& raw) {
+    const long long voids_before = s.voids;
+    accumulate_stats(rect, raw, inner, s);
+    if (s.voids == voids_before) return;
+    for (long long r = rect.r0; r < rect.r1; ++r)
+      for (long long c = rect.c0; c < rect.c1; ++c)
+        if (std::isnan(raw[static_cast<std::size_t>(r - rect.r0) * rect.width() + (c - rect.c0)]))
+          f.void_blocks_.at(c >> k, r >> k) = 1;
+  });
+  if (!first) return first.take_error();
   *stats = s;
   f.has_voids_ = s.voids > 0;
   if (!f.has_voids_) {
     f.void_blocks_ = {};
     return f;
   }
+  // Second pass: the pulled level K.
+  Level coarse;
+  coarse.value.reset({0, 0, f.level_w_[k], f.level_h_[k]});
+  coarse.weight.reset(coarse.value.rect);
+  Status second = for_each_chunk([&](const PixelRect& rect, const std::vector<float>& raw) {
+    Level base;
+    seed_level(rect, raw, base);
+    const Level up = pull_block(std::move(base), f.level_w_, f.level_h_, k);
+    for (long long r = up.value.rect.r0; r < up.value.rect.r1; ++r)
+      for (long long c = up.value.rect.c0; c < up.value.rect.c1; ++c) {
+        coarse.value.at(c, r) = up.value.at(c, r);
+        coarse.weight.at(c, r) = up.weight.at(c, r);
+      }
+  });
+  if (!second) return second.take_error();
   // Pull the stored level up to the top, then push back down to K: only filled level K is kept.
   std::vector<Level> levels;
   levels.push_back(std::move(coarse));
