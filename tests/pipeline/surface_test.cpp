@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <atomic>
 #include <fstream>
+#include <thread>
 
 #include "pipeline/ingest/open_surface.h"
 #include "pipeline/ingest/source_georef.h"
@@ -188,4 +190,34 @@ TEST(SurfaceErrors, NotARasterAndTruncated) {
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.error().find("cut.tif"), std::string::npos) << s.error();
   EXPECT_EQ(s.error().find('\n'), std::string::npos);
+}
+
+TEST(Surface, ConcurrentWindowsGiveTheSameValuesAsOneThread) {
+  FVSS_SHARED_FILE_OR_SKIP(path, kSaintHelens);
+  SurfaceOptions o;
+  o.inputs = {path.string()};
+  auto s = open_or_fail(o);
+  ASSERT_TRUE(s);
+  const auto& info = s->info();
+  // Row strips of the data at 25 m, as the build's workers ask for them, 4 threads at once.
+  const int columns = 420, strips = 24, rows = 24;
+  const auto strip = [&](int k) {
+    return GridWindow{info.data_min_x_m, info.data_min_y_m + k * rows * 25.0, 25.0, columns, rows};
+  };
+  std::vector<std::vector<float>> alone(strips), together(strips);
+  for (int k = 0; k < strips; ++k) alone[k] = s->sample(strip(k)).value().heights_m;
+  std::vector<std::thread> workers;
+  std::atomic<int> next{0};
+  std::atomic<bool> failed{false};
+  for (int t = 0; t < 4; ++t)
+    workers.emplace_back([&] {
+      for (int k = next++; k < strips; k = next++) {
+        auto g = s->sample(strip(k));
+        if (!g) failed = true;
+        else together[k] = std::move(g->heights_m);
+      }
+    });
+  for (auto& w : workers) w.join();
+  ASSERT_FALSE(failed);
+  for (int k = 0; k < strips; ++k) EXPECT_EQ(together[k], alone[k]) << "strip " << k;
 }
