@@ -75,7 +75,7 @@ Result<Prepared> prepare_sources(const std::vector<SourceGeoref>& georefs, const
   return p;
 }
 
-Result<SurfaceInfo> describe_surface(const Region& region, const Prepared& p, const DetailOptions& detail) {
+Result<SurfaceInfo> describe_surface(const Region& region, const Prepared& p) {
   SurfaceInfo info;
   info.frame = region.frame;
   info.data_min_x_m = p.data.min_x;
@@ -99,7 +99,6 @@ Result<SurfaceInfo> describe_surface(const Region& region, const Prepared& p, co
     if (!sha) return sha.take_error();
     info.sources.push_back({sp.georef.path, *sha, sp.georef.driver});
   }
-  (void)detail;
   return info;
 }
 
@@ -131,7 +130,7 @@ Result<std::unique_ptr<ElevationSurface>> open_surface(const SurfaceOptions& opt
   if (!region) return region.take_error();
   auto prepared = prepare_sources(*georefs, *region, options.detail);
   if (!prepared) return prepared.take_error();
-  auto info = describe_surface(*region, *prepared, options.detail);
+  auto info = describe_surface(*region, *prepared);
   if (!info) return info.take_error();
   return std::unique_ptr<ElevationSurface>(
       std::make_unique<MosaicSurface>(std::move(info.value()), std::move(prepared->samplers)));

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <memory>
 
+#include "pipeline/ingest/dted_cells.h"
 #include "pipeline/ingest/open_surface.h"
 #include "pipeline/ingest/raster_probe.h"
 #include "tests/pipeline/test_rasters.h"
@@ -182,4 +183,49 @@ TEST(Convert, BadInputsAndOutputsAreOneLineAndLeaveNothing) {
     EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
   }
   EXPECT_TRUE(only(dir, 1)) << "only the bad input remains: no output, no temporary";
+}
+
+TEST(Convert, DtedCellGridsFollowTheLatitudeZones) {
+  // MIL-PRF-89020B: longitude posts thin out towards the poles (x1 below 50, x2 to 70, x3 to 75,
+  // x4 to 80, x6 beyond), for every level; GDAL's writer checks the same rule.
+  using fvss::pipeline::dted_columns;
+  using fvss::pipeline::dted_rows;
+  EXPECT_EQ(dted_rows(0), 121);
+  EXPECT_EQ(dted_rows(1), 1201);
+  EXPECT_EQ(dted_rows(2), 3601);
+  EXPECT_EQ(dted_columns(1, 41), 1201);
+  EXPECT_EQ(dted_columns(1, 49), 1201);
+  EXPECT_EQ(dted_columns(1, 50), 601);
+  EXPECT_EQ(dted_columns(1, 69), 601);
+  EXPECT_EQ(dted_columns(1, 70), 401);
+  EXPECT_EQ(dted_columns(1, 75), 301);
+  EXPECT_EQ(dted_columns(1, 80), 201);
+  EXPECT_EQ(dted_columns(2, -51), 1801);
+  EXPECT_EQ(dted_columns(0, 85), 21);
+}
+
+TEST(Convert, HighLatitudeDtedCellHasHalfTheColumns) {
+  const auto dir = fvss::test::scratch_dir("convert_dted_north");
+  const std::string src = (dir / "norway.tif").string(), out = (dir / "norway.dt0").string();
+  auto r = run_process(FVSS_DB_EXE, {"synth", "-o", src, "--size", "300", "--spacing", "150", "--centre", "60.5,10.5"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_process(FVSS_DB_EXE, {"convert", src, out, "--bounds", "10,60,11,61"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto p = fvss::pipeline::probe_raster(out);
+  ASSERT_TRUE(p.ok()) << p.error();
+  EXPECT_EQ(p->height_px, 121);
+  EXPECT_EQ(p->width_px, 61) << "60 N: one longitude post every 60\" at level 0";
+  auto s = surface_of({out}, "10.2,60.2,10.8,60.8");
+  ASSERT_TRUE(s);
+  auto t = surface_of({src}, "10.2,60.2,10.8,60.8");
+  ASSERT_TRUE(t);
+  // Level 0 posts are 0.5 x 0.9 km apart here against 150 m source samples: the DTED cell is a
+  // smoothed copy; its mean height over the region agrees with the source's to a few metres.
+  const auto& i = t->info();
+  auto a = s->sample({i.data_min_x_m, i.data_min_y_m, 500, 60, 120});
+  auto b = t->sample({i.data_min_x_m, i.data_min_y_m, 500, 60, 120});
+  ASSERT_TRUE(a.ok() && b.ok());
+  double da = 0, db = 0;
+  for (std::size_t k = 0; k < a->heights_m.size(); ++k) da += a->heights_m[k], db += b->heights_m[k];
+  EXPECT_NEAR(da / a->heights_m.size(), db / b->heights_m.size(), 5.0);
 }
