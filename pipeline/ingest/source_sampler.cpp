@@ -83,8 +83,11 @@ int SourceSampler::group_side(const SourceHandle& h, const GridWindow& window) c
   const double cells = detail_ ? kGroupDetailCells : kGroupPixels;
   if (!std::isfinite(per_post) || per_post <= 0) return 64;
   // Sparse posts are sampled one by one: a group spanning them would compute every detail cell
-  // (or read every pixel) in between. Computing a cell costs about as much as copying 30 pixels.
-  if (per_post * scale > (detail_ ? 2.0 : 16.0)) return 1;
+  // (or read every pixel) in between. With detail, a lone post costs its cone of ancestors,
+  // about 8 cells a level, against (cells per post)^2 cells a post in a dense group.
+  const double cells_per_post = per_post * scale;
+  const bool sparse = detail_ ? cells_per_post * cells_per_post > 8.0 * (detail_->levels() + 1) : cells_per_post > 16.0;
+  if (sparse) return 1;
   return static_cast<int>(std::clamp(std::floor(cells / (per_post * scale)), 1.0, 4096.0));
 }
 
