@@ -1,18 +1,121 @@
 // fvss-fly: the runtime's command-line entry. Parses the command line and runs the viewer or
 // a measurement; any failure is one line on stderr with a non-zero exit.
+//   fvss-fly CONFIG.json                                  fly in a window
+//   fvss-fly CONFIG.json --screenshot F --after S         fly S simulated seconds, write F, exit
+//   fvss-fly CONFIG.json --screenshot F --screenshot-views chase,cockpit [--csv FLIGHT.csv]
+//   fvss-fly CONFIG.json --benchmark-frames N --report-json R.json
+//   fvss-fly fdm ...                                     the flight model alone (fdm_command.h)
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cstdio>
+#include <iostream>
+#include <sstream>
 #include <string>
 
+#include "runtime/app/app_config.h"
 #include "runtime/app/fdm_command.h"
+#include "runtime/app/flight_viewer.h"
+#include "runtime/app/run_modes.h"
+
+namespace {
+
+struct FlyCli {
+  std::string config;
+  std::string database;
+  std::string view;
+  std::string screenshot;
+  std::string screenshot_views;
+  std::string csv;
+  std::string report_json;
+  std::string joystick = "/dev/input/js0";
+  double after_s = -1;
+  double frame_step_s = 1.0 / 30;
+  int benchmark_frames = 0;
+};
+
+int fail(const std::string& message) {
+  std::string line = message;
+  std::replace(line.begin(), line.end(), '\n', ' ');
+  std::fprintf(stderr, "fvss-fly: error: %s\n", line.c_str());
+  return 1;
+}
+
+fvss::Result<std::vector<fvss::app::ViewMode>> parse_views(const std::string& list) {
+  std::vector<fvss::app::ViewMode> views;
+  std::stringstream s(list);
+  for (std::string name; std::getline(s, name, ',');) {
+    const auto mode = fvss::app::view_mode_from_name(name);
+    if (!mode) return fvss::Error{"--screenshot-views: '" + name + "' is not a view (chase, cockpit, tower, free)"};
+    views.push_back(*mode);
+  }
+  return views;
+}
+
+int run(const FlyCli& cli) {
+  if (cli.config.empty()) return fail("a configuration file is required (see fvss-fly --help)");
+  auto config = fvss::app::load_app_config(cli.config);
+  if (!config) return fail(config.error());
+  if (!cli.database.empty()) config->database = cli.database;
+  if (!cli.view.empty()) {
+    const auto mode = fvss::app::view_mode_from_name(cli.view);
+    if (!mode) return fail("--view: '" + cli.view + "' is not a view (chase, cockpit, tower, free)");
+    config->view.initial = *mode;
+  }
+  auto views = parse_views(cli.screenshot_views);
+  if (!views) return fail(views.error());
+  if (!views->empty() && cli.screenshot.empty()) return fail("--screenshot-views needs --screenshot FILE");
+  const bool benchmark = cli.benchmark_frames > 0;
+  if (benchmark && cli.report_json.empty()) return fail("--benchmark-frames needs --report-json FILE");
+  const bool scripted = !cli.screenshot.empty() || cli.after_s >= 0;
+
+  fvss::app::ViewerOptions options;
+  options.joystick_device = cli.joystick;
+  options.record_csv = !cli.csv.empty();
+  options.warn = [](const std::string& line) { std::fprintf(stderr, "fvss-fly: warning: %s\n", line.c_str()); };
+  auto viewer = fvss::app::FlightViewer::create(*config, options);
+  if (!viewer) return fail(viewer.error());
+
+  fvss::Status status = fvss::Ok{};
+  if (benchmark) {
+    status = fvss::app::run_benchmark(**viewer, {cli.benchmark_frames, cli.report_json});
+  } else if (scripted) {
+    fvss::app::ScriptedRun run;
+    run.after_s = std::max(cli.after_s, 0.0);
+    run.frame_step_s = cli.frame_step_s;
+    if (!cli.screenshot.empty()) run.screenshot = cli.screenshot;
+    run.views = *views;
+    if (!cli.csv.empty()) run.csv = cli.csv;
+    status = fvss::app::run_scripted(**viewer, run);
+  } else {
+    status = fvss::app::run_interactive(**viewer);
+    if (status && !cli.csv.empty()) status = (*viewer)->recorder()->write(cli.csv);
+  }
+  if (!status) return fail(status.error());
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"fvss-fly: flies an aircraft over an FVSS terrain database", "fvss-fly"};
   app.set_version_flag("--version", std::string("fvss-fly ") + FVSS_VERSION);
-  std::string config_path;
-  app.add_option("config", config_path, "Application configuration (JSON)");
+  FlyCli cli;
+  app.add_option("config", cli.config, "Application configuration (JSON, data/configs/README.md)");
+  app.add_option("--database", cli.database, "Database directory (overrides the configuration's)");
+  app.add_option("--view", cli.view, "Initial view: chase, cockpit, tower or free");
+  app.add_option("--screenshot", cli.screenshot, "Fly, write this PNG, exit");
+  app.add_option("--after", cli.after_s, "Simulated seconds to fly before the screenshot (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--screenshot-views", cli.screenshot_views,
+                 "Views to screenshot, comma-separated (chase,cockpit): FILE-<view>.png each");
+  app.add_option("--csv", cli.csv, "Write the flight's CSV (one row per flight-model step)");
+  app.add_option("--frame-step", cli.frame_step_s, "Simulated seconds per frame of a scripted run (default 1/30)")
+      ->check(CLI::Range(0.001, 1.0));
+  app.add_option("--benchmark-frames", cli.benchmark_frames, "Fly this many frames in real time and report")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--report-json", cli.report_json, "Where --benchmark-frames writes its figures");
+  app.add_option("--joystick", cli.joystick, "Joystick device (default /dev/input/js0; absent is fine)");
   const fvss::app::FdmCommand fdm(app);
   try {
     app.parse(argc, argv);
@@ -26,10 +129,5 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (fdm.selected()) return fdm.run();
-  if (config_path.empty()) {
-    std::fprintf(stderr, "fvss-fly: error: a configuration file is required (see fvss-fly --help)\n");
-    return 2;
-  }
-  std::fprintf(stderr, "fvss-fly: error: %s: the viewer is not built yet (issue 5)\n", config_path.c_str());
-  return 1;
+  return run(cli);
 }

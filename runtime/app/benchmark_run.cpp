@@ -1,0 +1,93 @@
+// fvss-fly CONFIG --benchmark-frames N --report-json FILE: from a cold start (nothing loaded),
+// flies N frames in real time and reports the time from the process's start to the first frame
+// with terrain and to the first complete view, and the frame-time distribution while flying
+// (frames after the first complete view): median, p90, p99, max, and the frames over twice the
+// median, split by whether the pager was busy in them.
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "runtime/app/process_memory.h"
+#include "runtime/app/run_modes.h"
+#include "runtime/report/csv_table.h"
+
+namespace fvss::app {
+namespace {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double at = p * (v.size() - 1);
+  const auto i = static_cast<std::size_t>(at);
+  return i + 1 < v.size() ? v[i] + (v[i + 1] - v[i]) * (at - i) : v.back();
+}
+
+struct FrameSample {
+  double ms = 0;
+  bool paging = false;  // tiles were loading, queued or compiling, or the drawn set changed
+};
+
+}  // namespace
+
+Status run_benchmark(FlightViewer& viewer, const BenchmarkRun& run) {
+  std::vector<FrameSample> flying;
+  double first_terrain_s = -1, view_complete_s = -1;
+  std::uint64_t peak_rss = 0;
+  std::size_t peak_resident = 0, last_drawn = 0;
+  double last = now_s();
+  for (int i = 0; i < run.frames && !viewer.done(); ++i) {
+    const double start = now_s();
+    viewer.frame(i == 0 ? 0 : start - last);
+    last = start;
+    const double ms = (now_s() - start) * 1000;
+    const TerrainStatus t = viewer.terrain().status();
+    if (first_terrain_s < 0 && t.tiles_drawn > 0) first_terrain_s = process_age_s();
+    const bool was_complete = view_complete_s >= 0;
+    if (!was_complete && t.view_complete) view_complete_s = process_age_s();
+    if (was_complete)
+      flying.push_back({ms, t.tiles_loading > 0 || t.tiles_queued > 0 || t.tiles_drawn != last_drawn});
+    last_drawn = t.tiles_drawn;
+    peak_resident = std::max(peak_resident, t.tiles_resident);
+    peak_rss = std::max(peak_rss, resident_set_bytes());
+  }
+  std::vector<double> all;
+  for (const FrameSample& f : flying) all.push_back(f.ms);
+  const double median = percentile(all, 0.5);
+  int over = 0, over_paging = 0, paging_frames = 0;
+  for (const FrameSample& f : flying) {
+    paging_frames += f.paging;
+    if (f.ms > 2 * median) {
+      ++over;
+      over_paging += f.paging;
+    }
+  }
+  nlohmann::ordered_json j;
+  j["frames"] = viewer.frame_count();
+  j["frames_flying"] = flying.size();
+  j["start_to_first_terrain_frame_s"] = first_terrain_s;
+  j["start_to_complete_view_s"] = view_complete_s;
+  j["frame_ms"] = {{"median", median}, {"p90", percentile(all, 0.9)}, {"p99", percentile(all, 0.99)},
+                   {"max", all.empty() ? 0.0 : *std::max_element(all.begin(), all.end())}};
+  j["frames_over_twice_median"] = over;
+  j["frames_with_paging"] = paging_frames;
+  j["frames_with_paging_over_twice_median"] = over_paging;
+  j["flight_time_s"] = viewer.flight().time();
+  j["tiles_resident_peak"] = peak_resident;
+  j["tiles_failed"] = viewer.terrain().status().tiles_failed;
+  j["rss_peak_mib"] = peak_rss / 1048576.0;
+  if (auto s = report::write_file_atomically(run.report_json, j.dump(2) + "\n"); !s) return s;
+  std::printf("start to first terrain frame %.3f s, to complete view %.3f s; flying %zu frames: median %.1f ms, "
+              "p99 %.1f ms, max %.1f ms; %d over twice the median (%d while paging, of %d paging frames)\n",
+              first_terrain_s, view_complete_s, flying.size(), median, percentile(all, 0.99),
+              all.empty() ? 0.0 : *std::max_element(all.begin(), all.end()), over, over_paging, paging_frames);
+  return Ok{};
+}
+
+}  // namespace fvss::app

@@ -1,0 +1,338 @@
+#include "runtime/app/flight_viewer.h"
+
+#include <osg/GraphicsContext>
+#include <osgUtil/IncrementalCompileOperation>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+
+#include "formats/geo_frame.h"
+#include "runtime/app/flight_setup.h"
+#include "runtime/app/process_memory.h"
+#include "runtime/fdm_io/vehicle_file.h"
+#include "runtime/scene/frames.h"
+
+namespace fvss::app {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Fog hides the terrain beyond about 1.3 visibilities; the far plane stops a little after.
+double far_plane(const WeatherConfig& w) { return std::clamp(w.visibility_m * 1.6, 20000.0, 250000.0); }
+
+paging::ViewCamera paging_camera(const scene::CameraPose& p, double aspect, int height_px, double far_m) {
+  paging::ViewCamera c;
+  c.position_m = {p.eye.x(), p.eye.y(), p.eye.z()};
+  c.forward = paging::Vec3{p.forward.x(), p.forward.y(), p.forward.z()}.normalized();
+  c.up = paging::Vec3{p.up.x(), p.up.y(), p.up.z()}.normalized();
+  c.vertical_fov_rad = p.vertical_fov;
+  c.aspect = aspect;
+  c.viewport_height_px = height_px;
+  c.near_m = p.near_m;
+  c.far_m = far_m;
+  return c;
+}
+
+}  // namespace
+
+class FlightViewer::UpdateCallback : public osg::NodeCallback {
+ public:
+  explicit UpdateCallback(FlightViewer* viewer) : viewer_(viewer) {}
+  void operator()(osg::Node* node, osg::NodeVisitor* nv) override {
+    viewer_->update();
+    traverse(node, nv);
+  }
+
+ private:
+  FlightViewer* viewer_;
+};
+
+Result<std::unique_ptr<FlightViewer>> FlightViewer::create(const AppConfig& config, const ViewerOptions& options) {
+  std::unique_ptr<FlightViewer> v(new FlightViewer);
+  v->config_ = config;
+  v->options_ = options;
+  v->start_s_ = v->last_frame_s_ = now_s();
+  auto terrain = TerrainLayer::open(config.database, config.paging, options.warn);
+  if (!terrain) return Error{"database " + config.database.string() + ": " + terrain.error()};
+  v->terrain_ = std::move(*terrain);
+  auto vehicle = fdm_io::load_vehicle_file(config.aircraft.vehicle);
+  if (!vehicle) return Error{"aircraft: " + vehicle.error()};
+  auto setup = make_flight_setup(config, v->terrain_->manifest());
+  if (!setup) return setup.take_error();
+  auto flight = Flight::create(*vehicle, std::move(*setup), v->terrain_->flight_model_terrain());
+  if (!flight) return flight.take_error();
+  v->flight_ = std::move(*flight);
+  v->controls_ = v->flight_->pilot_controls();
+  if (options.record_csv) {
+    v->recorder_ = std::make_unique<FlightLog>(formats::GeoFrame(v->terrain_->manifest().frame),
+                                                    v->flight_->setup().grid_convergence);
+    FlightLog* recorder = v->recorder_.get();
+    Flight* f = v->flight_.get();
+    v->flight_->on_step([recorder, f](const fdm::Outputs& o) { recorder->record(o, f->simulation().autopilot().status()); });
+    recorder->record(v->flight_->outputs(), v->flight_->simulation().autopilot().status());
+  }
+  v->build_scene(config);
+  if (auto s = v->open_window(config); !s) return s.take_error();
+  v->joystick_ = Joystick::open(options.joystick_device);
+  v->set_view(config.view.initial);
+  return v;
+}
+
+FlightViewer::~FlightViewer() {
+  // The viewer's threads and contexts go before the scene they draw.
+  if (viewer_) viewer_->setDone(true);
+  viewer_ = nullptr;
+}
+
+void FlightViewer::build_scene(const AppConfig& config) {
+  const formats::Manifest& m = terrain_->manifest();
+  const formats::GeoFrame frame(m.frame);
+  const formats::FramePoint start{flight_->setup().initial.east, flight_->setup().initial.north};
+  const formats::GeoPoint start_geo = frame.inverse(start);
+  scene::EnvironmentSettings env;
+  env.sun = scene::solar_position(config.weather.time_unix_s, start_geo.latitude_deg, start_geo.longitude_deg);
+  env.grid_convergence = flight_->setup().grid_convergence;
+  env.visibility_m = config.weather.visibility_m;
+  if (config.weather.clouds) {
+    env.cloud_base_msl_m = config.weather.clouds->base_msl_m;
+    env.cloud_coverage = config.weather.clouds->coverage;
+  }
+  env.sky_radius_m = far_plane(config.weather) * 0.8;
+  environment_ = std::make_unique<scene::Environment>(env);
+  hud_ = std::make_unique<scene::Hud>();
+  aircraft_ = new osg::MatrixTransform;
+  aircraft_->setName("fvss aircraft");
+
+  root_ = new osg::Group;
+  root_->setName("fvss scene");
+  root_->addChild(environment_->node());
+  root_->addChild(terrain_->node());
+  root_->addChild(aircraft_);
+  root_->addChild(hud_->camera());
+  root_->setUpdateCallback(new UpdateCallback(this));
+  root_->getOrCreateStateSet();
+
+  chase_ = scene::ChaseCamera(config.view.chase.distance_m, config.view.chase.height_m);
+  if (config.view.tower.place) {
+    const formats::FramePoint t = frame_point(*config.view.tower.place, frame);
+    tower_eye_ = osg::Vec3d(t.x_m, t.y_m, 0);
+  } else {
+    // Beside the start: 1 km ahead and 1.5 km to the right of the initial heading.
+    const double h = flight_->setup().initial.heading;
+    tower_eye_ = osg::Vec3d(start.x_m + 1000 * std::sin(h) + 1500 * std::cos(h),
+                            start.y_m + 1000 * std::cos(h) - 1500 * std::sin(h), 0);
+  }
+  tower_eye_.z() = std::max(m.min_height_m, 0.0) + config.view.tower.height_agl_m;
+}
+
+Status FlightViewer::open_window(const AppConfig& config) {
+  if (!std::getenv("DISPLAY")) return Error{"no X display (DISPLAY is unset): run under Xvfb, e.g. xvfb-run -a fvss-fly ..."};
+  osg::ref_ptr<osg::GraphicsContext::Traits> traits = new osg::GraphicsContext::Traits;
+  traits->readDISPLAY();
+  traits->setUndefinedScreenDetailsToDefaultScreen();
+  int width = config.window.width_px, height = config.window.height_px;
+  if (config.window.fullscreen) {
+    osg::GraphicsContext::WindowingSystemInterface* wsi = osg::GraphicsContext::getWindowingSystemInterface();
+    unsigned w = 0, h = 0;
+    if (wsi) wsi->getScreenResolution(*traits, w, h);
+    if (w && h) width = static_cast<int>(w), height = static_cast<int>(h);
+  }
+  traits->x = 0;
+  traits->y = 0;
+  traits->width = width;
+  traits->height = height;
+  traits->windowDecoration = !config.window.fullscreen;
+  traits->doubleBuffer = true;
+  traits->red = traits->green = traits->blue = 8;
+  traits->alpha = 8;
+  traits->depth = 24;
+  traits->windowName = "fvss-fly: " + (config.name.empty() ? config.source.filename().string() : config.name);
+  osg::ref_ptr<osg::GraphicsContext> gc = osg::GraphicsContext::createGraphicsContext(traits.get());
+  if (!gc) return Error{"could not open a " + std::to_string(width) + "x" + std::to_string(height) +
+                        " OpenGL window on display " + std::getenv("DISPLAY")};
+
+  viewer_ = new osgViewer::Viewer;
+  viewer_->setThreadingModel(osgViewer::Viewer::SingleThreaded);
+  viewer_->setLightingMode(osg::View::NO_LIGHT);  // the sun is the light
+  viewer_->setKeyEventSetsDone(osgGA::GUIEventAdapter::KEY_Escape);
+  osg::Camera* camera = viewer_->getCamera();
+  camera->setGraphicsContext(gc.get());
+  camera->setViewport(0, 0, width, height);
+  camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
+  camera->setDrawBuffer(GL_BACK);
+  camera->setReadBuffer(GL_BACK);
+  capture_ = new scene::ScreenCapture;
+  camera->setFinalDrawCallback(capture_.get());
+  environment_->apply(*root_->getOrCreateStateSet(), *camera);
+  keyboard_ = new Keyboard;
+  viewer_->addEventHandler(keyboard_.get());
+  viewer_->setIncrementalCompileOperation(new osgUtil::IncrementalCompileOperation);
+  viewer_->setSceneData(root_.get());
+  viewer_->realize();
+  if (!viewer_->isRealized()) return Error{"the OpenGL window could not be realized"};
+  terrain_->set_incremental_compile(viewer_->getIncrementalCompileOperation());
+  return Ok{};
+}
+
+void FlightViewer::set_view(ViewMode mode) {
+  if (mode == ViewMode::kFree && view_ != ViewMode::kFree) free_.place(last_camera_);
+  if (mode == ViewMode::kChase) chase_.reset();
+  view_ = mode;
+}
+
+void FlightViewer::frame(double flight_dt_s) {
+  const double t = now_s();
+  wall_dt_ = t - last_frame_s_;
+  last_frame_s_ = t;
+  pending_flight_dt_ = flight_dt_s;
+  viewer_->frame(t - start_s_);
+  frame_ms_ = (now_s() - t) * 1000;
+  ++frames_;
+  if (pending_screenshot_) {
+    osg::ref_ptr<osg::Image> image = capture_->take();
+    const Status written = image ? scene::write_png(*image, *pending_screenshot_) : Status(Error{"nothing was drawn"});
+    message_ = written ? "saved " + pending_screenshot_->string() : written.error();
+    message_until_s_ = now_s() + 2;
+    pending_screenshot_.reset();
+  }
+}
+
+Status FlightViewer::screenshot(const std::filesystem::path& path) {
+  capture_->arm();
+  frame(0);
+  osg::ref_ptr<osg::Image> image = capture_->take();
+  if (!image) return Error{"the frame for " + path.string() + " could not be read back"};
+  return scene::write_png(*image, path);
+}
+
+void FlightViewer::update() {
+  keyboard_->update(std::min(wall_dt_, 0.1), controls_);
+  if (joystick_ && !joystick_->poll(controls_)) joystick_.reset();
+  handle(keyboard_->take());
+  flight_->set_pilot_controls(controls_);
+  flight_->advance(pending_flight_dt_);
+  pending_flight_dt_ = 0;
+
+  const fdm::Pose pose = flight_->pose();
+  const scene::AircraftPlacement placement{scene::db_from_ned(pose.position_ned), scene::db_from_body(pose.q_body_to_ned)};
+  aircraft_->setMatrix(osg::Matrixd::rotate(scene::db_from_model(pose.q_body_to_ned)) *
+                       osg::Matrixd::translate(placement.position));
+  aircraft_->setNodeMask(view_ == ViewMode::kCockpit ? 0u : ~0u);
+
+  const scene::CameraPose camera = camera_pose(placement, wall_dt_);
+  last_camera_ = camera;
+  osg::Camera* cam = viewer_->getCamera();
+  const osg::Viewport* vp = cam->getViewport();
+  const double aspect = vp->width() / vp->height(), far_m = far_plane(config_.weather);
+  cam->setViewMatrix(scene::view_matrix(camera));
+  cam->setProjectionMatrixAsPerspective(camera.vertical_fov / kDeg, aspect, camera.near_m, far_m);
+
+  const fdm::Outputs& o = flight_->outputs();
+  const double yaw_rate = (o.omega_body.y() * std::sin(o.euler.roll) + o.omega_body.z() * std::cos(o.euler.roll)) /
+                          std::max(std::cos(o.euler.pitch), 0.1);
+  terrain_->update(now_s() - start_s_, paging_camera(camera, aspect, static_cast<int>(vp->height()), far_m),
+                   scene::db_from_ned(o.v_ned), -yaw_rate);
+  environment_->follow(camera.eye);
+  update_hud(camera);
+}
+
+void FlightViewer::handle(const ViewerCommands& c) {
+  for (Command command : c.commands) {
+    switch (command) {
+      case Command::kReset:
+        if (auto s = flight_->reset(); !s && options_.warn) options_.warn(s.error());
+        controls_ = flight_->pilot_controls();
+        chase_.reset();
+        break;
+      case Command::kPause: flight_->set_paused(!flight_->paused()); break;
+      case Command::kAutopilot: flight_->set_autopilot(!flight_->autopilot_engaged()); break;
+      case Command::kNextView: set_view(static_cast<ViewMode>((static_cast<int>(view_) + 1) % kViewModeCount)); break;
+      case Command::kToggleHud: hud_visible_ = !hud_visible_; break;
+      case Command::kQuit: quit_ = true; break;
+      case Command::kScreenshot: {
+        const auto path = options_.screenshot_folder / ("fvss-" + std::to_string(frames_) + ".png");
+        capture_->arm();
+        pending_screenshot_ = path;
+        break;
+      }
+    }
+  }
+  if (c.view) set_view(*c.view);
+  if (view_ == ViewMode::kFree) {
+    free_.look(c.look_yaw, c.look_pitch);
+    free_.move(c.move_forward, c.move_right, c.move_up);
+  }
+}
+
+scene::CameraPose FlightViewer::camera_pose(const scene::AircraftPlacement& a, double dt) {
+  const double fov = config_.view.vertical_fov;
+  switch (view_) {
+    case ViewMode::kChase: return chase_.update(a, dt, fov);
+    case ViewMode::kCockpit: {
+      const Eigen::Vector3d& e = config_.aircraft.pilot_eye_body;
+      return scene::cockpit_camera(a, osg::Vec3d(e.x(), e.y(), e.z()), fov);
+    }
+    case ViewMode::kTower:
+      if (!tower_on_ground_)
+        if (const auto h = terrain_->height_at(tower_eye_.x(), tower_eye_.y())) {
+          tower_eye_.z() = *h + config_.view.tower.height_agl_m;
+          tower_on_ground_ = true;
+        }
+      return scene::tower_camera(tower_eye_, a, fov);
+    case ViewMode::kFree: return free_.pose(fov);
+  }
+  return last_camera_;
+}
+
+void FlightViewer::update_hud(const scene::CameraPose&) {
+  hud_->camera()->setNodeMask(hud_visible_ ? ~0u : 0u);
+  if (!hud_visible_) return;
+  const fdm::Outputs& o = flight_->outputs();
+  const double convergence = flight_->setup().grid_convergence;
+  scene::FlightInformation f;
+  f.true_airspeed_km_h = o.airspeed * 3.6;
+  f.equivalent_airspeed_km_h = o.equivalent_airspeed * 3.6;
+  f.altitude_msl_m = o.altitude;
+  f.height_agl_m = o.height_agl;
+  f.vertical_speed_m_s = o.vertical_speed;
+  f.heading_deg = std::fmod((o.euler.yaw + convergence) / kDeg + 720.0, 360.0);
+  f.pitch = o.euler.pitch;
+  f.roll = o.euler.roll;
+  f.alpha_deg = o.alpha / kDeg;
+  f.beta_deg = o.beta / kDeg;
+  f.mach = o.mach;
+  f.dynamic_pressure_pa = o.dynamic_pressure;
+  f.throttle = o.controls.throttle;
+  f.rpm = o.engine_rpm;
+  const double flaps_full = flight_->simulation().vehicle().surfaces.flaps_full;
+  f.flaps = flaps_full > 0 ? o.surfaces.flaps / flaps_full : 0;
+  f.gear = o.gear.empty() ? 0 : o.gear.front().extension;
+  f.brakes = o.controls.brake_left > 0 || o.controls.brake_right > 0;
+  f.autopilot = flight_->autopilot_summary();
+  f.time_s = o.time;
+
+  const TerrainStatus t = terrain_->status();
+  scene::SystemInformation s;
+  s.frame_ms = frame_ms_;
+  s.tiles_resident = t.tiles_resident;
+  s.tiles_loading = t.tiles_loading;
+  s.tiles_queued = t.tiles_queued;
+  s.resident_mib = t.resident_bytes / 1048576.0;
+  s.rss_mib = resident_set_bytes() / 1048576.0;
+  s.view = view_mode_name(view_);
+
+  std::string message;
+  if (o.crashed) message = "CRASH: " + o.crash_detail + "  -  press R to reset";
+  else if (flight_->paused()) message = "PAUSED (P)";
+  else if (now_s() < message_until_s_) message = message_;
+  const osg::Viewport* vp = viewer_->getCamera()->getViewport();
+  hud_->update(static_cast<int>(vp->width()), static_cast<int>(vp->height()), f, s, view_ == ViewMode::kCockpit, message);
+}
+
+}  // namespace fvss::app
