@@ -40,6 +40,7 @@ endfunction()
 
 add_subdirectory(formats)
 add_subdirectory(fdm)
+add_subdirectory(app)
 add_subdirectory(pipeline)
 add_subdirectory(runtime)
 add_subdirectory(tools)

@@ -103,6 +103,7 @@ ViewConfig view(ObjectReader r) {
   const int mode = r.choice("initial", {"chase", "cockpit", "tower", "free"}, 0);
   v.initial = static_cast<ViewMode>(mode);
   v.vertical_fov = r.number_or("vertical_fov_deg", v.vertical_fov / kDeg, Range{5, 120}) * kDeg;
+  v.cockpit_vertical_fov = r.number_or("cockpit_vertical_fov_deg", v.cockpit_vertical_fov / kDeg, Range{5, 120}) * kDeg;
   if (auto c = r.optional_object("chase")) {
     v.chase.distance_m = c->number_or("distance_m", v.chase.distance_m, Range{1, 2000});
     v.chase.height_m = c->number_or("height_m", v.chase.height_m, Range{-500, 2000});

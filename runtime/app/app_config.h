@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,7 +73,8 @@ struct TowerConfig {
 
 struct ViewConfig {
   ViewMode initial = ViewMode::kChase;
-  double vertical_fov = 0.7854;  // rad (45 deg)
+  double vertical_fov = std::numbers::pi / 4;          // rad (45 deg): chase, tower and free views
+  double cockpit_vertical_fov = std::numbers::pi / 3;  // rad (60 deg): the pilot sees wider
   ChaseConfig chase;
   TowerConfig tower;
 };

@@ -1,7 +1,8 @@
 // One flight of the configured aircraft: the flight model stepping at its own fixed rate,
 // decoupled from the frame rate. Each frame the viewer hands over the elapsed time; whole steps
 // are taken and the remainder carried, and the pose drawn is interpolated between the last two
-// steps at that remainder (the fixed-timestep accumulator). The ground under the gear comes from
+// steps at that remainder (the fixed-timestep accumulator), so what is drawn lags the model by
+// less than one step and moves smoothly at any frame rate. The ground under the gear comes from
 // the terrain-height function (the loaded terrain). A crash freezes the aircraft until reset().
 #pragma once
 

@@ -276,7 +276,7 @@ scene::CameraPose FlightViewer::camera_pose(const scene::AircraftPlacement& a, d
     case ViewMode::kChase: return chase_.update(a, dt, fov);
     case ViewMode::kCockpit: {
       const Eigen::Vector3d& e = config_.aircraft.pilot_eye_body;
-      return scene::cockpit_camera(a, osg::Vec3d(e.x(), e.y(), e.z()), fov);
+      return scene::cockpit_camera(a, osg::Vec3d(e.x(), e.y(), e.z()), config_.view.cockpit_vertical_fov);
     }
     case ViewMode::kTower:
       if (!tower_on_ground_)

@@ -72,7 +72,11 @@ int run(const FlyCli& cli) {
   fvss::app::ViewerOptions options;
   options.joystick_device = cli.joystick;
   options.record_csv = !cli.csv.empty();
-  options.warn = [](const std::string& line) { std::fprintf(stderr, "fvss-fly: warning: %s\n", line.c_str()); };
+  // The pager's lines already begin with "warning: ".
+  options.warn = [](const std::string& line) {
+    const bool labelled = line.rfind("warning: ", 0) == 0;
+    std::fprintf(stderr, "fvss-fly: %s%s\n", labelled ? "" : "warning: ", line.c_str());
+  };
   auto viewer = fvss::app::FlightViewer::create(*config, options);
   if (!viewer) return fail(viewer.error());
 

@@ -60,9 +60,9 @@ CameraPose ChaseCamera::update(const AircraftPlacement& a, double dt, double fov
 }
 
 CameraPose cockpit_camera(const AircraftPlacement& a, const osg::Vec3d& eye_body, double fov) {
-  constexpr double kLookDown = 4.0 * kPi / 180;
+  constexpr double kLookDown = 6.0 * kPi / 180;
   const osg::Vec3d forward_body(std::cos(kLookDown), 0, std::sin(kLookDown));  // z down: below the axis
-  const osg::Vec3d up_body(-std::sin(kLookDown), 0, -std::cos(kLookDown));
+  const osg::Vec3d up_body(std::sin(kLookDown), 0, -std::cos(kLookDown));
   CameraPose p;
   p.eye = a.position + a.body_to_db * eye_body;
   p.forward = a.body_to_db * forward_body;
@@ -76,7 +76,7 @@ CameraPose tower_camera(const osg::Vec3d& tower_eye, const AircraftPlacement& a,
   constexpr double kAircraftSize_m = 10, kFraction = 0.125;
   const double distance = (a.position - tower_eye).length();
   const double fov = std::clamp(2 * std::atan(kAircraftSize_m / (2 * kFraction * std::max(distance, 1.0))),
-                                2.0 * kPi / 180, widest_fov);
+                                0.5 * kPi / 180, widest_fov);
   return looking_at(tower_eye, a.position, fov, 2.0);
 }
 

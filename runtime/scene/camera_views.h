@@ -44,7 +44,7 @@ class ChaseCamera {
   bool initialised_ = false;
 };
 
-// `eye_body`: the pilot's eye from the reference point, body axes. Looks 4 degrees below the
+// `eye_body`: the pilot's eye from the reference point, body axes. Looks 6 degrees below the
 // body axis, over the glare shield, as a seated pilot does.
 CameraPose cockpit_camera(const AircraftPlacement& aircraft, const osg::Vec3d& eye_body, double vertical_fov);
 

@@ -76,7 +76,7 @@ void Hud::update(int width, int height, const FlightInformation& f, const System
   labels_.clear();
   words_.clear();
   const float w = static_cast<float>(width), h = static_cast<float>(height);
-  float panel = 0.26f * h;
+  float panel = 0.21f * h;
   if (cockpit) {
     panel = draw_cockpit_frame(frame_, w, h);
   } else {

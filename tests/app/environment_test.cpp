@@ -1,0 +1,127 @@
+// The environment's physics and its promises: the sun where astronomy puts it, fog that reaches
+// the visibility's contrast threshold at the visibility, a sky whose horizon is the fog's colour,
+// clouds covering the fraction asked for and tiling without a seam.
+#include <gtest/gtest.h>
+
+#include <osg/Geometry>
+
+#include <cmath>
+
+#include "runtime/app/app_config.h"
+#include "runtime/scene/cloud_layer.h"
+#include "runtime/scene/sky_colors.h"
+#include "runtime/scene/sky_dome.h"
+#include "runtime/scene/solar_position.h"
+
+namespace fvss::scene {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180;
+
+double utc(const char* iso) { return *app::parse_iso8601_utc_seconds(iso); }
+
+// Meeus' low-accuracy solar position is good to 0.01 deg; 0.05 deg allows for the neglected
+// difference between UT and TT and for the test's own minute grid.
+constexpr double kAngleTolerance = 0.05 * kDeg;
+
+TEST(SolarPosition, DeclinationAtTheEquinoxAndTheSolstice) {
+  // 2024 March equinox 03:06 UTC, June solstice 20:51 UTC (US Naval Observatory, "Earth's
+  // Seasons and Apsides"); the obliquity of the ecliptic in 2024 is 23.436 deg.
+  EXPECT_NEAR(solar_position(utc("2024-03-20T03:06:00Z"), 41.8, 123.4).declination, 0, kAngleTolerance);
+  EXPECT_NEAR(solar_position(utc("2024-06-20T20:51:00Z"), 41.8, 123.4).declination, 23.436 * kDeg, kAngleTolerance);
+}
+
+TEST(SolarPosition, NoonOverShenyangAtTheSolstice) {
+  // Scan 2024-06-21 01:00-07:00 UTC by minutes for the highest sun.
+  const double start = utc("2024-06-21T01:00:00Z");
+  double best_t = start, best_el = -1;
+  for (int minute = 0; minute < 360; ++minute) {
+    const double t = start + 60.0 * minute;
+    const double el = solar_position(t, 41.8, 123.4).elevation;
+    if (el > best_el) best_el = el, best_t = t;
+  }
+  const SolarPosition noon = solar_position(best_t, 41.8, 123.4);
+  // At local noon the sun stands 90 - latitude + declination high, due south.
+  EXPECT_NEAR(noon.elevation, (90 - 41.8) * kDeg + noon.declination, kAngleTolerance);
+  EXPECT_NEAR(noon.azimuth, 180 * kDeg, 0.5 * kDeg);  // one minute of time moves it ~0.3 deg
+  // Noon comes 123.4 / 15 hours before 12:00 UTC, later by the equation of time (-1.7 min on
+  // 21 June): 03:48 UTC, within the minute grid.
+  EXPECT_NEAR((best_t - utc("2024-06-21T00:00:00Z")) / 60, 3 * 60 + 48, 1.5);
+}
+
+TEST(SolarPosition, MorningSunIsInTheEastAndNightIsBelowTheHorizon) {
+  const SolarPosition morning = solar_position(utc("2024-06-21T06:00:00+08:00"), 41.8, 123.4);
+  EXPECT_GT(morning.elevation, 0);
+  EXPECT_GT(morning.azimuth, 45 * kDeg);
+  EXPECT_LT(morning.azimuth, 90 * kDeg);  // summer sunrise is north of east
+  EXPECT_LT(solar_position(utc("2024-06-21T00:00:00+08:00"), 41.8, 123.4).elevation, -20 * kDeg);
+}
+
+TEST(Fog, ReachesTheContrastThresholdAtTheVisibility) {
+  for (double visibility : {500.0, 8000.0, 30000.0}) {
+    const double d = fog_density_exp2(visibility);
+    // OpenGL's exp2 fog factor is the fraction of the object's colour left: 5 % at the visibility.
+    EXPECT_NEAR(std::exp(-std::pow(d * visibility, 2)), 0.05, 1e-12);
+    EXPECT_GT(std::exp(-std::pow(d * visibility * 0.5, 2)), 0.45);  // half the visibility: clearly seen
+  }
+}
+
+TEST(SkyDome, HorizonRingHasExactlyTheFogColour) {
+  const SkyColors colors = sky_colors(30 * kDeg, 20000);
+  const osg::Vec3 sun(0.0f, 0.8f, 0.6f);
+  osg::ref_ptr<osg::MatrixTransform> dome = make_sky_dome(colors, sun, 40000);
+  auto* geometry = dome->getChild(0)->asGeometry();
+  ASSERT_NE(geometry, nullptr);
+  const auto* vertices = static_cast<const osg::Vec3Array*>(geometry->getVertexArray());
+  const auto* rgba = static_cast<const osg::Vec4Array*>(geometry->getColorArray());
+  int on_horizon = 0;
+  for (std::size_t i = 0; i < vertices->size(); ++i) {
+    if (std::abs((*vertices)[i].z()) > 1e-3f) continue;
+    ++on_horizon;
+    EXPECT_EQ((*rgba)[i], osg::Vec4(colors.horizon, 1.0f)) << i;
+  }
+  EXPECT_GT(on_horizon, 60);  // a whole ring
+}
+
+TEST(SkyColors, DayIsBrightAndBlueNightIsDark) {
+  const SkyColors day = sky_colors(50 * kDeg, 40000), night = sky_colors(-30 * kDeg, 40000);
+  EXPECT_GT(day.zenith.z(), day.zenith.x() + 0.2f);  // blue overhead
+  EXPECT_GT(day.sun_diffuse.length(), 1.0f);
+  EXPECT_EQ(night.sun_diffuse, osg::Vec3(0, 0, 0));
+  EXPECT_LT(night.horizon.length(), 0.15f);
+  // Haze whitens the horizon: less saturated at 5 km than at 60 km.
+  const SkyColors hazy = sky_colors(50 * kDeg, 5000);
+  auto saturation = [](const osg::Vec3& c) { return std::max({c.x(), c.y(), c.z()}) - std::min({c.x(), c.y(), c.z()}); };
+  EXPECT_LT(saturation(hazy.horizon), saturation(sky_colors(50 * kDeg, 60000).horizon));
+}
+
+double covered_fraction(const osg::Image& image) {
+  int covered = 0;
+  for (int i = 0; i < image.s() * image.t(); ++i) covered += image.data()[i * 4 + 3] >= 128;
+  return covered / double(image.s() * image.t());
+}
+
+TEST(CloudLayer, CoversTheFractionAskedFor) {
+  for (double coverage : {0.1, 0.35, 0.8}) {
+    const osg::ref_ptr<osg::Image> image = make_cloud_image(128, coverage, 7);
+    // The threshold is the quantile of the noise; the soft edge moves the 50 % alpha contour a
+    // little, so the covered fraction is within 0.08 of the coverage.
+    EXPECT_NEAR(covered_fraction(*image), coverage, 0.08) << coverage;
+  }
+  EXPECT_EQ(covered_fraction(*make_cloud_image(64, 0.0, 7)), 0.0);
+}
+
+TEST(CloudLayer, TilesWithoutASeam) {
+  const osg::ref_ptr<osg::Image> image = make_cloud_image(128, 0.5, 3);
+  auto alpha = [&](int i, int j) { return double(image->data()[(j * image->s() + i) * 4 + 3]); };
+  // The step across the wrap (last column to first) is no larger than steps inside the image.
+  double wrap = 0, inside = 0;
+  for (int j = 0; j < image->t(); ++j) {
+    wrap += std::abs(alpha(image->s() - 1, j) - alpha(0, j));
+    inside += std::abs(alpha(image->s() / 2, j) - alpha(image->s() / 2 - 1, j));
+  }
+  EXPECT_LT(wrap, 2.0 * inside + 1.0);
+}
+
+}  // namespace
+}  // namespace fvss::scene
