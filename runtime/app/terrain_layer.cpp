@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <vector>
 
-#include "runtime/paging/database_loader.h"
 #include "runtime/paging/prediction.h"
 #include "runtime/terrain/terrain_scene.h"
 
@@ -12,8 +11,6 @@ namespace fvss::app {
 Result<std::unique_ptr<TerrainLayer>> TerrainLayer::open(const std::filesystem::path& database,
                                                          const PagingConfig& paging,
                                                          std::function<void(const std::string&)> warn) {
-  auto db = paging::open_paged_database(database);
-  if (!db) return db.take_error();
   paging::PagerOptions options;
   options.policy = paging.policy == PagingPolicy::kReactive ? paging::PagerPolicy::kReactive
                                                             : paging::PagerPolicy::kPredictive;
@@ -21,9 +18,10 @@ Result<std::unique_ptr<TerrainLayer>> TerrainLayer::open(const std::filesystem::
   options.selection.max_pixel_error = paging.max_pixel_error;
   options.workers = paging.workers;
   options.warn = std::move(warn);
-  auto scene = std::make_unique<terrain::TerrainScene>(std::move(db->layout), std::move(db->loader), std::move(options));
-  return std::unique_ptr<TerrainLayer>(
-      new TerrainLayer(std::move(db->manifest), std::move(scene), paging.prediction_horizon_s));
+  auto scene = terrain::TerrainScene::open(database, std::move(options));
+  if (!scene) return scene.take_error();
+  formats::Manifest manifest = (*scene)->manifest();
+  return std::unique_ptr<TerrainLayer>(new TerrainLayer(std::move(manifest), std::move(*scene), paging.prediction_horizon_s));
 }
 
 TerrainLayer::TerrainLayer(formats::Manifest manifest, std::unique_ptr<terrain::TerrainScene> scene, double horizon_s)

@@ -48,9 +48,11 @@ fs::path write_hills(const fs::path& dir) {
   return path;
 }
 
+// Each test builds its own (ctest runs every test in its own process, in parallel): 1 s.
 const fs::path& database() {
   static const fs::path db = [] {
-    const fs::path dir = scratch_dir("fly_database");
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const fs::path dir = scratch_dir("fly_database_" + test);
     const auto r = run_process(FVSS_DB_EXE, {"build", write_hills(dir).string(), "--source-crs", "EPSG:4326",
                                              "--spacing", "40", "-o", (dir / "hills").string(), "-q"});
     EXPECT_EQ(r.exit_code, 0) << r.err;
