@@ -19,7 +19,7 @@ DEBIAN_PACKAGES := \
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test bench sanitize fuzz demo clean
+.PHONY: all deps build test bench sanitize fuzz demo demo-database demo-fly clean FORCE
 
 all: build
 
@@ -73,9 +73,61 @@ fuzz: deps
 	  if [ $$status != 0 ]; then tail -n 40 $$log; echo "make fuzz: $$f found a defect (see $$log)"; exit 1; fi; \
 	done
 
+# The demo (the main job): the Shenyang region from ETOPO5 through the paper's chain (ETOPO5 ->
+# .img -> .dem -> database with detail synthesis to 30 m posts), then the paper's experiment
+# (3000 m, 250 km/h) flown over it: in a window when there is a display, otherwise headless
+# under Xvfb, writing the chase, cockpit and tower screenshots and the flight's CSV.
+ETOPO5        ?= /usr/share/ferret-vis/data/etopo5.cdf
+DEMO_BOUNDS   ?= 123.15,41.55,123.95,42.05
+DEMO_CROP     ?= 122.9,41.3,124.2,42.3
+DEMO_SPACING  ?= 30
+DEMO_SECONDS  ?= 60
+DEMO_CONFIG   ?= data/configs/shenyang.json
+DEMO_WORK     ?= out/db/work
+DEMO_DB       ?= out/db/shenyang
+DEMO_OUT      ?= out/demo
+FVSS_DB       := $(BUILD)/pipeline/fvss-db
+FVSS_FLY      := $(BUILD)/runtime/fvss-fly
+XVFB_RUN      := xvfb-run -a -s "-screen 0 1280x720x24"
+DEMO_BUILD_OPTIONS := --bounds $(DEMO_BOUNDS) --detail --spacing $(DEMO_SPACING) --detail-spacing $(DEMO_SPACING) --name shenyang
+
 demo: deps
 	$(MAKE) build
-	@echo "make demo: the Shenyang flight is not built yet (issues 4 and 5 add it)"
+	$(MAKE) demo-database
+	$(MAKE) demo-fly
+
+demo-database: $(DEMO_DB)/manifest.json
+
+# ETOPO5 cropped to the region (with a margin) as ERDAS Imagine, then as a USGS DEM: the
+# paper's .img -> .dem step, each a real file of its format that the next step reads.
+$(DEMO_WORK)/shenyang.img: $(ETOPO5) $(FVSS_DB)
+	@mkdir -p $(DEMO_WORK)
+	$(FVSS_DB) convert $(ETOPO5) $@ --source-crs EPSG:4326 --bounds $(DEMO_CROP)
+
+$(DEMO_WORK)/shenyang.dem: $(DEMO_WORK)/shenyang.img $(FVSS_DB)
+	$(FVSS_DB) convert $< $@
+
+# The build's options are an input too: the stamp is rewritten only when they change.
+$(DEMO_WORK)/build-options: FORCE
+	@mkdir -p $(DEMO_WORK)
+	@echo '$(DEMO_BUILD_OPTIONS)' | cmp -s - $@ || echo '$(DEMO_BUILD_OPTIONS)' > $@
+
+# The manifest is written last, so its presence means a complete database.
+$(DEMO_DB)/manifest.json: $(DEMO_WORK)/shenyang.dem $(DEMO_WORK)/build-options $(FVSS_DB)
+	rm -rf $(DEMO_DB)
+	$(FVSS_DB) build $< -o $(DEMO_DB) $(DEMO_BUILD_OPTIONS)
+
+demo-fly:
+	@mkdir -p $(DEMO_OUT)
+	@if [ -n "$$DISPLAY" ]; then \
+	  echo "make demo: flying in a window (keys: see README.md; Esc quits); the flight's CSV goes to $(DEMO_OUT)/flight.csv"; \
+	  $(FVSS_FLY) $(DEMO_CONFIG) --database $(DEMO_DB) --csv $(DEMO_OUT)/flight.csv; \
+	else \
+	  echo "make demo: no display: flying $(DEMO_SECONDS) s headless under Xvfb into $(DEMO_OUT)/"; \
+	  $(XVFB_RUN) $(FVSS_FLY) $(DEMO_CONFIG) --database $(DEMO_DB) --after $(DEMO_SECONDS) --frame-step 0.1 \
+	    --screenshot $(DEMO_OUT)/shenyang.png --screenshot-views chase,cockpit,tower --csv $(DEMO_OUT)/flight.csv && \
+	  echo "make demo: wrote $(DEMO_OUT)/shenyang-chase.png, shenyang-cockpit.png, shenyang-tower.png, flight.csv"; \
+	fi
 
 clean:
 	rm -rf $(BUILD) $(SAN_BUILD) $(FUZZ_BUILD)
