@@ -19,7 +19,7 @@ DEBIAN_PACKAGES := \
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test bench sanitize fuzz demo demo-database demo-fly clean FORCE
+.PHONY: all deps build test bench bench-fly sanitize fuzz demo demo-database demo-fly clean FORCE
 
 all: build
 
@@ -44,9 +44,18 @@ test: deps
 	$(MAKE) build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-# Benchmarks run one at a time so they do not compete for the cores they measure.
+# Benchmarks run one at a time so they do not compete for the cores they measure. The viewer's
+# (first frame with terrain, frame times while flying under Xvfb at 1280x720) fly the demo's
+# database, FLY_BENCH_RUNS times FLY_BENCH_FRAMES frames.
+FLY_BENCH_RUNS   ?= 5
+FLY_BENCH_FRAMES ?= 600
 bench: build
 	cmake --build $(BUILD) --target bench -j 1
+	$(MAKE) bench-fly
+
+bench-fly:
+	$(MAKE) demo-database
+	tests/bench/fly_bench.sh $(FVSS_FLY) $(DEMO_CONFIG) $(DEMO_DB) $(BUILD)/bench-fly $(FLY_BENCH_RUNS) $(FLY_BENCH_FRAMES)
 
 sanitize: deps
 	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFVSS_SANITIZE=ON $(CMAKE_ARGS)
