@@ -77,7 +77,7 @@ void FlightModel::derivatives(double t, const StateVector& x, const StepInputs& 
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
   if (!legs_.empty()) {
-    BodyKinematics k{l.c_ned_body, l.geodetic.altitude, v_body, l.omega_earth_body};
+    const BodyKinematics k = body_kinematics(l.c_ned_body, l.geodetic.altitude, v_body, l.omega_earth_body);
     for (std::size_t i = 0; i < legs_.size(); ++i) {
       const GearLeg& leg = vehicle_.gear[i];
       if (leg.retractable) gear_extension += in.gear_extension[i] * retractable_share_;
@@ -88,7 +88,7 @@ void FlightModel::derivatives(double t, const StateVector& x, const StepInputs& 
       }
       const double brake = leg.brake == BrakeSide::kLeft ? in.brake_left
                            : leg.brake == BrakeSide::kRight ? in.brake_right : 0.0;
-      wl = wheel_load(leg, legs_[i], k, in.terrain_height[i], brake, leg.steerable ? in.steering : 0.0);
+      wl = wheel_load(leg, legs_[i], k, in.terrain_height[i], brake, leg.steerable ? in.steering : Eigen::Vector2d::UnitX());
       force += wl.force_body;
       moment += wl.moment_body;
     }

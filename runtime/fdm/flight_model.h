@@ -27,7 +27,7 @@ struct StepInputs {
   double throttle = 0;
   bool ignition = true;
   double brake_left = 0, brake_right = 0;  // 0..1
-  double steering = 0;                      // rad, nose wheel
+  Eigen::Vector2d steering = Eigen::Vector2d::UnitX();  // (cos, sin) of the nose wheel's angle
   Eigen::Vector3d wind_ned = Eigen::Vector3d::Zero();        // m/s, velocity of the air mass
   Eigen::Vector3d gust_body = Eigen::Vector3d::Zero();       // m/s, turbulence, body axes
   Eigen::Vector3d gust_rate_body = Eigen::Vector3d::Zero();  // rad/s, turbulence rotation

@@ -2,7 +2,8 @@
 // Each wheel's contact point is tested against the terrain height under it (held for the
 // step); the normal force k d + c d' acts along the local vertical and never pulls; friction
 // acts in the wheel's rolling and sideways directions on the ground plane, viscous below a
-// small slip speed (so a wheel at rest has no chatter) and Coulomb above it.
+// small slip speed (so a wheel at rest has no chatter) and Coulomb above it. Everything is
+// computed in body axes, the local vertical expressed there, so a wheel costs dot products.
 #pragma once
 
 #include <Eigen/Core>
@@ -14,11 +15,18 @@ namespace fvss::fdm {
 
 // Where the body is and how it moves, Earth-relative.
 struct BodyKinematics {
-  Eigen::Matrix3d c_ned_body = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d down_body = Eigen::Vector3d::UnitZ();   // the local vertical (down), body axes
   double altitude = 0;                                    // m MSL of the centre of mass
   Eigen::Vector3d v_body = Eigen::Vector3d::Zero();       // m/s, Earth-relative, body axes
   Eigen::Vector3d omega_body = Eigen::Vector3d::Zero();   // rad/s, relative to the Earth
 };
+
+// The kinematics of a body with attitude C_ned_body (down = its third row).
+inline BodyKinematics body_kinematics(const Eigen::Matrix3d& c_ned_body, double altitude,
+                                      const Eigen::Vector3d& v_body = Eigen::Vector3d::Zero(),
+                                      const Eigen::Vector3d& omega_body = Eigen::Vector3d::Zero()) {
+  return {c_ned_body.row(2).transpose(), altitude, v_body, omega_body};
+}
 
 struct WheelLoad {
   Eigen::Vector3d force_body = Eigen::Vector3d::Zero();   // N
@@ -30,11 +38,14 @@ struct WheelLoad {
 // The slip speed below which friction is viscous, m/s.
 inline constexpr double kFrictionSlipSpeed = 0.2;
 
-// r_body: the contact point relative to the centre of mass. brake 0..1, steering in rad.
+// r_body: the contact point relative to the centre of mass. brake 0..1; steering is the
+// wheel's rolling direction in body axes, (cos, sin) of its steering angle.
 WheelLoad wheel_load(const GearLeg& leg, const Eigen::Vector3d& r_body, const BodyKinematics& k,
-                     double terrain_height, double brake, double steering);
+                     double terrain_height, double brake, const Eigen::Vector2d& steering);
 
 // Height of a point of the body above the terrain height given (negative: below ground).
-double point_height(const Eigen::Vector3d& r_body, const BodyKinematics& k, double terrain_height);
+inline double point_height(const Eigen::Vector3d& r_body, const BodyKinematics& k, double terrain_height) {
+  return k.altitude - k.down_body.dot(r_body) - terrain_height;
+}
 
 }  // namespace fvss::fdm

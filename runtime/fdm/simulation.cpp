@@ -116,7 +116,8 @@ void Simulation::Impl::fill_inputs() {
   inputs.ignition = c.ignition;
   inputs.brake_left = c.brake_left;
   inputs.brake_right = c.brake_right;
-  inputs.steering = steering_angle_of(c, vehicle.surfaces);
+  const double steering = steering_angle_of(c, vehicle.surfaces);
+  inputs.steering = {std::cos(steering), std::sin(steering)};
   inputs.wind_ned = options.wind_ned;
   inputs.gust_body = s.turbulence.gust().velocity_body;
   inputs.gust_rate_body = s.turbulence.gust().rate_body;

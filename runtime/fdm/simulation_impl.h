@@ -13,6 +13,12 @@ namespace fvss::fdm {
 
 struct EventState {
   bool on_ground = false;
+  // While airborne: the lowest wheel's height above the terrain and the sink rate, so the sink
+  // at the instant of contact can be extrapolated (the step that sees contact has already
+  // been slowed by the gear).
+  double wheel_gap = -1;  // m; < 0: unknown (terrain not sampled)
+  double sink = 0;        // m/s down
+  double sink_rate_change = 0;  // m/s^2 down
   bool touchdown = false;  // during the last step
   std::optional<Touchdown> last_touchdown;
   bool crashed = false;

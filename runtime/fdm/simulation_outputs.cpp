@@ -31,7 +31,10 @@ void Simulation::Impl::detect_events(const Loads& l) {
                                                           vehicle.gear[i].stroke));
   }
   if (contact && !e.on_ground) {
-    const double sink = l.v_ned.z();
+    // From the last airborne state down to the ground at its acceleration, or what this state shows.
+    const double v2 = e.sink * e.sink + 2 * e.sink_rate_change * e.wheel_gap;
+    const double extrapolated = e.wheel_gap >= 0 && e.sink > 0 && v2 > 0 ? std::sqrt(v2) : 0.0;
+    const double sink = std::max(l.v_ned.z(), extrapolated);
     e.touchdown = true;
     e.last_touchdown = Touchdown{s.time, sink, l.aero.airspeed, std::hypot(l.v_ned.x(), l.v_ned.y())};
     if (sink > vehicle.limits.max_sink_rate)
@@ -39,8 +42,19 @@ void Simulation::Impl::detect_events(const Loads& l) {
                    format("touched down sinking at %.2f m/s, beyond the gear's %.2f m/s", sink, vehicle.limits.max_sink_rate));
   }
   e.on_ground = contact;
+  e.wheel_gap = -1;
+  e.sink = l.v_ned.z();
+  e.sink_rate_change = (l.c_ned_body * l.specific_force_body).z() + l.gravity;
+  if (!contact) {
+    const BodyKinematics at = body_kinematics(l.c_ned_body, l.geodetic.altitude);
+    for (int i = 0; i < model.leg_count(); ++i)
+      if (inputs.gear_extension[i] >= 1.0 && !std::isnan(inputs.terrain_height[i])) {
+        const double gap = point_height(model.leg_position(i), at, inputs.terrain_height[i]);
+        e.wheel_gap = e.wheel_gap < 0 ? gap : std::min(e.wheel_gap, gap);
+      }
+  }
 
-  BodyKinematics k{l.c_ned_body, l.geodetic.altitude, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  const BodyKinematics k = body_kinematics(l.c_ned_body, l.geodetic.altitude);
   const auto& points = model.structure_positions();
   for (std::size_t i = 0; i < points.size(); ++i)
     if (!std::isnan(structure_terrain[i]) && point_height(points[i], k, structure_terrain[i]) < 0)

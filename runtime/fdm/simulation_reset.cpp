@@ -198,7 +198,7 @@ Status Simulation::reset(const InitialState& st) {
   const std::optional<double> ground = m.options.terrain ? m.options.terrain(local.north, local.east) : std::nullopt;
   if (ground && std::isfinite(*ground)) {
     m.model.kinematics(0, x, m.kin);
-    BodyKinematics k{m.kin.c_ned_body, m.kin.geodetic.altitude, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    const BodyKinematics k = body_kinematics(m.kin.c_ned_body, m.kin.geodetic.altitude);
     double lowest = point_height(Eigen::Vector3d::Zero(), k, *ground);
     for (int i = 0; i < m.model.leg_count(); ++i)
       lowest = std::min(lowest, point_height(m.model.leg_position(i), k, *ground) + m.vehicle.gear[i].stroke);
