@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "runtime/fdm/fast_math.h"
+
 namespace fvss::fdm {
 namespace {
 constexpr double kAlphaFilterTime = 2.0;  // s: the pitch command uses a smoothed alpha
@@ -15,6 +17,7 @@ void Autopilot::hold_altitude(double altitude) {
 }
 
 void Autopilot::hold_heading(double heading) {
+  if (!status_.heading_hold) roll_integral_ = 0;
   status_.heading_hold = true;
   status_.route = false;
   status_.target_heading = wrap_pi(heading);
@@ -34,6 +37,7 @@ void Autopilot::follow_route(const std::vector<Waypoint>& route) {
   leg_start_set_ = false;
   if (!status_.route) return;
   hold_altitude(route_.front().altitude);
+  if (!status_.heading_hold) roll_integral_ = 0;
   status_.heading_hold = true;
   if (route_.front().airspeed > 0) hold_airspeed(route_.front().airspeed);
 }
@@ -44,6 +48,20 @@ void Autopilot::release_airspeed() { status_.airspeed_hold = false; }
 void Autopilot::disengage() {
   status_ = AutopilotStatus{};
   route_.clear();
+}
+
+double Autopilot::turn_lead(const AutopilotSensors& s) const {
+  const int next = status_.waypoint + 1;
+  if (next >= static_cast<int>(route_.size())) return 0;
+  const Waypoint& a = route_[status_.waypoint];
+  const Waypoint& b = route_[next];
+  const Eigen::Vector2d in = Eigen::Vector2d(a.north, a.east) - leg_start_;
+  const Eigen::Vector2d out(b.north - a.north, b.east - a.east);
+  if (in.norm() < 1 || out.norm() < 1) return 0;
+  const double turn = std::abs(wrap_pi(fast_atan2(out.y(), out.x()) - fast_atan2(in.y(), in.x())));
+  const double radius = s.airspeed * s.airspeed / (s.gravity * std::tan(std::max(gains_.max_roll, 0.05)));
+  // Beyond ~150 deg the lead grows past any sensible distance: fly over the waypoint instead.
+  return turn < 2.6 ? radius * std::tan(turn / 2) : 0.0;
 }
 
 void Autopilot::advance_route(const AutopilotSensors& s) {
@@ -58,7 +76,8 @@ void Autopilot::advance_route(const AutopilotSensors& s) {
     const Eigen::Vector2d leg = target - leg_start_;
     const double along = leg.norm() > 1 ? (here - leg_start_).dot(leg.normalized()) : leg.norm();
     status_.distance_to_waypoint = (target - here).norm();
-    const bool reached = status_.distance_to_waypoint < gains_.waypoint_radius || along >= leg.norm();
+    const double lead = std::max(gains_.waypoint_radius, turn_lead(s));
+    const bool reached = status_.distance_to_waypoint < lead || along >= leg.norm();
     if (!reached || status_.route_complete) break;
     if (status_.waypoint + 1 >= static_cast<int>(route_.size())) {
       status_.route_complete = true;  // keeps the last leg's course and altitude
@@ -76,8 +95,8 @@ void Autopilot::advance_route(const AutopilotSensors& s) {
   const Eigen::Vector2d d = leg.normalized();
   const Eigen::Vector2d off = here - leg_start_;
   status_.cross_track_error = d.x() * off.y() - d.y() * off.x();
-  const double leg_course = std::atan2(d.y(), d.x());
-  status_.target_heading = wrap_pi(leg_course - std::atan2(status_.cross_track_error, gains_.route_lookahead));
+  const double leg_course = fast_atan2(d.y(), d.x());
+  status_.target_heading = wrap_pi(leg_course - fast_atan2(status_.cross_track_error, gains_.route_lookahead));
 }
 
 double Autopilot::pitch_axis(const AutopilotSensors& s, double dt, double k) {
@@ -94,14 +113,18 @@ double Autopilot::pitch_axis(const AutopilotSensors& s, double dt, double k) {
   return k * (g.pitch * error + g.pitch_integral * pitch_integral_ - g.pitch_rate * s.omega_body.y());
 }
 
-void Autopilot::lateral_axes(const AutopilotSensors& s, double /*dt*/, double k, Controls& c) {
+void Autopilot::lateral_axes(const AutopilotSensors& s, double dt, double k, Controls& c) {
   const AutopilotGains& g = gains_;
   const double ground_speed = std::sqrt(s.v_ned.x() * s.v_ned.x() + s.v_ned.y() * s.v_ned.y());
   // On a route the target is a ground track: crab into the wind instead of drifting.
-  const double track = status_.route && ground_speed > 1 ? std::atan2(s.v_ned.y(), s.v_ned.x()) : s.euler.yaw;
+  const double track = status_.route && ground_speed > 1 ? fast_atan2(s.v_ned.y(), s.v_ned.x()) : s.euler.yaw;
   const double error = wrap_pi(status_.target_heading - track);
   const double roll_cmd = std::clamp(g.heading_to_roll * error, -g.max_roll, g.max_roll);
-  c.aileron = k * (g.roll * (roll_cmd - s.euler.roll) - g.roll_rate * s.omega_body.x());
+  const double roll_error = roll_cmd - s.euler.roll;
+  const double limit = 0.3 / std::max(g.roll_integral, 1e-9);  // at most 30% of the aileron
+  // Integrates only near the commanded bank: a roll-in would otherwise wind it up and overshoot.
+  if (std::abs(roll_error) < 0.05) roll_integral_ = std::clamp(roll_integral_ + roll_error * dt, -limit, limit);
+  c.aileron = k * (g.roll * roll_error + g.roll_integral * roll_integral_ - g.roll_rate * s.omega_body.x());
   const double v = std::max(s.airspeed, 1.0);
   const double turn_yaw_rate = s.gravity * std::sin(s.euler.roll) * std::cos(s.euler.pitch) / v;
   c.rudder = k * (g.sideslip * s.beta - g.yaw_rate * (s.omega_body.z() - turn_yaw_rate));

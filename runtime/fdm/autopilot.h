@@ -4,6 +4,8 @@
 //   altitude -> climb rate -> flight-path angle -> pitch (PI + pitch-rate damping) -> elevator
 //   heading (or, on a route, ground track with a cross-track correction) -> roll -> aileron,
 //   rudder against sideslip and excess yaw rate; airspeed -> throttle (PI).
+// On a route the next leg starts a turn radius' lead before the waypoint (R tan(turn / 2),
+// R = V^2 / (g tan max_roll)), so the aircraft rolls onto an arc tangent to both legs.
 // Gains come with the vehicle (vehicle.h) and are scheduled with dynamic pressure.
 #pragma once
 
@@ -66,6 +68,7 @@ class Autopilot {
 
  private:
   void advance_route(const AutopilotSensors& s);
+  double turn_lead(const AutopilotSensors& s) const;
   double pitch_axis(const AutopilotSensors& s, double dt, double gain_schedule);
   void lateral_axes(const AutopilotSensors& s, double dt, double gain_schedule, Controls& c);
   double throttle_axis(const AutopilotSensors& s, double dt, double current);
@@ -75,7 +78,7 @@ class Autopilot {
   std::vector<Waypoint> route_;
   Eigen::Vector2d leg_start_ = Eigen::Vector2d::Zero();
   bool leg_start_set_ = false;
-  double climb_integral_ = 0, pitch_integral_ = 0, throttle_integral_ = 0;
+  double climb_integral_ = 0, pitch_integral_ = 0, roll_integral_ = 0, throttle_integral_ = 0;
   bool throttle_initialised_ = false;
   double alpha_filtered_ = 0;
   bool alpha_initialised_ = false;

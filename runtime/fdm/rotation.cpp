@@ -55,6 +55,7 @@ Eigen::Vector4d quaternion_rate(const Eigen::Vector4d& q, const Eigen::Vector3d&
 }
 
 double wrap_pi(double a) {
+  if (a > -std::numbers::pi && a <= std::numbers::pi) return a;  // the common case, no division
   a = std::remainder(a, 2 * std::numbers::pi);
   return a <= -std::numbers::pi ? a + 2 * std::numbers::pi : a;
 }

@@ -141,6 +141,7 @@ struct AutopilotGains {
   double heading_to_roll = 1.2;          // rad of roll per rad of heading error
   double max_roll = 0.44;                // rad (25 deg)
   double roll = 1.5;                     // aileron per rad of roll error
+  double roll_integral = 0.3;            // aileron per rad s (trims out the propeller's torque)
   double roll_rate = 0.3;                // aileron per rad/s
   double sideslip = 2.0;                 // rudder per rad of sideslip
   double yaw_rate = 0.3;                 // rudder per rad/s of yaw rate beyond the turn's

@@ -195,6 +195,7 @@ fdm::AutopilotGains autopilot(ObjectReader r) {
   g.heading_to_roll = r.number_or("heading_to_roll", g.heading_to_roll, kNonNegative);
   g.max_roll = r.number_or("max_roll_deg", g.max_roll / kDeg, {0, 80}) * kDeg;
   g.roll = r.number_or("roll", g.roll, kNonNegative);
+  g.roll_integral = r.number_or("roll_integral", g.roll_integral, kNonNegative);
   g.roll_rate = r.number_or("roll_rate", g.roll_rate, kNonNegative);
   g.sideslip = r.number_or("sideslip", g.sideslip, kNonNegative);
   g.yaw_rate = r.number_or("yaw_rate", g.yaw_rate, kNonNegative);
