@@ -9,6 +9,7 @@ add_library(fvss_fdm
   flight_model.cpp
   gear.cpp
   integrator.cpp
+  linear_model.cpp
   propulsion.cpp
   rotation.cpp
   simulation.cpp
