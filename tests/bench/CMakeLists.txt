@@ -27,3 +27,7 @@ fvss_add_benchmark(runtime_terrain_bench
   LIBS fvss_runtime fvss_test_terrain)
 target_compile_definitions(runtime_terrain_bench PRIVATE FVSS_DB_EXE="$<TARGET_FILE:fvss-db>")
 add_dependencies(runtime_terrain_bench fvss-db)
+
+# The flight model's steps per second (issue 3's target: 1,000,000 RK4 steps/s, one core).
+fvss_add_benchmark(fdm_bench SOURCES fdm_bench.cpp LIBS fvss_fdm fvss_fdm_io)
+target_compile_definitions(fdm_bench PRIVATE FVSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,110 @@
+// Steps per second of the flight model, one core (`make bench`). The headline case is the
+// Kitty Hawk 500 with RK4 and everything on: engine and propeller, gear down and tested
+// against the terrain callback every step, steady wind and light Dryden turbulence. The
+// counters give steps/s and the real-time factor at 120 Hz; Google Benchmark's repetitions
+// give the median. Others: the autopilot flying a route, a take-off roll (all three wheels in
+// contact), and NASA's sphere on the rotating WGS-84 Earth.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "runtime/fdm/simulation.h"
+#include "runtime/fdm_io/vehicle_file.h"
+
+using namespace fvss::fdm;
+
+namespace {
+
+Vehicle vehicle(const std::string& name) {
+  auto v = fvss::fdm_io::load_vehicle_file(std::string(FVSS_SOURCE_DIR) + "/data/aircraft/" + name);
+  if (!v) {
+    std::fprintf(stderr, "%s\n", v.error().c_str());
+    std::abort();
+  }
+  return *v;
+}
+
+SimulationOptions everything_on() {
+  SimulationOptions o;
+  o.turbulence.enabled = true;
+  o.turbulence.severity = TurbulenceSeverity::kLight;
+  o.wind_ned = {-5.0, 2.0, 0.0};
+  o.terrain = [](double north, double east) -> std::optional<double> { return 50.0 + 1e-3 * north - 2e-3 * east; };
+  return o;
+}
+
+std::unique_ptr<Simulation> make(const Vehicle& v, const SimulationOptions& o) { return Simulation::create(v, o).value(); }
+
+// Steps the simulation, going back to `start` every `restore_steps` (default: 2 simulated
+// minutes, before the spiral mode in turbulence can take it down) so a long run stays in
+// flight (a crashed vehicle would step for free). The restore is one copy of ~2 kB.
+void run(benchmark::State& state, Simulation& sim, const Snapshot& start, long restore_steps = 120 * 120) {
+  long count = 0;
+  for (auto _ : state) {
+    sim.step();
+    if (++count % restore_steps == 0) sim.restore(start);
+  }
+  if (sim.outputs().crashed) state.SkipWithError(("crashed: " + sim.outputs().crash_detail).c_str());
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["realtime_x_at_120Hz"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) / 120.0, benchmark::Counter::kIsRate);
+}
+
+void BM_KittyHawk500_Rk4_EverythingOn(benchmark::State& state) {
+  const Vehicle v = vehicle("kitty_hawk_500.json");
+  auto sim = make(v, everything_on());
+  InitialCondition ic;
+  ic.altitude = 1500;
+  ic.airspeed = 55;
+  ic.trim = TrimMode::kLevel;
+  ic.controls.gear_down = true;
+  if (auto s = sim->reset(ic); !s) return state.SkipWithError(s.error().c_str());
+  run(state, *sim, sim->save());
+}
+BENCHMARK(BM_KittyHawk500_Rk4_EverythingOn);
+
+void BM_KittyHawk500_Rk4_AutopilotRoute(benchmark::State& state) {
+  const Vehicle v = vehicle("kitty_hawk_500.json");
+  auto sim = make(v, everything_on());
+  InitialCondition ic;
+  ic.altitude = 3000;
+  ic.airspeed = 250 / 3.6;
+  ic.trim = TrimMode::kLevel;
+  ic.controls.gear_down = false;
+  if (auto s = sim->reset(ic); !s) return state.SkipWithError(s.error().c_str());
+  sim->autopilot().follow_route({{8000, 0, 3000, 69}, {8000, 8000, 3200, 69}, {0, 8000, 3000, 69}, {0, 0, 3000, 69}});
+  run(state, *sim, sim->save());
+}
+BENCHMARK(BM_KittyHawk500_Rk4_AutopilotRoute);
+
+void BM_KittyHawk500_Rk4_TakeOffRoll(benchmark::State& state) {
+  const Vehicle v = vehicle("kitty_hawk_500.json");
+  SimulationOptions o = everything_on();
+  o.terrain = [](double, double) -> std::optional<double> { return 50.0; };
+  auto sim = make(v, o);
+  InitialCondition ic;
+  ic.on_ground = true;
+  ic.controls.throttle = 0.3;
+  if (auto s = sim->reset(ic); !s) return state.SkipWithError(s.error().c_str());
+  // Roll for 5 s, then benchmark the roll from there (restored every 10 simulated s).
+  for (int i = 0; i < 600; ++i) sim->step();
+  run(state, *sim, sim->save(), 1200);
+}
+BENCHMARK(BM_KittyHawk500_Rk4_TakeOffRoll);
+
+void BM_NasaSphere_Rk4_Wgs84(benchmark::State& state) {
+  SimulationOptions o;
+  o.earth = EarthModel::kWgs84;
+  auto sim = make(vehicle("nasa_dragless_sphere.json"), o);
+  InitialState s;
+  s.position.altitude = 9144;
+  if (auto r = sim->reset(s); !r) return state.SkipWithError(r.error().c_str());
+  run(state, *sim, sim->save(), 120 * 30);  // 30 s of fall, as in Atmos_01
+}
+BENCHMARK(BM_NasaSphere_Rk4_Wgs84);
+
+}  // namespace
+
+BENCHMARK_MAIN();
