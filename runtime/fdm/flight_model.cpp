@@ -125,6 +125,7 @@ void FlightModel::derivatives(double t, const StateVector& x, const StepInputs& 
                        aero_arm_.cross(l.aero_force_body);
   force += lift_lag;
   moment += l.aero_moment_body;
+  l.air_acceleration_body = accel_air + lift_lag / mass;
   l.specific_force_body = force / mass;
 
   // Equations of motion.

@@ -46,6 +46,7 @@ struct Loads {
   double density = 0, speed_of_sound = 0, pressure = 0, temperature = 0;
   AeroOutput aero;
   double alpha_dot = 0;
+  Eigen::Vector3d air_acceleration_body = Eigen::Vector3d::Zero();  // m/s^2, d(v_air_body)/dt (steady wind)
   PropulsionOutput propulsion;
   std::vector<WheelLoad> wheels;                                   // per leg
   Eigen::Vector3d aero_force_body = Eigen::Vector3d::Zero();       // N, alpha-dot part included

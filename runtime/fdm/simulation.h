@@ -128,6 +128,8 @@ struct Outputs {
   double equivalent_airspeed = 0; // m/s (what an airspeed indicator shows, near enough)
   double alpha = 0, beta = 0;     // rad
   double alpha_dot = 0;           // rad/s
+  double airspeed_rate = 0;       // m/s^2, dV/dt (eq. 12; the gusts' own rates excluded)
+  double beta_dot = 0;            // rad/s
   double mach = 0;
   double dynamic_pressure = 0;    // Pa
   double vertical_speed = 0;      // m/s, positive up

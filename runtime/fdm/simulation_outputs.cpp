@@ -16,6 +16,16 @@ std::string format(const char* pattern, double a, double b = 0) {
   return text;
 }
 
+// Eq. (12): V' = v.a / V and beta' = (v' V - v V') / (V sqrt(u^2 + w^2)) from the body-axis
+// acceleration of the air-relative velocity; zero where the angles are undefined (V = 0).
+void air_data_rates(const Loads& l, Outputs& o) {
+  const Eigen::Vector3d& v = l.v_air_body;
+  const Eigen::Vector3d& a = l.air_acceleration_body;
+  const double speed = v.norm(), uw = std::hypot(v.x(), v.z());
+  o.airspeed_rate = speed > 0 ? v.dot(a) / speed : 0.0;
+  o.beta_dot = uw > 0 ? (a.y() * speed - v.y() * o.airspeed_rate) / (speed * uw) : 0.0;
+}
+
 }  // namespace
 
 void Simulation::Impl::detect_events(const Loads& l) {
@@ -131,6 +141,7 @@ void Simulation::Impl::compute_outputs() {
   o.alpha = l.aero.alpha;
   o.beta = l.aero.beta;
   o.alpha_dot = l.alpha_dot;
+  air_data_rates(l, o);
   o.mach = o.airspeed / l.speed_of_sound;
   o.dynamic_pressure = l.aero.dynamic_pressure;
   o.vertical_speed = -l.v_ned.z();

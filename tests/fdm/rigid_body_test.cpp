@@ -99,3 +99,41 @@ TEST(RigidBody, IntegratorsConvergeAtTheirOrder) {
   EXPECT_NEAR(heun, 4.0, 1.0);
   EXPECT_NEAR(rk4, 16.0, 4.0);
 }
+
+TEST(RigidBody, PitchesThroughTheVerticalWithoutASingularity) {
+  // A body pitching at a steady 1 rad/s about a principal axis (no torque keeps it so) loops
+  // through +90 and -90 deg of pitch; with Euler-angle kinematics the yaw and roll rates would
+  // blow up there (tan theta), with the quaternion nothing happens.
+  Vehicle v;
+  v.name = "looper";
+  v.mass.mass = 2;
+  v.mass.inertia = Eigen::Vector3d(1.0, 2.0, 3.0).asDiagonal();
+  StateVector x = StateVector::Zero();
+  position(x) << 0, 0, -1e6;  // falling freely all along, far from any ground
+  set_attitude(x, quaternion_from_euler({0.4, 0.0, 0.0}));
+  omega(x) << 0, 1.0, 0;
+  const StateVector start = x;
+  FlightModel model(v, EarthModel::kFlat);
+  const double dt = 1.0 / 120;
+  const long steps = std::lround(2 * M_PI / dt);
+  double highest = 0, lowest = 0;
+  for (long i = 0; i < steps; ++i) {
+    integrate_step(Integrator::kRk4, model, no_inputs(), static_cast<double>(i) * dt, dt, x);
+    const EulerAngles e = euler_from_quaternion(attitude_quaternion(x));
+    ASSERT_TRUE(std::isfinite(e.yaw) && std::isfinite(e.pitch) && std::isfinite(e.roll)) << i;
+    highest = std::max(highest, e.pitch);
+    lowest = std::min(lowest, e.pitch);
+  }
+  // The sampled pitch comes within half a step (0.004 rad) of the vertical both ways; 754
+  // steps of 1/120 s fall short of 2 pi by `left`, which the expected attitude accounts for.
+  const double left = 2 * M_PI - static_cast<double>(steps) * dt;
+  EXPECT_GT(highest, M_PI / 2 - 0.005);
+  EXPECT_LT(lowest, -M_PI / 2 + 0.005);
+  const Eigen::Quaterniond expected =
+      attitude_quaternion(start) * Eigen::Quaterniond(Eigen::AngleAxisd(-left, Eigen::Vector3d::UnitY()));
+  // RK4 on the quaternion's exponential: (w dt)^5 / 120 = 3e-13 rad a step, 754 steps.
+  const double miss = attitude_quaternion(x).normalized().angularDistance(expected);
+  std::printf("loop through the vertical: attitude after one revolution off by %.2e rad\n", miss);
+  EXPECT_LT(miss, 1e-9);
+  EXPECT_LT((Eigen::Vector3d(omega(x)) - Eigen::Vector3d(0, 1, 0)).norm(), 1e-12);
+}

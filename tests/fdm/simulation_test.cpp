@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <numbers>
+#include <vector>
 
 #include "tests/fdm/fdm_test_support.h"
 
@@ -101,4 +104,45 @@ TEST(Simulation, AdvanceKeepsTheRemainderAndInterpolates) {
   EXPECT_NEAR((mid.position_ned - (a.position_ned + 0.5 * (b.position_ned - a.position_ned))).norm(), 0, 1e-9);
   EXPECT_NEAR(b.position_ned.x() - a.position_ned.x(), 250 / 3.6 * dt, 1e-6);
   EXPECT_EQ(sim->advance(0.5 * dt), 1);  // the carried half step completes one more
+}
+
+TEST(Simulation, AirDataRatesAreTheDerivativesOfTheAirData) {
+  // An untrimmed start (alpha 6 deg, beta 4 deg, rolling and yawing) with the controls held, so
+  // V, alpha and beta move smoothly through the short period and the Dutch roll.
+  SimulationOptions options;
+  options.wind_ned = {3, -4, 0};  // steady wind: the rates are of the air-relative velocity
+  auto sim = make_simulation(shipped_vehicle("kitty_hawk_500.json"), options);
+  InitialCondition ic;
+  ic.altitude = 2000;
+  ic.airspeed = 60;
+  ic.alpha = 6 * std::numbers::pi / 180;
+  ic.beta = 4 * std::numbers::pi / 180;
+  ic.omega_body = {0.2, 0.05, -0.1};
+  ic.controls.throttle = 0.7;
+  ic.controls.gear_down = false;
+  ASSERT_TRUE(sim->reset(ic).ok());
+  const double dt = sim->step_size();
+  std::vector<Outputs> history;
+  for (int i = 0; i < 120 * 5; ++i) {
+    history.push_back(sim->outputs());
+    sim->step();
+  }
+  double worst_v = 0, worst_alpha = 0, worst_beta = 0, largest_beta_dot = 0;
+  for (std::size_t i = 1; i + 1 < history.size(); ++i) {
+    const Outputs &before = history[i - 1], &o = history[i], &after = history[i + 1];
+    worst_v = std::max(worst_v, std::abs((after.airspeed - before.airspeed) / (2 * dt) - o.airspeed_rate));
+    worst_alpha = std::max(worst_alpha, std::abs((after.alpha - before.alpha) / (2 * dt) - o.alpha_dot));
+    worst_beta = std::max(worst_beta, std::abs((after.beta - before.beta) / (2 * dt) - o.beta_dot));
+    largest_beta_dot = std::max(largest_beta_dot, std::abs(o.beta_dot));
+  }
+  std::printf("air-data rates vs central differences: V' %.2e m/s^2, alpha' %.2e, beta' %.2e rad/s (|beta'| up to %.3f)\n",
+              worst_v, worst_alpha, worst_beta, largest_beta_dot);
+  // A central difference is off by h^2 f'''/6: at 120 Hz the worst is ~2e-4 (m/s^2 or rad/s),
+  // and it falls 14-16 times at 480 Hz (measured), so it is the difference's error, not the
+  // model's; 2e-3 leaves a factor of 10 and still catches a missing term (the steady wind's
+  // omega x v_wind alone is ~0.2 * 5 = 1 m/s^2).
+  EXPECT_GT(largest_beta_dot, 0.05);  // the sideslip really moves
+  EXPECT_LT(worst_v, 2e-3);
+  EXPECT_LT(worst_alpha, 2e-3);
+  EXPECT_LT(worst_beta, 2e-3);
 }
