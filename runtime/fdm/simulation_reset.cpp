@@ -2,6 +2,7 @@
 // full initial state to the integrated state, with every input checked first.
 #include <Eigen/LU>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -155,7 +156,11 @@ Status Simulation::reset(const InitialCondition& ic) {
     if (ic.trim == TrimMode::kTurn && ic.turn_rate == 0) return Error{"a trimmed turn needs a non-zero turn rate"};
     FlightModel flat(m.vehicle, EarthModel::kFlat);
     auto t = fdm::trim(flat, target);
-    if (!t) return Error{"trim at " + std::to_string(ic.airspeed) + " m/s, " + std::to_string(ic.altitude) + " m: " + t.error()};
+    if (!t) {
+      char where[96];
+      std::snprintf(where, sizeof where, "trim at %.2f m/s (%.1f km/h), %.1f m: ", ic.airspeed, ic.airspeed * 3.6, ic.altitude);
+      return Error{where + t.error()};
+    }
     const Eigen::Quaterniond q = attitude_quaternion(t->state);
     st.attitude = {ic.heading, t->pitch, t->roll};
     st.v_body = q.conjugate() * velocity(t->state) + q.conjugate() * m.options.wind_ned;
