@@ -88,7 +88,9 @@ void FlightModel::derivatives(double t, const StateVector& x, const StepInputs& 
       }
       const double brake = leg.brake == BrakeSide::kLeft ? in.brake_left
                            : leg.brake == BrakeSide::kRight ? in.brake_right : 0.0;
-      wl = wheel_load(leg, legs_[i], k, in.terrain_height[i], brake, leg.steerable ? in.steering : Eigen::Vector2d::UnitX());
+      const double hold = i < in.brake_hold.size() ? in.brake_hold[i] : 0.0;
+      wl = wheel_load(leg, legs_[i], k, in.terrain_height[i], brake, leg.steerable ? in.steering : Eigen::Vector2d::UnitX(),
+                      hold);
       force += wl.force_body;
       moment += wl.moment_body;
     }

@@ -33,6 +33,7 @@ struct StepInputs {
   Eigen::Vector3d gust_rate_body = Eigen::Vector3d::Zero();  // rad/s, turbulence rotation
   std::vector<double> gear_extension;  // per leg, 0..1; a leg bears load only when fully down
   std::vector<double> terrain_height;  // per leg, m MSL under the wheel; NaN: unknown (no contact)
+  std::vector<double> brake_hold;      // per leg, m: a stopped braked wheel's patch travel (gear.h); may be empty
 };
 
 // The intermediate quantities of one evaluation, for outputs and event detection.

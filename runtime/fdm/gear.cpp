@@ -11,8 +11,14 @@ constexpr double kBottomStiffnessFactor = 10.0;
 double saturate(double x) { return std::clamp(x, -1.0, 1.0); }
 }  // namespace
 
+double brake_hold_force(const GearLeg& leg, double brake, double normal_force, double displacement) {
+  const double limit = leg.brake_friction * std::clamp(brake, 0.0, 1.0) * normal_force;
+  return -limit * saturate(displacement / kBrakeHoldTravel);
+}
+
 WheelLoad wheel_load(const GearLeg& leg, const Eigen::Vector3d& r, const BodyKinematics& k,
-                     double terrain_height, double brake, const Eigen::Vector2d& steering) {
+                     double terrain_height, double brake, const Eigen::Vector2d& steering,
+                     double hold_displacement) {
   WheelLoad out;
   const double depth = -point_height(r, k, terrain_height);
   if (!(depth > 0)) return out;
@@ -33,7 +39,10 @@ WheelLoad wheel_load(const GearLeg& leg, const Eigen::Vector3d& r, const BodyKin
     rolling /= horizontal;
     const Eigen::Vector3d side = down.cross(rolling);
     const double mu_roll = leg.rolling_friction + leg.brake_friction * std::clamp(brake, 0.0, 1.0);
-    force -= mu_roll * normal * saturate(v_point.dot(rolling) / kFrictionSlipSpeed) * rolling;
+    out.rolling_speed = v_point.dot(rolling);
+    const double along = -mu_roll * normal * saturate(out.rolling_speed / kFrictionSlipSpeed) +
+                         brake_hold_force(leg, brake, normal, hold_displacement);
+    force += std::clamp(along, -mu_roll * normal, mu_roll * normal) * rolling;
     force -= leg.side_friction * normal * saturate(v_point.dot(side) / kFrictionSlipSpeed) * side;
   }
   out.force_body = force;

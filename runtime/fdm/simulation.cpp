@@ -40,6 +40,7 @@ Simulation::Impl::Impl(const Vehicle& v, const SimulationOptions& o)
   s.autopilot = Autopilot(v.autopilot);
   s.owner_vehicle = this;
   s.terrain_known.assign(1 + v.gear.size() + v.structure.size(), kNaN);
+  s.brake_hold.assign(v.gear.size(), 0.0);
   inputs.gear_extension.assign(v.gear.size(), 1.0);
   inputs.terrain_height.assign(v.gear.size(), kNaN);
   structure_terrain.assign(v.structure.size(), kNaN);
@@ -122,6 +123,22 @@ void Simulation::Impl::fill_inputs() {
   inputs.gust_body = s.turbulence.gust().velocity_body;
   inputs.gust_rate_body = s.turbulence.gust().rate_body;
   for (std::size_t i = 0; i < vehicle.gear.size(); ++i) inputs.gear_extension[i] = s.actuators.gear()[i].extension;
+  inputs.brake_hold = s.brake_hold;
+}
+
+// The patch of a braked wheel that has stopped (within the viscous band) is pushed along by
+// what it rolls in this step; a wheel that rolls faster, unbraked or off the ground lets go.
+// Beyond the hold's travel the tyre slides: the displacement stays at its limit.
+void Simulation::Impl::update_brake_hold(const Loads& l) {
+  for (std::size_t i = 0; i < vehicle.gear.size(); ++i) {
+    const GearLeg& leg = vehicle.gear[i];
+    const double brake = leg.brake == BrakeSide::kLeft ? s.applied.brake_left
+                         : leg.brake == BrakeSide::kRight ? s.applied.brake_right : 0.0;
+    const WheelLoad& w = l.wheels[i];
+    const bool held = brake > 0 && leg.brake_friction > 0 && w.normal_force > 0 &&
+                      std::abs(w.rolling_speed) < kFrictionSlipSpeed;
+    s.brake_hold[i] = held ? std::clamp(s.brake_hold[i] + w.rolling_speed * dt, -kBrakeHoldTravel, kBrakeHoldTravel) : 0.0;
+  }
 }
 
 AutopilotSensors Simulation::Impl::sensors(const Loads& k, double density) const {
@@ -168,6 +185,7 @@ void Simulation::step() {
   m.model.derivatives(m.s.time, m.s.x, m.inputs, k1, &m.loads);
   m.detect_events(m.loads);
   if (m.s.events.crashed) return;
+  m.update_brake_hold(m.loads);
   const StateVector before = m.s.x;
   integrate_step(m.options.integrator, m.model, m.inputs, m.s.time, m.dt, k1, m.s.x);
   if (!m.s.x.allFinite()) {

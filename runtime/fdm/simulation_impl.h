@@ -42,6 +42,8 @@ struct Snapshot::Data {
   EventState events;
   // Last known terrain height under the centre of mass, each leg and each structure point.
   std::vector<double> terrain_known;
+  // Per leg: how far a stopped braked wheel's contact patch has been pushed (gear.h), m.
+  std::vector<double> brake_hold;
 };
 
 struct Simulation::Impl {
@@ -54,6 +56,7 @@ struct Simulation::Impl {
   AutopilotSensors sensors(const Loads& kin, double density) const;
   void fill_inputs();
   void detect_events(const Loads& loads);
+  void update_brake_hold(const Loads& loads);
   void crash(CrashReason reason, std::string detail);
   void start(const StateVector& x, const Controls& c);
   StateVector state_from(const InitialState& s) const;

@@ -115,6 +115,7 @@ void Simulation::Impl::start(const StateVector& x, const Controls& c) {
   s.actuators.settle(c);
   s.gear_previous = s.actuators.gear();
   s.events = EventState{};
+  std::fill(s.brake_hold.begin(), s.brake_hold.end(), 0.0);
   s.turbulence = DrydenTurbulence(options.turbulence, vehicle.aero.present ? vehicle.aero.reference.span : 1.0);
   s.autopilot = Autopilot(vehicle.autopilot);
   std::fill(s.terrain_known.begin(), s.terrain_known.end(), std::numeric_limits<double>::quiet_NaN());

@@ -1,7 +1,7 @@
 // The Kitty Hawk 500 taxiing: the brakes stop it at the deceleration their friction allows
-// (less the load the braking moves onto the unbraked nose wheel); one brake alone and the
-// nose-wheel steering turn it the way a pilot expects, the steering on the circle the wheel
-// geometry gives.
+// (less the load the braking moves onto the unbraked nose wheel) and then hold it against the
+// idling engine; one brake alone and the nose-wheel steering turn it the way a pilot expects,
+// the steering on the circle the wheel geometry gives.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -52,12 +52,13 @@ TEST(GroundHandling, BrakesStopItAtTheDecelerationTheirFrictionAllows) {
   const double stop_time = sim->time() - t0;
   const double stop_distance = (sim->outputs().position_ned - start).norm();
   const double mean_deceleration_g = 15.0 / stop_time / kStandardGravity;
-  // Braked with the engine idling the wheels creep at the viscous band's speed (friction is
-  // viscous below kFrictionSlipSpeed so a wheel at rest has no chatter): measured, not hidden.
-  for (int i = 0; i < 120 * 2; ++i) sim->step();
+  // Braked with the engine idling it stands: the stopped tyres hold it (gear.h's brake hold)
+  // instead of creeping through the viscous band. The idle thrust (~200 N) pushes the patches
+  // by T / k = 200 N / (2 x 0.6 x 4 kN / 5 cm) = 2 mm once the engine has spun down (10 s).
+  for (int i = 0; i < 120 * 10; ++i) sim->step();
   Eigen::Vector3d stopped = sim->outputs().position_ned;
-  for (int i = 0; i < 120 * 5; ++i) sim->step();
-  const double idle_creep = (sim->outputs().position_ned - stopped).norm() / 5;
+  for (int i = 0; i < 120 * 10; ++i) sim->step();
+  const double idle_creep = (sim->outputs().position_ned - stopped).norm() / 10;
   // Engine off, brakes on: once the propeller has stopped it stays where it is.
   Controls off = braking;
   off.ignition = false;
@@ -84,9 +85,9 @@ TEST(GroundHandling, BrakesStopItAtTheDecelerationTheirFrictionAllows) {
   EXPECT_LT(mean_deceleration_g, 0.40);
   EXPECT_NEAR(stop_distance, 15.0 * stop_time / 2, 0.15 * stop_distance);  // nearly uniform deceleration
   EXPECT_LT(creep, 1e-4);
-  // Idle thrust T against the band's slope mu N / v_slip gives v = T v_slip / (mu N): with ~100 N
-  // of idle thrust, 8 kN on the braked mains and mu = 0.62, about 4 mm/s; 1 cm/s bounds it.
-  EXPECT_LT(idle_creep, 0.01);
+  // Without the hold it crept at T v_slip / (mu N) = 8 mm/s; held, the patches settle (the
+  // hold's slow mode has a time constant c/k = 0.26 s): under 0.1 mm in 10 s.
+  EXPECT_LT(idle_creep, 1e-5);
   EXPECT_GT(coasting_speed, 10.0);  // 2% rolling friction barely slows it
   EXPECT_FALSE(sim->outputs().crashed);
 }
