@@ -121,3 +121,23 @@ TEST(CheckCase, FirstOrderIntegratorMissesTheBrickByDegrees) {
   // the 10-20 Hz of many simulators; the error falls only linearly with the step).
   EXPECT_GT(roll_error, 1.0);
 }
+
+TEST(CheckCase, Atmos02AgreesWithTheConvergedReferencesToEightDigits) {
+  // sim_01 and sim_04 agree with each other to 3e-9 deg of roll at 30 s: both converged
+  // solutions of the same equations. A converged RK4 run (ours is: 200 and 1000 Hz give the
+  // same angles to 1e-9 deg) must then match them to the printed digits; 1e-6 deg of 56 deg
+  // is 8 significant digits and leaves room for their output rounding (12 digits).
+  const CaseRun run = run_case("nasa_tumbling_brick.json", "atmos_02_initial.json", Integrator::kRk4);
+  const Outputs& end = run.samples.back();
+  for (const char* sim : {"01", "04"}) {
+    const std::string name = std::string("checkcases/Atmos_02_TumblingBrickNoDamping/Atmos_02_sim_") + sim + ".csv";
+    FVSS_SHARED_FILE_OR_SKIP(csv_path, name);
+    const auto ref = fvss::test::read_reference_csv(csv_path);
+    ASSERT_NEAR(ref["time"].back(), 30.0, 1e-9);
+    const double yaw = angle_error_deg(end.euler.yaw * kDeg, ref["eulerAngle_deg_Yaw"].back());
+    const double pitch = angle_error_deg(end.euler.pitch * kDeg, ref["eulerAngle_deg_Pitch"].back());
+    const double roll = angle_error_deg(end.euler.roll * kDeg, ref["eulerAngle_deg_Roll"].back());
+    std::printf("Atmos_02 vs sim_%s at 30 s: yaw %.1e, pitch %.1e, roll %.1e deg\n", sim, yaw, pitch, roll);
+    EXPECT_LT(std::max({yaw, pitch, roll}), 1e-6);
+  }
+}
