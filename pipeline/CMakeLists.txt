@@ -28,6 +28,7 @@ add_library(fvss_pipeline
   mesh/greedy_mesher.cpp
   mesh/border_polyline.cpp
   mesh/error_measure.cpp
+  mesh/tile_verifier.cpp
   mesh/alternative_simplifiers.cpp
   build/worker_pool.cpp
   build/sample_cache.cpp

@@ -27,8 +27,9 @@ struct TileOutcome {
   std::uint64_t bytes = 0;
   double measured_error_m = 0;
   bool kept = false;
-  int passes = 0;
-  double seconds = 0;
+  int rounds = 0;
+  std::uint64_t samples_measured = 0;
+  double cpu_seconds = 0;
 };
 
 struct Job {
@@ -78,7 +79,7 @@ Result<TileOutcome> make_tile(const QuadtreePlan& plan, const SampleGrid& grid, 
   const std::vector<std::uint8_t> bytes = formats::encode_tile(built->tile);
   if (Status w = write_file_atomically(file.string(), bytes); !w) return w.take_error();
   return TileOutcome{built->tile.mesh.surface_index_count / 3, bytes.size(), built->tile.measured_error_m, false,
-                     built->verification_passes};
+                     built->verification_rounds, built->samples_measured};
 }
 
 formats::Manifest make_manifest(const QuadtreePlan& plan, const std::vector<LevelParams>& levels,
@@ -160,12 +161,11 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
     if (kept) {
       outcomes[static_cast<std::size_t>(k)] = *kept;
     } else {
-      const auto start = std::chrono::steady_clock::now();
+      const double start = thread_cpu_seconds();
       auto made = make_tile(*plan, *cache, job, file);
       if (!made) return Error{formats::tile_path(job.key) + ": " + made.error()};
       outcomes[static_cast<std::size_t>(k)] = *made;
-      outcomes[static_cast<std::size_t>(k)].seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      outcomes[static_cast<std::size_t>(k)].cpu_seconds = thread_cpu_seconds() - start;
     }
     tiles.update(++done);
     return Ok{};
@@ -176,12 +176,15 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   BuildReport report;
   report.manifest = make_manifest(*plan, levels, jobs, outcomes, cache->height_range(), options);
   for (const TileOutcome& o : outcomes) (o.kept ? report.tiles_kept : report.tiles_built) += 1;
-  report.measurement_passes.assign(levels.size(), 0);
-  report.level_seconds.assign(levels.size(), 0);
+  report.verification_rounds.assign(levels.size(), 0);
+  report.samples_measured.assign(levels.size(), 0);
+  report.level_cpu_seconds.assign(levels.size(), 0);
   report.resample_seconds = resample_seconds;
   for (std::size_t k = 0; k < jobs.size(); ++k) {
-    report.measurement_passes[static_cast<std::size_t>(jobs[k].key.level)] += outcomes[k].passes;
-    report.level_seconds[static_cast<std::size_t>(jobs[k].key.level)] += outcomes[k].seconds;
+    const auto level = static_cast<std::size_t>(jobs[k].key.level);
+    report.verification_rounds[level] += outcomes[k].rounds;
+    report.samples_measured[level] += outcomes[k].samples_measured;
+    report.level_cpu_seconds[level] += outcomes[k].cpu_seconds;
   }
   report.source_samples = (plan->last_data_column + 1) * (plan->last_data_row + 1);
   std::error_code ec;

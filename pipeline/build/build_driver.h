@@ -36,10 +36,12 @@ struct BuildReport {
   std::int64_t tiles_built = 0;
   std::int64_t tiles_kept = 0;     // finished tiles a resumed build found valid
   std::int64_t source_samples = 0;  // finest samples of the data extent
-  // Per level, exact measurements made over the tiles built (>= tiles: the last one of each
-  // tile found nothing over budget); what the coarse levels' meshing costs.
-  std::vector<std::int64_t> measurement_passes;
-  std::vector<double> level_seconds;  // per level, thread-seconds spent building its tiles
+  // Per level, over the tiles built: verification rounds (>= tiles: the last one of each tile
+  // found nothing over budget) and the samples they read and measured beyond the candidates;
+  // what the coarse levels' meshing costs.
+  std::vector<std::int64_t> verification_rounds;
+  std::vector<std::uint64_t> samples_measured;
+  std::vector<double> level_cpu_seconds;  // per level, CPU seconds of the threads building its tiles
   double resample_seconds = 0;        // wall time of the sample cache pass
 };
 

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "formats/tile_codec.h"
+
 namespace fvss::pipeline {
 namespace {
 
@@ -131,6 +133,9 @@ Result<formats::TileMesh> assemble_mesh(const mesh::DelaunayTin& tin, const Tile
   out.surface_index_count = static_cast<std::uint32_t>(out.indices.size());
   add_skirts(out, static_cast<std::uint32_t>(inputs.size),
              static_cast<std::uint16_t>(std::nearbyint(params.skirt_depth_m / step)));
+  // Each triangle starts at the corner the index codec expects: the file needs no rotation
+  // stream (about 8% smaller, faster to decode); the drawn mesh is the same.
+  formats::canonicalise_triangle_rotation(out);
   return out;
 }
 

@@ -1,5 +1,6 @@
 // From a finished triangulation to the stored mesh: quantised heights on the level's height
-// grid, normals from the DEM, skirts, and GPU-friendly order (meshoptimizer).
+// grid, normals from the DEM, skirts, GPU-friendly order (meshoptimizer), and each triangle's
+// rotation canonical for the tile codec.
 //
 // Heights: q = (z - height_offset) / step with the level's power-of-two step and an offset
 // that is a multiple of it, so every tile of a level decodes a shared border vertex to the

@@ -8,7 +8,7 @@
 #include "pipeline/build/tile_assembly.h"
 #include "pipeline/build/tile_inputs.h"
 #include "pipeline/mesh/border_polyline.h"
-#include "pipeline/mesh/error_measure.h"
+#include "pipeline/mesh/tile_verifier.h"
 #include "pipeline/mesh/greedy_mesher.h"
 
 namespace fvss::pipeline {
@@ -55,24 +55,23 @@ mesh::BorderVertices border_vertices(const TileInputs& in, double budget, double
           edge_vertices(in.north_m, budget, step, true, in.size), edge_vertices(in.west_m, budget, step, false, 0)};
 }
 
-// Greedy insertion, then exact measurement until no sample is over budget. Each round inserts
-// at least one violator (a violator is never a vertex: vertices are off by quantisation only).
-Result<mesh::MeshError> mesh_within_budget(mesh::GreedyMesher& mesher, const SampleGrid& grid,
-                                           const mesh::TileSamples& samples, double budget, int& passes) {
+// Greedy insertion, then verification until no sample is over budget. Each round inserts at
+// least one violator (a violator is never a vertex: vertices are off by quantisation only).
+Result<double> mesh_within_budget(mesh::GreedyMesher& mesher, mesh::TileVerifier& verifier, double budget,
+                                  int& rounds) {
   mesher.refine(budget);
   for (;;) {
-    ++passes;
-    auto error = mesh::measure_mesh_error(grid, samples, mesher.tin().points(), mesher.tin().triangles());
-    if (!error) return error.take_error();
-    if (error->max_error_m <= budget) return error;
-    std::vector<mesh::Sample> violators;
+    ++rounds;
+    auto violators = verifier.violators(budget);
+    if (!violators) return violators.take_error();
+    if (violators->empty()) return verifier.max_error(budget);
+    std::vector<mesh::Sample> samples;
     std::vector<int> containing;
-    for (std::size_t t = 0; t < error->triangle_error_m.size(); ++t)
-      if (error->triangle_error_m[t] > budget) {
-        violators.push_back(error->triangle_worst[t]);
-        containing.push_back(static_cast<int>(t));
-      }
-    mesher.add_extras(violators, containing);
+    for (const mesh::Violation& v : *violators) {
+      samples.push_back(v.sample);
+      containing.push_back(v.triangle);
+    }
+    mesher.add_extras(samples, containing);
     if (mesher.refine(budget) == 0)
       return Error{"internal: tile meshing made no progress at budget " + std::to_string(budget) + " m"};
   }
@@ -109,9 +108,12 @@ Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params
   mesh::GreedyMesher mesher(inputs->candidates(), border_vertices(*inputs, params.budget_m, params.height_step_m),
                             params.height_step_m);
   mesher.add_extras(inputs->cell_extremes);
+  mesh::TileVerifier verifier(grid, samples, inputs->cells,
+                              {inputs->south_m, inputs->east_m, inputs->north_m, inputs->west_m}, mesher);
   BuiltTile built;
-  auto error = mesh_within_budget(mesher, grid, samples, params.budget_m, built.verification_passes);
+  auto error = mesh_within_budget(mesher, verifier, params.budget_m, built.verification_rounds);
   if (!error) return error.take_error();
+  built.samples_measured = verifier.samples_measured();
 
   formats::Tile& tile = built.tile;
   tile.key = key;
@@ -121,7 +123,7 @@ Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params
   tile.post_step = static_cast<std::uint32_t>(stride);
   tile.posts_per_side = kPostsPerSide;
   tile.error_budget_m = static_cast<float>(params.budget_m);
-  tile.measured_error_m = float_at_least(error->max_error_m);
+  tile.measured_error_m = float_at_least(*error);
   const AssemblyParams assembly{params.height_step_m, params.skirt_depth_m, plan.spacing_m * stride};
   auto mesh = assemble_mesh(mesher.tin(), *inputs, assembly);
   if (!mesh) return mesh.take_error();

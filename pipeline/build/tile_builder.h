@@ -1,8 +1,8 @@
 // One tile, from the finest sample grid to a formats::Tile, within its level's error budget:
 // border polylines locked first, greedy insertion over the tile's posts (and, on coarse
-// levels, per-cell extremes), then exact measurement against every finest sample the tile
-// covers; samples still over budget become candidates and the loop repeats until none is.
-// The recorded error is that last exact measurement, rounded up to a float.
+// levels, per-cell extremes), then verification against every finest sample the tile covers
+// (tile_verifier.h); samples still over budget become candidates and the loop repeats until
+// none is. The recorded error is the exact maximum over every sample, rounded up to a float.
 #pragma once
 
 #include <cstdint>
@@ -31,7 +31,8 @@ Result<LevelParams> level_params(const QuadtreePlan& plan, int level, double min
 
 struct BuiltTile {
   formats::Tile tile;
-  int verification_passes = 0;  // exact measurements made (the last one found nothing over budget)
+  int verification_rounds = 0;  // the last one found nothing over budget
+  std::uint64_t samples_measured = 0;  // samples the verification read and measured
 };
 
 Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params, const SampleGrid& grid,

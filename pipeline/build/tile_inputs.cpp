@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "pipeline/mesh/row_scan.h"
+
 namespace fvss::pipeline {
 namespace {
 
@@ -24,16 +26,19 @@ Status read_post_rows(const SampleGrid& grid, std::int64_t first_column, std::in
 
 // West and east columns, and per cell the samples farthest above and below the bilinear
 // surface of the cell's corner posts (tile borders excluded: they are the polylines' business).
-Status stream_cells(const SampleGrid& grid, std::int64_t first_column, std::int64_t first_row, double threshold,
-                    TileInputs& in) {
+// Cell (ci, cj) owns the samples ci p <= u < (ci + 1) p, cj p <= v < (cj + 1) p.
+Status stream_cells(const SampleGrid& grid, std::int64_t first_column, std::int64_t first_row, TileInputs& in,
+                    std::vector<mesh::Sample>& high, std::vector<mesh::Sample>& low) {
   const std::int32_t p = in.stride, cells = in.posts - 1, width = in.size + 1;
+  const double inv_p = 1.0 / p;  // exact: p is a power of two
   in.west_m.resize(static_cast<std::size_t>(width));
   in.east_m.resize(static_cast<std::size_t>(width));
-  struct Extremes {
-    float above = 0, below = 0;
-    mesh::Sample high{-1, -1, 0}, low{-1, -1, 0};
-  };
-  std::vector<Extremes> ext(static_cast<std::size_t>(cells) * static_cast<std::size_t>(cells));
+  in.cells.stride = p;
+  in.cells.cells = cells;
+  in.cells.above_m.assign(static_cast<std::size_t>(cells) * static_cast<std::size_t>(cells), 0.0);
+  in.cells.below_m.assign(in.cells.above_m.size(), 0.0);
+  high.assign(in.cells.above_m.size(), {-1, -1, 0});
+  low.assign(in.cells.above_m.size(), {-1, -1, 0});
   const std::int32_t strip_rows = static_cast<std::int32_t>(std::max<std::int64_t>(1, kStripFloats / width));
   SampleBlock block;
   for (std::int32_t v0 = 0; v0 < width; v0 += strip_rows) {
@@ -45,30 +50,41 @@ Status stream_cells(const SampleGrid& grid, std::int64_t first_column, std::int6
       in.west_m[static_cast<std::size_t>(v)] = row[0];
       in.east_m[static_cast<std::size_t>(v)] = row[in.size];
       if (v == 0 || v == in.size) continue;
-      const std::int32_t cj = std::min(v / p, cells - 1);
-      const float fv = static_cast<float>(v - cj * p) / static_cast<float>(p);
+      const std::int32_t cj = v / p;
+      const double fv = static_cast<double>(v - cj * p) * inv_p;
       for (std::int32_t ci = 0; ci < cells; ++ci) {
-        const float z00 = in.post(ci, cj), z10 = in.post(ci + 1, cj);
-        const float z01 = in.post(ci, cj + 1), z11 = in.post(ci + 1, cj + 1);
-        const float zs = z00 + (z01 - z00) * fv, zn = z10 + (z11 - z10) * fv;
-        Extremes& e = ext[static_cast<std::size_t>(cj) * static_cast<std::size_t>(cells) + static_cast<std::size_t>(ci)];
-        const std::int32_t u_end = std::min((ci + 1) * p, in.size - 1);
-        for (std::int32_t u = std::max(ci * p, 1); u <= u_end; ++u) {
-          const float d = row[u] - (zs + (zn - zs) * (static_cast<float>(u - ci * p) / static_cast<float>(p)));
-          if (d > e.above) e = {d, e.below, {u, v, row[u]}, e.low};
-          if (d < e.below) e = {e.above, d, e.high, {u, v, row[u]}};
+        const double z00 = in.post(ci, cj), z10 = in.post(ci + 1, cj);
+        const double z01 = in.post(ci, cj + 1), z11 = in.post(ci + 1, cj + 1);
+        const double zs = z00 + (z01 - z00) * fv, zn = z10 + (z11 - z10) * fv;
+        const std::int32_t u0 = std::max(ci * p, 1), u1 = std::min(ci * p + p - 1, in.size - 1);
+        const std::size_t k = static_cast<std::size_t>(cj) * static_cast<std::size_t>(cells) + static_cast<std::size_t>(ci);
+        const mesh::RowExtremes e = mesh::extremes_in_row(row + u0, u1 - u0 + 1, u0 - ci * p, inv_p, zs, zn - zs,
+                                                          in.cells.above_m[k], in.cells.below_m[k]);
+        if (e.above_at >= 0) {
+          in.cells.above_m[k] = e.above;
+          high[k] = {static_cast<std::int32_t>(u0 + e.above_at), v, row[u0 + e.above_at]};
+        }
+        if (e.below_at >= 0) {
+          in.cells.below_m[k] = e.below;
+          low[k] = {static_cast<std::int32_t>(u0 + e.below_at), v, row[u0 + e.below_at]};
         }
       }
     }
   }
-  // One candidate per cell, the larger of the two departures: both would double the
-  // candidates for a few percent fewer measurement passes (measured: slower overall).
-  for (const Extremes& e : ext) {
-    if (std::max(e.above, -e.below) <= threshold) continue;
-    if (e.high.u >= 0 && e.above >= -e.below) in.cell_extremes.push_back(e.high);
-    else if (e.low.u >= 0) in.cell_extremes.push_back(e.low);
-  }
   return Ok{};
+}
+
+// One candidate per cell whose samples depart from its posts by more than the threshold: the
+// larger of its two departures (both would double the candidates for a few percent fewer
+// verification rounds).
+void choose_cell_extremes(double threshold, const std::vector<mesh::Sample>& high, const std::vector<mesh::Sample>& low,
+                          TileInputs& in) {
+  for (std::size_t k = 0; k < in.cells.above_m.size(); ++k) {
+    const double above = in.cells.above_m[k], below = in.cells.below_m[k];
+    if (std::max(above, below) <= threshold) continue;
+    if (high[k].u >= 0 && above >= below) in.cell_extremes.push_back(high[k]);
+    else if (low[k].u >= 0) in.cell_extremes.push_back(low[k]);
+  }
 }
 
 }  // namespace
@@ -95,7 +111,9 @@ Result<TileInputs> read_tile_inputs(const SampleGrid& grid, std::int64_t first_c
     }
     return in;
   }
-  if (Status s = stream_cells(grid, first_column, first_row, candidate_threshold_m, in); !s) return s.take_error();
+  std::vector<mesh::Sample> high, low;
+  if (Status s = stream_cells(grid, first_column, first_row, in, high, low); !s) return s.take_error();
+  choose_cell_extremes(candidate_threshold_m, high, low, in);
   return in;
 }
 

@@ -2,11 +2,12 @@
 // tile's full-resolution window (a level-0 tile of a 8193^2 input covers 67 M samples):
 //  - its posts (every stride-th sample) with a one-post margin, for candidates and normals;
 //  - its four border lines at full resolution, for the locked border polylines;
-//  - for coarse tiles (stride > 1), per post cell the sample farthest (above or below) from
-//    the bilinear surface of the cell's corner posts, when it is farther than
-//    `candidate_threshold_m`: the likeliest place where the fine data escapes a coarse mesh,
-//    found in one streaming pass of row strips (about 1 MiB). Cells that the posts already
-//    describe that well add no candidate (the exact measurement still sees every sample).
+//  - for coarse tiles (stride > 1), per post cell how far its samples depart above and below
+//    the bilinear surface of the cell's corner posts (what lets the verification skip cells
+//    that cannot be over budget, tile_verifier.h), and the sample farthest from it when that
+//    is farther than `candidate_threshold_m`: the likeliest place where the fine data escapes
+//    a coarse mesh. One streaming pass of row strips (about 1 MiB). Cells that the posts
+//    already describe that well add no candidate (the verification still sees every sample).
 #pragma once
 
 #include <cstdint>
@@ -14,6 +15,7 @@
 
 #include "formats/result.h"
 #include "pipeline/mesh/greedy_mesher.h"
+#include "pipeline/mesh/tile_verifier.h"
 #include "pipeline/plan/sample_grid.h"
 
 namespace fvss::pipeline {
@@ -27,6 +29,7 @@ struct TileInputs {
   std::vector<float> posts_with_margin_m;
   std::vector<float> south_m, north_m, west_m, east_m;  // size + 1 samples each, west to east / south to north
   std::vector<mesh::Sample> cell_extremes;
+  mesh::CellDeviations cells;  // empty at stride 1
 
   float post(std::int32_t i, std::int32_t j) const {
     return posts_with_margin_m[static_cast<std::size_t>(j + 1) * static_cast<std::size_t>(posts + 2) +

@@ -1,5 +1,7 @@
 #include "pipeline/build/worker_pool.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <atomic>
 #include <limits>
@@ -9,6 +11,12 @@
 #include <vector>
 
 namespace fvss::pipeline {
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 WorkerPool::WorkerPool(int threads)
     : threads_(threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {}

@@ -9,6 +9,10 @@
 
 namespace fvss::pipeline {
 
+// CPU seconds the calling thread has used: what a piece of work costs, unlike wall time, on a
+// machine that other work shares.
+double thread_cpu_seconds();
+
 class WorkerPool {
  public:
   explicit WorkerPool(int threads);  // threads <= 0: one per core

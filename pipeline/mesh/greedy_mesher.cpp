@@ -1,10 +1,13 @@
 #include "pipeline/mesh/greedy_mesher.h"
 
 #include <algorithm>
+#include <bit>
+#include <cassert>
 #include <cmath>
 #include <numeric>
 
 #include "pipeline/mesh/plane.h"
+#include "pipeline/mesh/row_scan.h"
 
 namespace fvss::pipeline::mesh {
 namespace {
@@ -22,6 +25,7 @@ GreedyMesher::GreedyMesher(Candidates candidates, const BorderVertices& border, 
            quantise_height(c_.post(cells_per_side(c_), 0), height_step_m),
            quantise_height(c_.post(cells_per_side(c_), cells_per_side(c_)), height_step_m),
            quantise_height(c_.post(0, cells_per_side(c_)), height_step_m)) {
+  assert(std::has_single_bit(static_cast<std::uint32_t>(c_.stride)) && c_.size % c_.stride == 0);
   auto insert = [&](const Sample& s) { tin_.insert_on_boundary({s.u, s.v, z_q(s.z)}); };
   for (const Sample& s : border.south) insert(s);
   for (const Sample& s : border.east) insert(s);
@@ -72,25 +76,28 @@ GreedyMesher::Worst GreedyMesher::scan(int t) const {
     if (e > worst.error) worst = {e, {u, v, z}};
   };
   const std::int32_t s = c_.stride, last = c_.size - 1;
-  // Post rows only: v a multiple of the stride, strictly inside the tile.
-  const std::int64_t v_first = (std::max<std::int32_t>(std::min({a.v, b.v, c.v}), 1) + s - 1) / s * s;
-  for (std::int64_t v = v_first; v <= std::min<std::int32_t>(std::max({a.v, b.v, c.v}), last); v += s) {
-    for_each_row(a, b, c, v, v, [&](std::int64_t row, std::int64_t lo, std::int64_t hi) {
-      const std::int64_t i_lo = (std::max<std::int64_t>(lo, 1) + s - 1) / s, i_hi = std::min<std::int64_t>(hi, last) / s;
-      const float* z = &c_.post_heights_m[static_cast<std::size_t>(row / s) * static_cast<std::size_t>(c_.size / s + 1)];
-      const double base = plane.row_base(row);
-      double best = worst.error;
-      std::int64_t best_i = -1;
-      for (std::int64_t i = i_lo; i <= i_hi; ++i) {
-        const double e = std::abs(static_cast<double>(z[i]) - plane.at_row(base, i * s));
-        if (e > best) {
-          best = e;
-          best_i = i;
-        }
-      }
-      if (best_i >= 0)
-        worst = {best, {static_cast<std::int32_t>(best_i * s), static_cast<std::int32_t>(row), z[best_i]}};
-    });
+  const int shift = std::countr_zero(static_cast<std::uint32_t>(s));
+  const std::size_t pitch = static_cast<std::size_t>(c_.size / s + 1);
+  // Post rows only (v a multiple of the stride), strictly inside the tile. Rows keep only
+  // their largest error; the sample is located once, in the first row that has the largest.
+  struct {
+    std::int64_t row = -1, i_lo = 0;
+    double base = 0;
+  } best;
+  for_each_row(a, b, c, 1, last, [&](std::int64_t row, std::int64_t lo, std::int64_t hi) {
+    const std::int64_t i_lo = (std::max<std::int64_t>(lo, 1) + s - 1) >> shift, i_hi = std::min<std::int64_t>(hi, last) >> shift;
+    if (i_lo > i_hi) return;
+    const float* z = &c_.post_heights_m[static_cast<std::size_t>(row >> shift) * pitch + static_cast<std::size_t>(i_lo)];
+    const double base = plane.row_base(row);
+    const double e = row_max_error(z, i_hi - i_lo + 1, i_lo, s, base, plane.dz_du, worst.error);
+    if (!(e > worst.error)) return;
+    worst.error = e;
+    best = {row, i_lo, base};
+  }, s);
+  if (best.row >= 0) {
+    const float* z = &c_.post_heights_m[static_cast<std::size_t>(best.row >> shift) * pitch + static_cast<std::size_t>(best.i_lo)];
+    const std::int64_t k = first_with_error(z, best.i_lo, s, best.base, plane.dz_du, worst.error);
+    worst.at = {static_cast<std::int32_t>((best.i_lo + k) * s), static_cast<std::int32_t>(best.row), z[k]};
   }
   if (extras_.empty()) return worst;
   const std::int32_t cells = cells_per_side(c_);

@@ -34,7 +34,7 @@ struct BorderVertices {
 
 struct Candidates {
   std::int32_t size = 0;    // finest samples per tile side minus one
-  std::int32_t stride = 1;  // post spacing in finest samples; size % stride == 0
+  std::int32_t stride = 1;  // post spacing in finest samples: a power of two, size % stride == 0
   std::vector<float> post_heights_m;  // (size / stride + 1)^2, row-major from the south
   float post(std::int32_t i, std::int32_t j) const {
     return post_heights_m[static_cast<std::size_t>(j) * static_cast<std::size_t>(size / stride + 1) +
@@ -56,12 +56,19 @@ class GreedyMesher {
   // number of vertices inserted.
   int refine(double budget_m);
   const DelaunayTin& tin() const { return tin_; }
+  const Candidates& candidates() const { return c_; }
 
- private:
   struct Worst {
-    double error = -1;
+    double error = -1;  // -1: the triangle holds no candidate
     Sample at;
   };
+  // Triangle t's farthest candidate, from the plane arithmetic of plane.h (so the very error a
+  // measurement of that sample gives), kept current as the mesh changes.
+  const Worst& worst(int t) const { return worst_[static_cast<std::size_t>(t)]; }
+  // Changes whenever triangle t is rescanned (its corners, or the candidates in it, changed).
+  std::uint32_t version(int t) const { return stamp_[static_cast<std::size_t>(t)]; }
+
+ private:
   struct QueueEntry {
     double error;
     int triangle;

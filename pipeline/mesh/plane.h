@@ -30,52 +30,74 @@ inline Plane plane_through(const TinPoint& a, const TinPoint& b, const TinPoint&
           (cz * bu - bz * cu) / area};
 }
 
-// Integer rows and exact column spans of the closed triangle (a, b, c): calls row(v, u_lo, u_hi)
-// for every row v in [v_lo, v_hi] that the triangle meets. Exact integer edge functions, so a
-// sample on an edge belongs to both triangles and no sample falls between two. A span end is
-// first estimated in floating point, then corrected with the exact integer predicate: no
-// division per row (rows of finest-level triangles are a few samples long, so per-row cost
-// is what scanning costs).
+// One edge's half-plane as a bound on u that is exact on every row: u <= floor(n / d) on an edge
+// going north (an upper bound for a counter-clockwise triangle), u >= ceil(n / d) going south.
+// n steps by a constant per row, so the bound is kept as quotient and remainder and needs no
+// division or rounding per row.
+class EdgeBound {
+ public:
+  EdgeBound(const TinPoint& s, const TinPoint& e, std::int64_t v, std::int64_t v_step) {
+    const std::int64_t dx = e.u - s.u, dy = e.v - s.v;
+    if (dy == 0) return;  // horizontal: no bound on u (for_each_row tests its rows instead)
+    upper_ = dy > 0;
+    d_ = upper_ ? dy : -dy;
+    const std::int64_t n = upper_ ? std::int64_t{s.u} * dy + dx * (v - s.v) : std::int64_t{s.u} * d_ - dx * (v - s.v);
+    split(n, q_, r_);
+    split((upper_ ? dx : -dx) * v_step, dq_, dr_);
+  }
+  bool upper() const { return upper_; }
+  std::int64_t bound() const { return upper_ || r_ == 0 ? q_ : q_ + 1; }
+  void step() {
+    q_ += dq_;
+    r_ += dr_;
+    if (r_ >= d_) {
+      r_ -= d_;
+      ++q_;
+    }
+  }
+
+ private:
+  // n = q d + r with 0 <= r < d.
+  void split(std::int64_t n, std::int64_t& q, std::int64_t& r) const {
+    q = n / d_;
+    r = n % d_;
+    if (r < 0) {
+      r += d_;
+      --q;
+    }
+  }
+  bool upper_ = false;
+  std::int64_t d_ = 1, q_ = 0, r_ = 0, dq_ = 0, dr_ = 0;
+};
+
+// Integer rows and exact column spans of the closed triangle (a, b, c), counter-clockwise with
+// positive area: calls row(v, u_lo, u_hi) for every row v in [v_lo, v_hi] that is a multiple
+// of v_step and that the triangle meets. Exact integer edge functions, so a sample on an edge
+// belongs to both triangles and no sample falls between two.
 template <class RowFn>
 void for_each_row(const TinPoint& a, const TinPoint& b, const TinPoint& c, std::int64_t v_lo, std::int64_t v_hi,
-                  RowFn&& row) {
-  const TinPoint* p[3] = {&a, &b, &c};
-  std::int64_t vmin = std::min({a.v, b.v, c.v}), vmax = std::max({a.v, b.v, c.v});
+                  RowFn&& row, std::int64_t v_step = 1) {
+  const std::int64_t vmin = std::max<std::int64_t>(std::min({a.v, b.v, c.v}), v_lo);
+  const std::int64_t vmax = std::min<std::int64_t>(std::max({a.v, b.v, c.v}), v_hi);
+  const std::int64_t v_first = (vmin + v_step - 1) / v_step * v_step;  // v >= 0
+  if (v_first > vmax) return;
   const std::int64_t umin = std::min({a.u, b.u, c.u}), umax = std::max({a.u, b.u, c.u});
-  vmin = std::max(vmin, v_lo);
-  vmax = std::min(vmax, v_hi);
-  struct Edge {
-    std::int64_t su, sv, dx, dy;
-    double slope;
-    // inside: dx (v - sv) - dy (u - su) >= 0
-    bool inside(std::int64_t u, std::int64_t v) const { return dx * (v - sv) - dy * (u - su) >= 0; }
-  };
-  Edge edges[3];
-  for (int k = 0; k < 3; ++k) {
-    const TinPoint& s = *p[k];
-    const TinPoint& e = *p[(k + 1) % 3];
-    edges[k] = {s.u, s.v, e.u - s.u, e.v - s.v, e.v != s.v ? static_cast<double>(e.u - s.u) / (e.v - s.v) : 0.0};
-  }
-  for (std::int64_t v = vmin; v <= vmax; ++v) {
+  const TinPoint* p[3] = {&a, &b, &c};
+  EdgeBound edges[3] = {{a, b, v_first, v_step}, {b, c, v_first, v_step}, {c, a, v_first, v_step}};
+  bool sloped[3];
+  for (int k = 0; k < 3; ++k) sloped[k] = p[k]->v != p[(k + 1) % 3]->v;
+  for (std::int64_t v = v_first; v <= vmax; v += v_step) {
     std::int64_t lo = umin, hi = umax;
     bool empty = false;
-    for (const Edge& e : edges) {
-      if (e.dy == 0) {
-        empty |= e.dx * (v - e.sv) < 0;
+    for (int k = 0; k < 3; ++k) {
+      if (!sloped[k]) {  // a horizontal edge bounds rows only: inside is dx (v - v_edge) >= 0
+        empty |= std::int64_t{p[(k + 1) % 3]->u - p[k]->u} * (v - p[k]->v) < 0;
         continue;
       }
-      const double at = static_cast<double>(e.su) + e.slope * static_cast<double>(v - e.sv);
-      std::int64_t u = static_cast<std::int64_t>(std::floor(at));
-      if (e.dy > 0) {  // inside is u <= bound: the largest u inside
-        while (!e.inside(u, v)) --u;
-        while (e.inside(u + 1, v)) ++u;
-        hi = std::min(hi, u);
-      } else {  // inside is u >= bound: the smallest u inside
-        u += 1;
-        while (!e.inside(u, v)) ++u;
-        while (e.inside(u - 1, v)) --u;
-        lo = std::max(lo, u);
-      }
+      const std::int64_t u = edges[k].bound();
+      if (edges[k].upper()) hi = std::min(hi, u);
+      else lo = std::max(lo, u);
+      edges[k].step();
     }
     if (!empty && lo <= hi) row(v, lo, hi);
   }

@@ -26,7 +26,34 @@ std::int64_t round_up_to(std::int64_t value, std::int64_t multiple) {
   return (value + multiple - 1) / multiple * multiple;
 }
 
+double significant_digits_scale(double v, int digits) {
+  return std::pow(10.0, digits - 1 - static_cast<int>(std::floor(std::log10(v))));
+}
+
+// The finest level that a data extent of `intervals` finest intervals needs (kMaxPlanLevel + 1
+// when none may).
+int levels_below_root(std::int64_t intervals) {
+  int level = 0;
+  while (level <= kMaxPlanLevel && (std::int64_t{kTileIntervals} << level) < intervals) ++level;
+  return level;
+}
+
 }  // namespace
+
+double default_spacing_m(double native_spacing_m, double width_m, double height_m) {
+  if (!finite_positive(native_spacing_m)) return native_spacing_m;
+  const double scale = significant_digits_scale(native_spacing_m, 3);
+  const double spacing = std::round(native_spacing_m * scale) / scale;
+  const double extent_m = std::max(width_m, height_m);
+  const int level = levels_below_root(samples_spanned(extent_m, spacing));
+  if (level == 0 || level > kMaxPlanLevel) return spacing;
+  // The extent over the intervals of one level fewer, rounded up to 4 significant digits (a
+  // figure to read; rounding up keeps the extent within those intervals).
+  const double fitted = extent_m / static_cast<double>(std::int64_t{kTileIntervals} << (level - 1));
+  const double fitted_scale = significant_digits_scale(fitted, 4);
+  const double readable = std::ceil(fitted * fitted_scale) / fitted_scale;
+  return readable <= spacing * kSpacingFitTolerance ? readable : spacing;
+}
 
 double QuadtreePlan::tile_origin_x_m(const formats::TileKey& key) const {
   return origin_x_m + static_cast<double>(first_column(key)) * spacing_m;
@@ -70,7 +97,7 @@ Result<QuadtreePlan> make_plan(const SurfaceInfo& surface, const PlanOptions& op
   const double height_m = surface.data_max_y_m - surface.data_min_y_m;
   if (!std::isfinite(width_m) || !std::isfinite(height_m) || width_m <= 0 || height_m <= 0)
     return Error{"the data has no area in the frame (" + metres(width_m) + " x " + metres(height_m) + ")"};
-  plan.spacing_m = options.spacing_m.value_or(surface.native_spacing_m);
+  plan.spacing_m = options.spacing_m ? *options.spacing_m : default_spacing_m(surface.native_spacing_m, width_m, height_m);
   if (!finite_positive(plan.spacing_m))
     return Error{"post spacing must be positive, got " + metres(plan.spacing_m)};
   plan.finest_error_m = options.max_error_m.value_or(plan.spacing_m * kDefaultErrorPerSpacing);
@@ -90,8 +117,7 @@ Result<QuadtreePlan> make_plan(const SurfaceInfo& surface, const PlanOptions& op
                  std::to_string(plan.last_data_row + 1) + " posts at " + metres(plan.spacing_m) +
                  " exceeds the limit of 2^36 samples"};
 
-  const std::int64_t intervals = std::max(plan.last_data_column, plan.last_data_row);
-  while ((std::int64_t{kTileIntervals} << plan.finest_level) < intervals) ++plan.finest_level;
+  plan.finest_level = levels_below_root(std::max(plan.last_data_column, plan.last_data_row));
   if (plan.finest_level > kMaxPlanLevel)
     return Error{"absurd size: " + std::to_string(plan.finest_level + 1) + " levels needed"};
   plan.grid_columns = round_up_to(plan.last_data_column, kTileIntervals) + 1;

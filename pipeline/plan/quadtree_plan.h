@@ -27,9 +27,23 @@ inline constexpr std::int64_t kMaxGridSamples = std::int64_t{1} << 36;
 inline constexpr int kMaxPlanLevel = 18;
 
 struct PlanOptions {
-  std::optional<double> spacing_m;    // finest post spacing; default: the sources' native one
+  std::optional<double> spacing_m;    // finest post spacing, used as given; default: see below
   std::optional<double> max_error_m;  // finest level's budget; default: derived (see below)
 };
+
+// Default finest spacing: the sources' native spacing in the frame, rounded to 3 significant
+// digits, then widened by at most kSpacingFitTolerance when that makes the data fit a quadtree
+// of one level fewer (see default_spacing_m).
+//  - Rounding: a source's spacing measured in the frame carries the ratio of its projection's
+//    scale to the frame's (UTM's 0.9996 turns 30 m posts into 30.012 m); 3 digits give back the
+//    nominal figure a user recognises and move the spacing by at most 0.5%.
+//  - Fitting: the frame's bounding box of a source that is not aligned with it (a UTM grid is
+//    turned by the meridian convergence against a local TM) is up to a percent wider than the
+//    source; at 8192 posts that spills over 2^5 tiles, and the extra level's root would cover
+//    four times the data. The tolerance is 2^(1/40) (1.7%), the one within which the mosaic
+//    counts two sources' spacings as equal (open_surface.cpp).
+inline constexpr double kSpacingFitTolerance = 1.0175;  // > 2^(1/40) = 1.01748
+double default_spacing_m(double native_spacing_m, double width_m, double height_m);
 
 // Default finest budget: spacing / 30. A vertical error e over one post spacing s tilts a facet
 // by at most atan(e / s) = atan(1/30) ~ 1.9 degrees, below what shading or a pilot's eye tells

@@ -27,10 +27,10 @@ int main(int argc, char** argv) {
   }
   std::printf("built %lld kept %lld\n", static_cast<long long>(report->tiles_built), static_cast<long long>(report->tiles_kept));
   std::printf("resample %.2f s\n", report->resample_seconds);
-  for (std::size_t l = 0; l < report->measurement_passes.size(); ++l)
-    std::printf("level %zu: %.2f s, %llu tiles, %lld measurement passes, %llu triangles\n", l, report->level_seconds[l],
+  for (std::size_t l = 0; l < report->verification_rounds.size(); ++l)
+    std::printf("level %zu: %.2f CPU-s, %llu tiles, %lld verification rounds, %llu triangles\n", l, report->level_cpu_seconds[l],
                 static_cast<unsigned long long>(report->manifest.levels[l].tile_count),
-                static_cast<long long>(report->measurement_passes[l]),
+                static_cast<long long>(report->verification_rounds[l]),
                 static_cast<unsigned long long>(report->manifest.levels[l].triangle_count));
   return 0;
 }

@@ -2,14 +2,18 @@
 // error budget against every finest sample they cover, on the finest and on coarse levels.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "pipeline/build/sample_cache.h"
 #include "pipeline/build/tile_builder.h"
+#include "pipeline/build/tile_inputs.h"
 #include "pipeline/mesh/border_polyline.h"
 #include "pipeline/mesh/delaunay_tin.h"
+#include "pipeline/mesh/error_measure.h"
 #include "pipeline/mesh/greedy_mesher.h"
 #include "pipeline/mesh/plane.h"
+#include "pipeline/mesh/tile_verifier.h"
 #include "tests/pipeline/analytic_surface.h"
 #include "tests/support/shared_data.h"
 
@@ -145,6 +149,81 @@ TEST(TileBuilder, EveryTileOfEveryLevelHoldsItsBudgetAgainstEveryFinestSample) {
       EXPECT_NEAR(truth, tile.measured_error_m, 1e-4) << "level " << level;
       EXPECT_LT(tile.mesh.surface_index_count / 3, 2u * 256 * 256 / 4) << "the tile must simplify";
     }
+  }
+}
+
+// One tile side's locked border vertices, as the builder makes them.
+std::vector<mesh::Sample> border_side(const std::vector<float>& line, double budget, double step, bool along_u,
+                                      std::int32_t fixed) {
+  const auto kept = mesh::simplify_border(line, budget - 1e-9, step).kept;
+  std::vector<mesh::Sample> out;
+  for (std::size_t k = 1; k + 1 < kept.size(); ++k)
+    out.push_back(along_u ? mesh::Sample{kept[k], fixed, line[kept[k]]} : mesh::Sample{fixed, kept[k], line[kept[k]]});
+  return out;
+}
+
+// The verifier skips cells whose bound cannot exceed the budget: each round it must flag
+// exactly the triangles that a visit of every sample finds over budget, with the same error,
+// and its final maximum must be that visit's maximum to the last bit (what the tile records).
+TEST(TileVerifier, FlagsWhatAFullMeasurementFlagsAndFindsTheSameMaximumBitForBit) {
+  auto f = make_fixture("tile_verifier_exact", 10230, 10, 1.0);
+  for (int level = 0; level < f->plan.finest_level; ++level) {
+    auto params = level_params(f->plan, level, f->cache->height_range().min_m, f->cache->height_range().max_m);
+    ASSERT_TRUE(params.ok()) << params.error();
+    const double budget = params->budget_m, step = params->height_step_m;
+    const auto key = f->plan.tiles_of_level(level).front();
+    const auto stride = static_cast<std::int32_t>(f->plan.post_step(level));
+    const mesh::TileSamples samples{f->plan.first_column(key), f->plan.first_row(key),
+                                    static_cast<std::int32_t>(f->plan.tile_samples(level))};
+    auto in = read_tile_inputs(*f->cache, samples.first_column, samples.first_row, samples.size, stride, budget / 4);
+    ASSERT_TRUE(in.ok()) << in.error();
+    ASSERT_GT(in->cells.cells, 0);
+    mesh::GreedyMesher mesher(in->candidates(),
+                              {border_side(in->south_m, budget, step, true, 0), border_side(in->east_m, budget, step, false, samples.size),
+                               border_side(in->north_m, budget, step, true, samples.size), border_side(in->west_m, budget, step, false, 0)},
+                              step);
+    mesher.add_extras(in->cell_extremes);
+    mesh::TileVerifier verifier(*f->cache, samples, in->cells, {in->south_m, in->east_m, in->north_m, in->west_m}, mesher);
+    mesher.refine(budget);
+    int rounds = 0;
+    for (;; ++rounds) {
+      ASSERT_LT(rounds, 100) << "level " << level << ": verification does not converge";
+      auto full = mesh::measure_mesh_error(*f->cache, samples, mesher.tin().points(), mesher.tin().triangles());
+      ASSERT_TRUE(full.ok()) << full.error();
+      auto flagged = verifier.violators(budget);
+      ASSERT_TRUE(flagged.ok()) << flagged.error();
+      std::vector<int> expected;
+      for (std::size_t t = 0; t < full->triangle_error_m.size(); ++t)
+        if (full->triangle_error_m[t] > budget) expected.push_back(static_cast<int>(t));
+      std::vector<int> got;
+      for (const auto& v : *flagged) {
+        got.push_back(v.triangle);
+        const TinPoint p{v.sample.u, v.sample.v, 0};
+        const auto &a = mesher.tin().corner(v.triangle, 0), &b = mesher.tin().corner(v.triangle, 1), &c = mesher.tin().corner(v.triangle, 2);
+        EXPECT_TRUE(mesh::orient(a, b, p) >= 0 && mesh::orient(b, c, p) >= 0 && mesh::orient(c, a, p) >= 0);
+        const double e = std::abs(v.sample.z - mesh::plane_through(a, b, c).at(v.sample.u, v.sample.v));
+        EXPECT_EQ(e, full->triangle_error_m[static_cast<std::size_t>(v.triangle)]) << "the flagged sample is the farthest";
+      }
+      std::sort(got.begin(), got.end());
+      ASSERT_EQ(got, expected) << "level " << level << " round " << rounds;
+      if (flagged->empty()) {
+        auto max = verifier.max_error(budget);
+        ASSERT_TRUE(max.ok()) << max.error();
+        EXPECT_EQ(*max, full->max_error_m) << "level " << level;
+        EXPECT_LE(*max, budget);
+        break;
+      }
+      std::vector<mesh::Sample> extra;
+      std::vector<int> containing;
+      for (const auto& v : *flagged) {
+        extra.push_back(v.sample);
+        containing.push_back(v.triangle);
+      }
+      mesher.add_extras(extra, containing);
+      ASSERT_GT(mesher.refine(budget), 0);
+    }
+    const auto total = static_cast<std::uint64_t>(samples.size + 1) * static_cast<std::uint64_t>(samples.size + 1);
+    EXPECT_LT(verifier.samples_measured(), total) << "level " << level << ": the bound skipped no cell";
   }
 }
 
