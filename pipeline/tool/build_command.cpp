@@ -55,6 +55,11 @@ int run_build(const BuildCli& cli) {
   options.output_dir = cli.output;
   if (cli.max_error_m > 0) options.plan.max_error_m = cli.max_error_m;
   if (cli.spacing_m > 0) options.plan.spacing_m = cli.spacing_m;
+  // With detail the posts default to the spacing the detail was made for, unless a source is
+  // finer still (the plan's default is the finest source's, ETOPO5's 9 km alone).
+  const SurfaceInfo& info = (*surface)->info();
+  if (cli.spacing_m <= 0 && info.synthetic_detail && info.native_spacing_m > surface_opts->detail.spacing_m)
+    options.plan.spacing_m = surface_opts->detail.spacing_m;
   options.threads = cli.threads;
   options.resume = cli.resume;
   options.progress = !cli.quiet;
@@ -89,7 +94,7 @@ void add_build_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-error", cli->max_error_m,
                   "Finest level's error budget in metres, doubling per coarser level (default: spacing / 30)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--spacing", cli->spacing_m, "Finest post spacing in metres (default: the sources' native)")
+  cmd->add_option("--spacing", cli->spacing_m, "Finest post spacing in metres (default: the finest source's, or --detail-spacing with --detail)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--threads", cli->threads, "Worker threads (default: one per core)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--name", cli->name, "Database name recorded in the manifest (default: the directory's name)");

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <thread>
 
+#include "formats/manifest_io.h"
 #include "tests/pipeline/db_files.h"
 #include "tests/pipeline/test_rasters.h"
 #include "tests/support/process.h"
@@ -26,8 +27,18 @@ using fvss::test::run_process;
 
 const std::string kDb = FVSS_DB_EXE;
 
+fvss::formats::Manifest read_manifest(const fs::path& db) {
+  std::ifstream in(db / "manifest.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto m = fvss::formats::parse_manifest_json(text);
+  EXPECT_TRUE(m.ok()) << m.error();
+  return m ? *m : fvss::formats::Manifest{};
+}
+
 // Builds, then checks with the sources; asserts both succeed and every level holds its budget.
-void build_and_check(const std::string& name, const std::vector<std::string>& inputs, const std::vector<std::string>& options) {
+// The database's manifest goes to `manifest` when given.
+void build_and_check(const std::string& name, const std::vector<std::string>& inputs, const std::vector<std::string>& options,
+                     fvss::formats::Manifest* manifest = nullptr) {
   const fs::path dir = fvss::test::scratch_dir("cli_" + name) / "db";
   std::vector<std::string> args{"build"};
   args.insert(args.end(), inputs.begin(), inputs.end());
@@ -39,8 +50,12 @@ void build_and_check(const std::string& name, const std::vector<std::string>& in
 
   std::vector<std::string> check{"check", dir.string(), "-q"};
   for (const auto& in : inputs) check.insert(check.end(), {"--source", in});
-  for (std::size_t k = 0; k + 1 < options.size(); ++k)
-    if (options[k] == "--source-crs") check.insert(check.end(), {"--source-crs", options[k + 1]});
+  // The options that describe the sources, as given to build.
+  for (std::size_t k = 0; k < options.size(); ++k) {
+    if (options[k] == "--detail") check.push_back(options[k]);
+    for (const char* valued : {"--source-crs", "--detail-spacing", "--seed", "--roughness"})
+      if (options[k] == valued && k + 1 < options.size()) check.insert(check.end(), {options[k], options[k + 1]});
+  }
   const auto checked = run_process(kDb, check);
   EXPECT_EQ(checked.exit_code, 0) << checked.err;
   EXPECT_NE(checked.out.find("re-measured against the sources within their recorded error"), std::string::npos) << checked.out;
@@ -49,11 +64,17 @@ void build_and_check(const std::string& name, const std::vector<std::string>& in
   ASSERT_EQ(info.exit_code, 0) << info.err;
   EXPECT_NE(info.out.find("level"), std::string::npos) << info.out;
   EXPECT_NE(info.out.find("all"), std::string::npos) << info.out;
+  if (manifest) *manifest = read_manifest(dir);
 }
 
 TEST(DbCli, SaintHelensUsgsDem) {
   FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
-  build_and_check("sainthelens", {dem.string()}, {"--max-error", "2"});
+  fvss::formats::Manifest m;
+  build_and_check("sainthelens", {dem.string()}, {"--max-error", "2"}, &m);
+  // The source's 30 m posts, not the 30.012 m that UTM's scale factor makes of them in the
+  // local frame; 327 x 468 posts need 2 levels of 256 intervals, not 3.
+  ASSERT_EQ(m.levels.size(), 2u);
+  EXPECT_EQ(m.levels.back().post_spacing_m, 30.0);
 }
 
 TEST(DbCli, ShenyangHfaAndUsgsDemCrops) {
@@ -80,6 +101,16 @@ TEST(DbCli, GeoTiffs) {
 TEST(DbCli, Etopo5ShenyangRegionWithExplicitCrs) {
   build_and_check("etopo5", {fvss::test::etopo5_path().string()},
                   {"--source-crs", "EPSG:4326", "--bounds", "120,40,126,44", "--max-error", "25"});
+}
+
+// With --detail the posts default to --detail-spacing (30 m), not ETOPO5's 9 km.
+TEST(DbCli, Etopo5WithDetailDefaultsToTheDetailSpacing) {
+  fvss::formats::Manifest m;
+  build_and_check("etopo5_detail", {fvss::test::etopo5_path().string()},
+                  {"--source-crs", "EPSG:4326", "--bounds", "123.3,41.75,123.45,41.85", "--detail"}, &m);
+  EXPECT_TRUE(m.synthetic_detail);
+  ASSERT_FALSE(m.levels.empty());
+  EXPECT_NEAR(m.levels.back().post_spacing_m, 30.0, 30.0 * 0.0175) << "within the plan's fitting tolerance";
 }
 
 TEST(DbCli, SameInputAndOptionsGiveByteIdenticalDatabases) {

@@ -152,6 +152,21 @@ TEST(TileBuilder, EveryTileOfEveryLevelHoldsItsBudgetAgainstEveryFinestSample) {
   }
 }
 
+TEST(QuadtreePlan, DefaultSpacingIsTheSourcesNominalOneAndSavesALevelWhenTheFrameWidensTheData) {
+  // UTM's scale factor 0.9996 against a local TM with k = 1: 30 m posts measure 30.012 m.
+  EXPECT_EQ(default_spacing_m(30.012, 9956.5, 14144.5), 30.0);
+  EXPECT_EQ(default_spacing_m(9.99712, 5000, 5000), 10.0);
+  // 8192 intervals of 30 m turned 0.5% wider by the frame: at 30 m they need 2^6 tiles a side
+  // (one level more); 30.16 m fits them in 2^5 and stays within the 1.75% tolerance.
+  const double extent = 8192 * 30.0 * 1.005;
+  const double fitted = default_spacing_m(30.0, extent, 1000);
+  EXPECT_GT(fitted, 30.0);
+  EXPECT_LE(fitted, 30.0 * kSpacingFitTolerance);
+  EXPECT_LE(extent / fitted, 8192.0);
+  // A data extent that needs more than the tolerance keeps its spacing and its level.
+  EXPECT_EQ(default_spacing_m(30.0, 8192 * 30.0 * 1.05, 1000), 30.0);
+}
+
 // One tile side's locked border vertices, as the builder makes them.
 std::vector<mesh::Sample> border_side(const std::vector<float>& line, double budget, double step, bool along_u,
                                       std::int32_t fixed) {
