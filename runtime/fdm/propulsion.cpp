@@ -8,6 +8,14 @@ namespace fvss::fdm {
 
 namespace {
 constexpr double kSeaLevelDensity = 1.225;  // kg/m^3, US76
+// A dead engine's compression and breakaway friction at low speed, as a fraction of the rated
+// torque: without it the speed-proportional friction only decays the speed exponentially and a
+// shut-down engine on the ground would turn for minutes. Compression work comes back on the
+// expansion stroke once the engine turns freely, so the drag fades out by kDeadEngineFade
+// (~290 rpm) and a propeller windmilling in flight is not affected.
+constexpr double kDeadEngineDrag = 0.05;
+constexpr double kDeadEngineDragSpeed = 1.0;  // rad/s: full drag above it (continuous at 0)
+constexpr double kDeadEngineFade = 30.0;      // rad/s: no drag above it
 }  // namespace
 
 double gagg_ferrar(double sigma) { return std::max(0.0, (sigma - 0.117) / 0.883); }
@@ -24,7 +32,9 @@ PropulsionOutput propulsion(const Powerplant& p, const PropulsionInput& in, Prop
   const double throttle = std::clamp(in.throttle, 0.0, 1.0);
   const double charge = in.ignition ? e.idle_fraction + (1.0 - e.idle_fraction) * throttle : 0.0;
   const double indicated = torque_scale * (1.0 + e.friction_fraction) * charge * gagg_ferrar(in.density * (1.0 / kSeaLevelDensity));
-  const double friction = torque_scale * e.friction_fraction * omega * inverse_rated;
+  double friction = torque_scale * e.friction_fraction * omega * inverse_rated;
+  if (!in.ignition && omega < kDeadEngineFade)
+    friction += torque_scale * kDeadEngineDrag * std::min(omega / kDeadEngineDragSpeed, 1.0) * (1.0 - omega / kDeadEngineFade);
   out.engine_torque = indicated - friction;
   out.engine_power = out.engine_torque * omega;
 

@@ -1,7 +1,8 @@
 // A piston engine driving a fixed-pitch propeller.
 // Engine: indicated power proportional to throttle (above an idle floor), to crankshaft speed
 // (constant torque, the shape of a normally aspirated engine's full-throttle curve) and to the
-// Gagg-Ferrar density factor (sigma - 0.117) / 0.883; friction power grows with speed squared.
+// Gagg-Ferrar density factor (sigma - 0.117) / 0.883; friction power grows with speed squared;
+// with the ignition off compression adds a drag at low speed, so a dead engine stops.
 // Propeller: thrust CT(J) rho n^2 D^4 and power CP(J) rho n^3 D^5 at advance ratio J = V/(n D).
 // The crankshaft speed is a state: I dOmega/dt = Q_engine - Q_propeller.
 #pragma once

@@ -65,6 +65,8 @@ TEST(GroundHandling, BrakesStopItAtTheDecelerationTheirFrictionAllows) {
   ASSERT_TRUE(sim->set_controls(off).ok());
   for (int i = 0; i < 120 * 60 && sim->outputs().engine_rpm > 1; ++i) sim->step();
   ASSERT_LE(sim->outputs().engine_rpm, 1.0);
+  // The idle thrust gone, the tyres give back their 2 mm (the hold's time constant is 0.26 s).
+  for (int i = 0; i < 120 * 5; ++i) sim->step();
   stopped = sim->outputs().position_ned;
   for (int i = 0; i < 120 * 5; ++i) sim->step();
   const double creep = (sim->outputs().position_ned - stopped).norm();
