@@ -79,11 +79,15 @@ Result<double> mesh_within_budget(mesh::GreedyMesher& mesher, mesh::TileVerifier
 
 }  // namespace
 
+double skirt_depth_needed_m(const QuadtreePlan& plan, int level) {
+  return plan.error_budget_m(level) + plan.error_budget_m(0);
+}
+
 Result<LevelParams> level_params(const QuadtreePlan& plan, int level, double min_height_m, double max_height_m) {
   LevelParams p;
   p.level = level;
   p.budget_m = float_at_most(plan.error_budget_m(level));
-  const double skirt_guess = kSkirtDepthPerBudget * p.budget_m;
+  const double skirt_guess = skirt_depth_needed_m(plan, level);
   const double span = (max_height_m - min_height_m) + skirt_guess;
   if (!std::isfinite(span)) return Error{"the elevation range is not finite"};
   p.height_step_m = std::exp2(std::ceil(std::log2(std::max(span, 1e-3) / kUsableSteps)));

@@ -21,10 +21,15 @@ struct LevelParams {
   double skirt_depth_m = 0;   // a multiple of height_step_m
 };
 
-// Skirts hide the gap to a neighbour one level coarser. Along a shared edge both meshes are
-// linear between finest samples and each is within its own budget of every sample, so the
-// gap is at most e_L + e_{L-1} = 3 e_L: that is the depth (rounded up to the height step).
-inline constexpr double kSkirtDepthPerBudget = 3.0;
+// Skirts hide the gap to a coarser neighbour of any level: the runtime's cut puts no bound on
+// the level difference (a parent stays drawn while a missing child's siblings refine on, and
+// screen-space selection near the eye drops several levels within a few tiles). Along a
+// shared edge both meshes are linear between finest samples and each is within its own budget
+// of every sample, so where a tile at level L lies above a neighbour at L - k the gap is at
+// most e_L + e_{L-k} <= e_L + e_0; where the neighbour lies above, the neighbour's own skirt
+// (e_{L-k} + e_0 >= e_{L-k} + e_L) covers it. So the depth is e_L + e_0, rounded up to the
+// height step.
+double skirt_depth_needed_m(const QuadtreePlan& plan, int level);
 
 // Fails when the heights of `plan` cannot be stored at `budget_m` in 16 bits, and on absurd input.
 Result<LevelParams> level_params(const QuadtreePlan& plan, int level, double min_height_m, double max_height_m);

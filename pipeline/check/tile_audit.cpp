@@ -59,9 +59,9 @@ BorderLine border_line(const formats::TileMesh& m, bool along_u, std::uint32_t f
 
 // Every pair of consecutive border vertices must have both skirt triangles of its quad (either
 // diagonal), hanging at least the required depth below the surface.
-void check_skirts(const formats::Tile& t, const TileAudit& a, std::vector<std::string>& out) {
+void check_skirts(const formats::Tile& t, const QuadtreePlan& plan, const TileAudit& a, std::vector<std::string>& out) {
   const auto& m = t.mesh;
-  const double required = kSkirtDepthPerBudget * t.error_budget_m - m.height_step_m;
+  const double required = skirt_depth_needed_m(plan, t.key.level) - m.height_step_m;
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> surface_at, skirt_at;
   for (std::uint32_t k = 0; k < m.vertices.size(); ++k)
     (k < m.surface_vertex_count ? surface_at : skirt_at)[{m.vertices[k].u, m.vertices[k].v}] = k;
@@ -118,7 +118,7 @@ TileAudit audit_tile(const formats::Tile& t, const QuadtreePlan& plan, const Sam
   a.west = border_line(t.mesh, false, 0, true);
   a.east = border_line(t.mesh, false, size, true);
   a.triangles = t.mesh.surface_index_count / 3;
-  if (a.failures.empty()) check_skirts(t, a, a.failures);
+  if (a.failures.empty()) check_skirts(t, plan, a, a.failures);
   if (!sources || !a.failures.empty()) return a;
   std::vector<mesh::TinPoint> points;
   for (std::uint32_t k = 0; k < t.mesh.surface_vertex_count; ++k) {
