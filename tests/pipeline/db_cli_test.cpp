@@ -158,8 +158,10 @@ TEST(DbCli, KilledBuildIsNoDatabaseAndResumeFinishesIt) {
   EXPECT_NE(check.exit_code, 0);
   EXPECT_NE(check.err.find("unfinished build"), std::string::npos) << check.err;
 
-  std::vector<std::string> resume(args.begin() + 1, args.end());
-  resume.push_back("--resume");  // with --threads 1 still: the thread count is no part of the plan
+  // Resumed on every core: the thread count is no part of the plan, so the cut build's tiles
+  // are kept (and the rest is built twice as fast).
+  std::vector<std::string> resume(args.begin() + 1, args.end() - 4);
+  resume.insert(resume.end(), {"--name", "cut", "--resume"});
   const auto resumed = run_process(kDb, resume);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_NE(resumed.out.find(" kept)"), std::string::npos) << resumed.out;
