@@ -48,5 +48,21 @@ target_link_libraries(fvss_app
   PUBLIC fvss_runtime fvss_fdm_io fvss_report
   PRIVATE fvss_warnings CLI11::CLI11)
 
+# Headless measurement of paging and memory (fvss-fly --headless): the pager and the flight, no
+# window and no GL.
+add_library(fvss_measure
+  measure/flown_motion.cpp
+  measure/headless_command.cpp
+  measure/headless_flight.cpp
+  measure/headless_report.cpp
+  measure/headless_run.cpp
+  measure/paging_plots.cpp
+  measure/recorded_motion.cpp
+  measure/route_file.cpp
+)
+target_link_libraries(fvss_measure
+  PUBLIC fvss_app fvss_paging fvss_report
+  PRIVATE fvss_warnings)
+
 add_executable(fvss-fly app/main.cpp)
-target_link_libraries(fvss-fly PRIVATE fvss_app fvss_version fvss_warnings CLI11::CLI11)
+target_link_libraries(fvss-fly PRIVATE fvss_measure fvss_app fvss_version fvss_warnings CLI11::CLI11)

@@ -4,6 +4,7 @@
 //   fvss-fly CONFIG.json --screenshot F --after S         fly S simulated seconds, write F, exit
 //   fvss-fly CONFIG.json --screenshot F --screenshot-views chase,cockpit [--csv FLIGHT.csv]
 //   fvss-fly CONFIG.json --benchmark-frames N --report-json R.json
+//   fvss-fly CONFIG.json --headless --route R.json --report DIR   measure paging (headless_command.h)
 //   fvss-fly fdm ...                                     the flight model alone (fdm_command.h)
 #include <CLI/CLI.hpp>
 
@@ -17,6 +18,7 @@
 #include "runtime/app/fdm_command.h"
 #include "runtime/app/flight_viewer.h"
 #include "runtime/app/run_modes.h"
+#include "runtime/measure/headless_command.h"
 
 namespace {
 
@@ -32,6 +34,8 @@ struct FlyCli {
   double after_s = -1;
   double frame_step_s = 1.0 / 30;
   int benchmark_frames = 0;
+  bool headless = false;
+  fvss::measure::HeadlessCli measure;
 };
 
 int fail(const std::string& message) {
@@ -62,6 +66,13 @@ int run(const FlyCli& cli) {
     if (!mode) return fail("--view: '" + cli.view + "' is not a view (chase, cockpit, tower, free)");
     config->view.initial = *mode;
   }
+  if (cli.headless) {
+    fvss::measure::HeadlessCli measure = cli.measure;
+    measure.frame_step_s = cli.frame_step_s;
+    if (auto s = fvss::measure::run_headless_command(*config, measure); !s) return fail(s.error());
+    return 0;
+  }
+  if (!cli.measure.route.empty()) return fail("--route needs --headless");
   auto views = parse_views(cli.screenshot_views);
   if (!views) return fail(views.error());
   if (!views->empty() && cli.screenshot.empty()) return fail("--screenshot-views needs --screenshot FILE");
@@ -120,6 +131,19 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--report-json", cli.report_json, "Where --benchmark-frames writes its figures");
   app.add_option("--joystick", cli.joystick, "Joystick device (default /dev/input/js0; absent is fine)");
+  app.add_flag("--headless", cli.headless, "Measure paging on a scripted route, without a display");
+  fvss::measure::HeadlessCli& m = cli.measure;
+  app.add_option("--route", m.route, "Headless: the route to fly (data/routes/*.json)");
+  app.add_option("--report", m.report, "Headless: write CSV, JSON summary and PNG plots into this folder");
+  app.add_option("--pager", m.pager, "Headless: predictive or reactive (default: the configuration's)");
+  app.add_option("--budget", m.budget, "Headless: memory budget in bytes, or with K, M, G (default: the configuration's)");
+  app.add_flag("--deterministic", m.deterministic, "Headless: loads complete in modelled time (identical run to run)");
+  app.add_option("--model-tile-ms", m.model_tile_ms, "Deterministic load model: milliseconds per tile (default 2)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--model-mb-s", m.model_mb_s, "Deterministic load model: MB/s read and decoded (default 100)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--speed", m.speed, "Headless with threads: simulated seconds per wall second (default 1; 0 unpaced)")
+      ->check(CLI::NonNegativeNumber);
   const fvss::app::FdmCommand fdm(app);
   try {
     app.parse(argc, argv);

@@ -57,6 +57,7 @@ class Pager {
   // Safe to use from any thread, for as long as the holder likes.
   std::shared_ptr<const TerrainHeightQuery> heights() const { return heights_; }
   const QuadtreeLayout& layout() const { return layout_; }
+  const PagerOptions& options() const { return options_; }
 
  private:
   struct Wanted {

@@ -88,20 +88,25 @@ Status plot_png(const Figure& f, const std::filesystem::path& csv, const std::fi
     for (const Series& s : p.series)
       if (!known(s.column)) return Error{"plot " + png.string() + ": no column '" + s.column + "' in " + csv.string()};
 
+  return plot_script_png([&](const std::filesystem::path& output) { return gnuplot_script(f, csv, output); }, png);
+}
+
+Status plot_script_png(const std::function<std::string(const std::filesystem::path& output)>& script,
+                       const std::filesystem::path& png) {
   const std::filesystem::path partial = png.string() + ".partial";
-  const std::filesystem::path script = png.string() + ".gp";
+  const std::filesystem::path script_path = png.string() + ".gp";
   const std::filesystem::path log = png.string() + ".log";
   // The script that is kept names the final PNG; the one run writes the partial file.
-  if (auto st = write_file_atomically(script, gnuplot_script(f, csv, png)); !st) return st;
-  const std::filesystem::path run_script = script.string() + ".run";
-  if (auto st = write_file_atomically(run_script, gnuplot_script(f, csv, partial)); !st) return st;
+  if (auto st = write_file_atomically(script_path, script(png)); !st) return st;
+  const std::filesystem::path run_script = script_path.string() + ".run";
+  if (auto st = write_file_atomically(run_script, script(partial)); !st) return st;
   const int status = run_gnuplot(run_script, log);
   std::filesystem::remove(run_script);
   std::string first_line;
   if (std::ifstream in(log); in) std::getline(in, first_line);
   if (status != 0 || !std::filesystem::exists(partial)) {
     std::filesystem::remove(partial);
-    return Error{"gnuplot failed on " + script.string() +
+    return Error{"gnuplot failed on " + script_path.string() +
                  (status < 0 ? ": cannot run gnuplot (install gnuplot-nox)" : first_line.empty() ? "" : ": " + first_line)};
   }
   std::filesystem::remove(log);

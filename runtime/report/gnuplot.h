@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,10 @@ std::string gnuplot_script(const Figure& figure, const std::filesystem::path& cs
 // Writes PNG.gp next to `png` and runs gnuplot on it; the PNG appears only when gnuplot succeeded.
 // Column names must exist in the CSV's header (checked, so a typo is an error, not a blank plot).
 Status plot_png(const Figure& figure, const std::filesystem::path& csv, const std::filesystem::path& png);
+
+// Any figure: `script(output)` is a gnuplot script writing its PNG to `output`. It is kept as
+// PNG.gp naming `png`, and run writing a partial file renamed to `png` only when gnuplot succeeded.
+Status plot_script_png(const std::function<std::string(const std::filesystem::path& output)>& script,
+                       const std::filesystem::path& png);
 
 }  // namespace fvss::report

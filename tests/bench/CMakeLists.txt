@@ -31,3 +31,7 @@ add_dependencies(runtime_terrain_bench fvss-db)
 # The flight model's steps per second (issue 3's target: 1,000,000 RK4 steps/s, one core).
 fvss_add_benchmark(fdm_bench SOURCES fdm_bench.cpp LIBS fvss_fdm fvss_fdm_io)
 target_compile_definitions(fdm_bench PRIVATE FVSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Paging over the shipped routes and the Shenyang demo database (make demo-database).
+fvss_add_bench_command(paging_bench SOURCES paging_bench.cpp LIBS fvss_measure)
+target_compile_definitions(paging_bench PRIVATE FVSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,93 @@
+#include <algorithm>
+#include <cmath>
+
+#include "runtime/app/flight.h"
+#include "runtime/app/flight_setup.h"
+#include "runtime/fdm_io/vehicle_file.h"
+#include "runtime/measure/aircraft_motion.h"
+
+namespace fvss::measure {
+namespace {
+
+paging::Vec3 db_from_ned(const Eigen::Vector3d& ned) { return {ned.y(), ned.x(), -ned.z()}; }
+
+class FlownMotion final : public AircraftMotion {
+ public:
+  FlownMotion(std::unique_ptr<app::Flight> flight, std::shared_ptr<const paging::TerrainHeightQuery> heights,
+              std::optional<double> height_agl_m, bool until_route_complete)
+      : flight_(std::move(flight)), heights_(std::move(heights)), height_agl_m_(height_agl_m),
+        until_route_complete_(until_route_complete) {}
+
+  void advance(double dt_s) override {
+    if (height_agl_m_) follow_terrain();
+    flight_->advance(dt_s);
+  }
+
+  AircraftState state() override {
+    const fdm::Outputs& o = flight_->outputs();
+    AircraftState s;
+    s.time_s = o.time;
+    s.position_db = {o.position_ned.y(), o.position_ned.x(), o.altitude};
+    s.yaw = o.euler.yaw;
+    s.pitch = o.euler.pitch;
+    s.roll = o.euler.roll;
+    s.velocity_db = db_from_ned(o.v_ned);
+    // The Euler yaw rate from the body rates, as the viewer hands it to the pager.
+    const double yaw_rate = (o.omega_body.y() * std::sin(o.euler.roll) + o.omega_body.z() * std::cos(o.euler.roll)) /
+                            std::max(std::cos(o.euler.pitch), 0.1);
+    s.turn_rate = -yaw_rate;
+    return s;
+  }
+
+  bool finished() override {
+    if (flight_->crashed()) return true;
+    return until_route_complete_ && flight_->simulation().autopilot().status().route_complete;
+  }
+
+  std::string problem() override {
+    if (!flight_->crashed()) return "";
+    return "the aircraft crashed at t = " + std::to_string(flight_->time()) + " s: " + flight_->outputs().crash_detail;
+  }
+
+ private:
+  // The highest ground known along the next kTerrainLookahead_s of the track, plus the height:
+  // the autopilot climbs before a ridge instead of at it.
+  void follow_terrain() {
+    const AircraftState s = state();
+    const paging::Vec3 v{s.velocity_db.x, s.velocity_db.y, 0};
+    std::optional<double> highest;
+    for (double t = 0; t <= kTerrainLookahead_s; t += 1) {
+      const paging::Vec3 p = s.position_db + v * t;
+      if (const auto h = heights_->height_at(p.x, p.y)) highest = std::max(highest.value_or(h->ground.height_m), h->ground.height_m);
+    }
+    if (highest) flight_->simulation().autopilot().hold_altitude(*highest + *height_agl_m_);
+  }
+
+  std::unique_ptr<app::Flight> flight_;
+  std::shared_ptr<const paging::TerrainHeightQuery> heights_;
+  std::optional<double> height_agl_m_;
+  bool until_route_complete_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<AircraftMotion>> make_flown_motion(const HeadlessRoute& route, const formats::Manifest& manifest,
+                                                          std::shared_ptr<const paging::TerrainHeightQuery> heights) {
+  const app::AppConfig& config = route.config;
+  auto vehicle = fdm_io::load_vehicle_file(config.aircraft.vehicle);
+  if (!vehicle) return Error{"aircraft: " + vehicle.error()};
+  auto setup = app::make_flight_setup(config, manifest);
+  if (!setup) return setup.take_error();
+  fdm::TerrainHeight terrain = [heights](double north, double east) -> std::optional<double> {
+    const auto h = heights->height_at(east, north);
+    if (!h) return std::nullopt;
+    return h->ground.height_m;
+  };
+  auto flight = app::Flight::create(*vehicle, std::move(*setup), std::move(terrain));
+  if (!flight) return flight.take_error();
+  const bool until_complete = !route.duration_s && !config.autopilot.route.empty();
+  return std::unique_ptr<AircraftMotion>(
+      new FlownMotion(std::move(*flight), std::move(heights), route.height_agl_m, until_complete));
+}
+
+}  // namespace fvss::measure

@@ -1,0 +1,81 @@
+#include "tests/measure/test_databases.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+
+#include "tests/support/process.h"
+#include "tests/support/shared_data.h"
+
+namespace fvss::test {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double hill_height(double lon, double lat) {
+  const double x = (lon - 123.4) * 83000, y = (lat - 41.8) * 111000;
+  return 450 + 260 * std::sin(x / 1700) * std::cos(y / 2300) + 120 * std::sin((x + y) / 900) +
+         60 * std::cos((x - 2 * y) / 500);
+}
+
+fs::path write_hills_grid(const fs::path& dir) {
+  constexpr int kColumns = 289, kRows = 217;  // 3 arc-second posts: about 20 x 20 km
+  constexpr double kCell = 1.0 / 1200, kWest = 123.28, kSouth = 41.71;
+  const fs::path path = dir / "hills.asc";
+  std::ofstream out(path);
+  out << "ncols " << kColumns << "\nnrows " << kRows << "\nxllcorner " << kWest << "\nyllcorner " << kSouth
+      << "\ncellsize " << std::setprecision(12) << kCell << "\nNODATA_value -9999\n" << std::fixed << std::setprecision(1);
+  for (int r = 0; r < kRows; ++r) {
+    for (int c = 0; c < kColumns; ++c)
+      out << (c ? " " : "") << hill_height(kWest + (c + 0.5) * kCell, kSouth + (kRows - 1 - r + 0.5) * kCell);
+    out << "\n";
+  }
+  return path;
+}
+
+fs::path fvss_db_build(const std::vector<std::string>& args, const fs::path& output) {
+  std::vector<std::string> all = {"build"};
+  all.insert(all.end(), args.begin(), args.end());
+  all.insert(all.end(), {"-o", output.string(), "-q"});
+  const ProcessResult r = run_process(FVSS_DB_EXE, all);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return output;
+}
+
+}  // namespace
+
+fs::path build_hills_database(const fs::path& dir) {
+  return fvss_db_build({write_hills_grid(dir).string(), "--source-crs", "EPSG:4326", "--spacing", "40"}, dir / "hills");
+}
+
+fs::path build_coarse_shenyang_database(const fs::path& dir) {
+  return fvss_db_build({etopo5_path().string(), "--source-crs", "EPSG:4326", "--bounds", "123.15,41.55,123.95,42.05",
+                        "--detail", "--spacing", "240", "--detail-spacing", "240", "--name", "shenyang-coarse"},
+                       dir / "shenyang");
+}
+
+fs::path write_test_config(const fs::path& dir, const fs::path& database, const std::string& paging) {
+  const fs::path path = dir / "config.json";
+  std::ofstream(path) << R"({"format": "fvss-app-1", "database": ")" << database.string() << R"(",
+    "aircraft": {"vehicle": ")" << FVSS_SOURCE_DIR << R"(/data/aircraft/kitty_hawk_500.json"},
+    "initial": {"north_m": 0, "east_m": 0, "altitude_m": 1200, "airspeed_km_h": 250},
+    "window": {"width_px": 800, "height_px": 450},
+    "weather": {"visibility_m": 30000, "time": "2024-06-21T10:30:00+08:00"},
+    "paging": )" << paging << "}\n";
+  return path;
+}
+
+fs::path write_hills_route(const fs::path& dir) {
+  const fs::path path = dir / "hills_route.json";
+  std::ofstream(path) << R"({"format": "fvss-route-1", "name": "hills test route",
+    "initial": {"north_m": -7000, "east_m": -6000, "altitude_m": 1200, "heading_deg": 40, "airspeed_km_h": 250},
+    "autopilot": {"engaged": true, "route": [
+      {"north_m": 5000, "east_m": 5000, "altitude_m": 1200},
+      {"north_m": 6000, "east_m": -5000, "altitude_m": 1200}]}})";
+  return path;
+}
+
+}  // namespace fvss::test
