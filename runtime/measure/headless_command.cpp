@@ -57,7 +57,7 @@ Status run_headless_command(const app::AppConfig& config, const HeadlessCli& cli
     if (auto st = write_headless_report(*result, cli.report); !st) return st;
   const auto& p = s["paging"];
   std::printf("%s (%s, budget %.0f MiB%s): %.0f s flown, %.1f km, in %.1f s wall (%.0fx real time); late tiles %ld "
-              "(%.3f s in total); latency p95 %.1f ms; peak resident %.1f MiB; %ld evictions; %ld failed%s%s\n",
+              "(%.3f s in total); latency p95 %.1f ms; peak resident %.1f MiB; %ld evictions; %ld tiles failed%s%s\n",
               s["route"].get<std::string>().c_str(), s["pager"].get<std::string>().c_str(),
               s["budget_bytes"].get<double>() / 1048576, cli.deterministic ? ", deterministic" : "",
               p["route_s"].get<double>(), p["distance_km"].get<double>(), s["machine"]["wall_s"].get<double>(),

@@ -109,9 +109,12 @@ bool HeadlessFlight::route_done() {
 }
 
 void HeadlessFlight::start_route() {
+  failed_before_route_ += pager_->stats().requests_failed;
   pager_->reset_statistics();
   route_start_s_ = clock_s_;
   latencies_seen_ = 0;
+  distance_m_ = 0;
+  last_position_ = motion_->state().position_db;
   records_.clear();
   drawn_ever_.clear();
 }

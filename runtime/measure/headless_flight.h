@@ -76,6 +76,8 @@ class HeadlessFlight {
   double route_start_s() const { return route_start_s_; }
   std::uint64_t peak_rss_bytes() const { return peak_rss_bytes_; }
   std::string problem() { return motion_->problem(); }
+  // Tiles that failed to load during the spin-up (the pager's counters restart with the route).
+  std::uint64_t failed_before_route() const { return failed_before_route_; }
 
  private:
   HeadlessFlight(HeadlessRoute route, HeadlessOptions options, paging::PagedDatabase database);
@@ -93,6 +95,7 @@ class HeadlessFlight {
   double clock_s_ = 0, route_start_s_ = 0, distance_m_ = 0, flown_s_ = 0;
   std::optional<paging::Vec3> last_position_;
   std::size_t latencies_seen_ = 0;
+  std::uint64_t failed_before_route_ = 0;
   std::uint64_t peak_rss_bytes_ = 0;
   std::chrono::steady_clock::time_point wall_start_;
 };

@@ -15,18 +15,18 @@ double percentile(std::vector<double> v, double p) {
   return i + 1 < v.size() ? v[i] + (v[i + 1] - v[i]) * (at - static_cast<double>(i)) : v.back();
 }
 
+// Rounded to a millionth of their unit: figures a person reads, free of the last bits of the sums.
+double rounded(double x) { return std::round(x * 1e6) / 1e6; }
+
 nlohmann::ordered_json distribution(const std::vector<double>& v, double scale) {
   nlohmann::ordered_json j;
   j["count"] = v.size();
-  j["p50"] = percentile(v, 0.50) * scale;
-  j["p95"] = percentile(v, 0.95) * scale;
-  j["p99"] = percentile(v, 0.99) * scale;
-  j["max"] = v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()) * scale;
+  j["p50"] = rounded(percentile(v, 0.50) * scale);
+  j["p95"] = rounded(percentile(v, 0.95) * scale);
+  j["p99"] = rounded(percentile(v, 0.99) * scale);
+  j["max"] = rounded(v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()) * scale);
   return j;
 }
-
-// Rounded to a microsecond or a millimetre: figures a person reads, and stable under summation order.
-double rounded(double x) { return std::round(x * 1e6) / 1e6; }
 
 const char* policy_name(paging::PagerPolicy p) { return p == paging::PagerPolicy::kReactive ? "reactive" : "predictive"; }
 
@@ -101,7 +101,7 @@ nlohmann::ordered_json headless_summary(const HeadlessResult& result) {
   p["requests_issued"] = st.requests_issued;
   p["requests_completed"] = st.requests_completed;
   p["requests_cancelled"] = st.requests_cancelled;
-  p["tiles_failed"] = st.requests_failed;
+  p["tiles_failed"] = f.failed_before_route() + st.requests_failed;  // spin-up included: each is a defect of the database
   p["dropped_over_budget"] = st.dropped_over_budget;
   p["evictions"] = st.evictions;
   p["latency_ms"] = distribution(st.load_latency_s, 1000);

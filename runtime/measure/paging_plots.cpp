@@ -38,7 +38,7 @@ std::string memory_script(const PlotInputs& in, const fs::path& png) {
   const double budget_mib = in.summary["budget_bytes"].get<double>() / 1048576.0;
   std::ostringstream s;
   s << preamble(png, 1100, 600) << "set title " << quoted(title(in, "Memory")) << "\n"
-    << "set xlabel 'time since the route began (s)'\nset ylabel 'MiB'\nset key top left\nset yrange [0:*]\n"
+    << "set xlabel 'time since the route began (s)'\nset ylabel 'MiB'\nset key top left box opaque\nset yrange [0:*]\n"
     << "plot " << csv << " using 'time_s':(column('resident_bytes')/1048576) with lines lw 2 lc rgb '#1f77b4' title 'resident tiles (CPU + GPU estimate)', \\\n"
     << "     " << csv << " using 'time_s':(column('cpu_bytes')/1048576) with lines lw 1 lc rgb '#2ca02c' title 'CPU side', \\\n"
     << "     " << csv << " using 'time_s':(column('gpu_bytes')/1048576) with lines lw 1 lc rgb '#9467bd' title 'GPU side (estimate)', \\\n"
@@ -63,7 +63,8 @@ std::string latency_script(const PlotInputs& in, const fs::path& png) {
     << "set label 'p95 " << p95 << " ms' at " << p95 << ", graph 0.88 offset 0.5,0\n"
     << "set label 'p99 " << p99 << " ms' at " << p99 << ", graph 0.81 offset 0.5,0\n";
   if (lat["count"].get<long>() == 0)
-    s << "set label 'no tile was made ready during the route' at graph 0.3, graph 0.5\nplot 1/0 notitle\n";
+    s << "set label 'no tile was made ready during the route' at graph 0.3, graph 0.5\nset yrange [0:1]\n"
+      << "plot -1 notitle\n";
   else
     s << "plot " << quoted((in.directory / "latency.csv").string())
       << " using (bin(column('latency_s') * 1000)):(1.0) smooth freq with boxes lc rgb '#1f77b4' title 'tiles'\n";

@@ -82,7 +82,9 @@ TEST(Headless, BudgetIsNeverExceededByMoreThanOneTileAndEvictionsKeepItSo) {
 TEST(Headless, EveryTileTheRouteNeedsLoadsUnderATightBudget) {
   const Hills hills;
   const auto probe = measure::run_headless(hills.route(), deterministic(std::uint64_t{1} << 30)).value();
-  const std::uint64_t budget = probe.flight->pager().stats().peak_bytes / 3;
+  // Room for what one view needs (a third is less than some views need: the pager then holds
+  // the budget and leaves the view coarse, as it should) but not for the whole route.
+  const std::uint64_t budget = probe.flight->pager().stats().peak_bytes / 2;
   auto flight = measure::HeadlessFlight::create(hills.route(), deterministic(budget)).value();
   ASSERT_TRUE(flight->settle(measure::kSpinUpLimit_s, 0));
   flight->start_route();
@@ -94,7 +96,10 @@ TEST(Headless, EveryTileTheRouteNeedsLoadsUnderATightBudget) {
     if (flight->clock_s() - flight->route_start_s() < next_hold_s) continue;
     next_hold_s += 15;
     ++holds;
-    EXPECT_TRUE(flight->settle(60, 1)) << "held at t = " << flight->clock_s();
+    const auto& st = flight->pager().stats();
+    EXPECT_TRUE(flight->settle(60, 1)) << "held at t = " << flight->clock_s() << ": " << st.late_tiles << " late, "
+                                       << st.in_flight << " loading, " << st.queued[0] << " queued, "
+                                       << st.resident_bytes() << " of " << budget << " bytes";
     EXPECT_TRUE(flight->pager().view_complete());
   }
   EXPECT_GT(holds, 10);
@@ -159,7 +164,7 @@ TEST(Headless, FvssFlyWritesTheWholeReport) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(count_lines(r.out), 1) << r.out;
   EXPECT_NE(r.out.find("hills test route (reactive, budget 48 MiB, deterministic)"), std::string::npos) << r.out;
-  for (const char* file : {"frames.csv", "latency.csv", "tiles.csv", "memory.png", "latency.png", "late.png", "map.png"})
+  for (const char* file : {"frames.csv", "tiles.csv", "memory.png", "latency.png", "late.png", "map.png"})
     EXPECT_GT(fs::file_size(report / file), 1000u) << file;
   const nlohmann::json s = read_json(report / "summary.json");
   EXPECT_EQ(s["pager"], "reactive");
@@ -171,6 +176,10 @@ TEST(Headless, FvssFlyWritesTheWholeReport) {
   EXPECT_TRUE(s["machine"].contains("peak_rss_bytes"));
   EXPECT_GT(p["bytes_read"].get<double>(), 0);
   EXPECT_TRUE(p["end_view_complete"].get<bool>());
+  std::ifstream latency(report / "latency.csv");
+  int latency_lines = 0;
+  for (std::string line; std::getline(latency, line);) ++latency_lines;
+  EXPECT_EQ(latency_lines, 1 + p["latency_ms"]["count"].get<int>());
   // The CSV has a row per frame: 0.1 s frames over the route.
   std::ifstream frames(report / "frames.csv");
   int lines = 0;
@@ -195,7 +204,7 @@ TEST(Headless, CorruptAndMissingTilesAreCountedAndTheRunCompletes) {
   EXPECT_EQ(count_lines(r.err), 2) << r.err;  // each once
   const nlohmann::json s = read_json(report / "summary.json");
   EXPECT_EQ(s["paging"]["tiles_failed"].get<int>(), 2);
-  EXPECT_NE(r.out.find("2 failed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2 tiles failed"), std::string::npos) << r.out;
   EXPECT_TRUE(s["paging"]["end_view_complete"].get<bool>());  // the coarser tile stays on screen
 }
 

@@ -62,7 +62,7 @@ TEST(RouteFile, BadRoutesAreOneErrorNamingTheFileAndField) {
        "terrain_following"},
       {R"({"format": "fvss-route-1", "duration_s": 10, "terrain_following": {"height_agl_m": 3}})", "height_agl_m"},
       {R"({"format": "fvss-route-1", "autopilot": {"route": [{"north_m": 0, "east_m": 0}]}})",
-       "route.json: autopilot.route[0]: missing field altitude_m"},
+       "route.json: missing field autopilot.route[0].altitude_m"},
       {R"({"format": "fvss-route-1", "duration_s": 10, "initial": {"north_m": 0, "east_m": 0, "altitude_m": 500, "airspeed_km_h": -3}})",
        "route.json: initial.airspeed_km_h"},
   };

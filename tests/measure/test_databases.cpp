@@ -48,7 +48,7 @@ fs::path fvss_db_build(const std::vector<std::string>& args, const fs::path& out
 }  // namespace
 
 fs::path build_hills_database(const fs::path& dir) {
-  return fvss_db_build({write_hills_grid(dir).string(), "--source-crs", "EPSG:4326", "--spacing", "40"}, dir / "hills");
+  return fvss_db_build({write_hills_grid(dir).string(), "--source-crs", "EPSG:4326", "--spacing", "10", "--max-error", "2"}, dir / "hills");
 }
 
 fs::path build_coarse_shenyang_database(const fs::path& dir) {

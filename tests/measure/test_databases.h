@@ -7,7 +7,8 @@
 
 namespace fvss::test {
 
-// Rolling hills of 450 +- 440 m near Shenyang, 20 x 20 km at 40 m posts: about 2 s to build.
+// Rolling hills of 450 +- 440 m near Shenyang, 20 x 20 km at 10 m posts within 2 m: 4 levels,
+// 85 tiles, about 3 s of CPU to build.
 std::filesystem::path build_hills_database(const std::filesystem::path& dir);
 
 // The Shenyang demo region from ETOPO5 with detail synthesis at 240 m posts (the demo's are
