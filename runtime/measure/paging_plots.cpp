@@ -74,10 +74,12 @@ std::string latency_script(const PlotInputs& in, const fs::path& png) {
 std::string late_script(const PlotInputs& in, const fs::path& png) {
   const std::string csv = quoted((in.directory / "frames.csv").string());
   const auto& p = in.summary["paging"];
+  char late_total[32];
+  std::snprintf(late_total, sizeof late_total, "%.3f", p["late_time_total_s"].get<double>());
   std::ostringstream s;
   s << preamble(png, 1100, 800) << "set multiplot layout 2,1 title "
-    << quoted(title(in, "Late tiles along the route") + "\\n" + std::to_string(p["late_tiles"].get<long>()) +
-              " late tiles, " + std::to_string(p["late_time_total_s"].get<double>()) + " s late in total")
+    << quoted(title(in, "Late tiles along the route")) << " . \"\\n\" . "
+    << quoted(std::to_string(p["late_tiles"].get<long>()) + " late tiles, " + std::string(late_total) + " s late in total")
     << "\nset ylabel 'late tiles (needed now, not ready)'\nunset xlabel\nset yrange [0:*]\n"
     << "plot " << csv << " using 'distance_km':(column('phase') == 1 ? column('late_tiles') : 1/0) with impulses lw 2 lc rgb '#d62728' title 'late tiles', \\\n"
     << "     " << csv << " using 'distance_km':(column('phase') == 1 ? column('queued_now') : 1/0) with lines lc rgb '#ff7f0e' title 'queued, needed now'\n"

@@ -81,7 +81,7 @@ void smallest_budget_without_late_tiles(const measure::HeadlessRoute& route, con
     const auto late_at = [&](std::uint64_t mib) {
       return fly(route, policy, mib << 20).flight->pager().stats().late_episodes;
     };
-    std::uint64_t lo = 8, hi = 1024;
+    std::uint64_t lo = 1, hi = 1024;
     if (late_at(hi) != 0) {
       std::printf("%s %s: late tiles even at %llu MiB\n", file.c_str(), name_of(policy), static_cast<unsigned long long>(hi));
       continue;
@@ -93,7 +93,7 @@ void smallest_budget_without_late_tiles(const measure::HeadlessRoute& route, con
     }
     std::printf("%s %s: smallest budget with zero late tiles %llu MiB (%llu late tiles at %llu MiB)\n", file.c_str(),
                 name_of(policy), static_cast<unsigned long long>(hi),
-                static_cast<unsigned long long>(hi > 8 ? late_at(hi - 1) : 0), static_cast<unsigned long long>(hi - 1));
+                static_cast<unsigned long long>(hi > 1 ? late_at(hi - 1) : 0), static_cast<unsigned long long>(hi - 1));
     std::fflush(stdout);
   }
 }
