@@ -44,12 +44,14 @@ test: deps
 	$(MAKE) build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-# Benchmarks run one at a time so they do not compete for the cores they measure. The viewer's
+# Benchmarks run one at a time so they do not compete for the cores they measure; paging_bench
+# flies the shipped routes over the demo database, so it is built first. The viewer's
 # (first frame with terrain, frame times while flying under Xvfb at 1280x720) fly the demo's
 # database, FLY_BENCH_RUNS times FLY_BENCH_FRAMES frames.
 FLY_BENCH_RUNS   ?= 5
 FLY_BENCH_FRAMES ?= 600
 bench: build
+	$(MAKE) demo-database
 	cmake --build $(BUILD) --target bench -j 1
 	$(MAKE) bench-fly
 
