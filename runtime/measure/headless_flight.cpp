@@ -130,6 +130,8 @@ void HeadlessFlight::record(const AircraftState& s, int phase) {
   r.east_m = s.position_db.x;
   r.north_m = s.position_db.y;
   r.altitude_m = s.position_db.z;
+  const auto ground = pager_->heights()->height_at(s.position_db.x, s.position_db.y);
+  r.height_agl_m = ground ? s.position_db.z - ground->ground.height_m : std::nan("");
   r.tiles_resident = st.tiles_resident;
   r.tiles_drawn = st.tiles_drawn;
   for (const formats::TileKey& key : pager_->drawn()) {

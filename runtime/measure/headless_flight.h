@@ -39,6 +39,7 @@ struct FrameRecord {
   int phase = 0;  // 1 flying the route, 2 held at its end until the view is complete
   double time_s = 0, distance_m = 0;
   double east_m = 0, north_m = 0, altitude_m = 0;
+  double height_agl_m = 0;  // above the resident terrain under the aircraft; NaN where none is resident
   std::size_t tiles_resident = 0, tiles_drawn = 0;
   int finest_drawn_level = 0;
   std::uint64_t resident_bytes = 0, cpu_bytes = 0, gpu_bytes = 0, rss_bytes = 0;

@@ -10,13 +10,13 @@ namespace fvss::measure {
 namespace {
 
 report::CsvTable frames_table(const std::vector<FrameRecord>& records) {
-  report::CsvTable t({"phase", "time_s", "distance_km", "east_m", "north_m", "altitude_m", "tiles_resident",
+  report::CsvTable t({"phase", "time_s", "distance_km", "east_m", "north_m", "altitude_m", "height_agl_m", "tiles_resident",
                       "tiles_drawn", "finest_drawn_level", "resident_bytes", "cpu_bytes", "gpu_bytes", "rss_bytes",
                       "queued_now", "queued_predicted", "queued_background", "in_flight", "requests_issued",
                       "requests_completed", "requests_cancelled", "requests_failed", "evictions", "late_tiles",
                       "loads_ready", "latency_max_s", "selection_ms", "update_ms"});
   for (const FrameRecord& r : records) {
-    const double row[] = {double(r.phase), r.time_s, r.distance_m / 1000, r.east_m, r.north_m, r.altitude_m,
+    const double row[] = {double(r.phase), r.time_s, r.distance_m / 1000, r.east_m, r.north_m, r.altitude_m, r.height_agl_m,
                           double(r.tiles_resident), double(r.tiles_drawn), double(r.finest_drawn_level),
                           double(r.resident_bytes), double(r.cpu_bytes), double(r.gpu_bytes), double(r.rss_bytes),
                           double(r.queued_now), double(r.queued_predicted), double(r.queued_background),

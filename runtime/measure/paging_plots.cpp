@@ -83,8 +83,9 @@ std::string late_script(const PlotInputs& in, const fs::path& png) {
     << "\nset ylabel 'late tiles (needed now, not ready)'\nunset xlabel\nset yrange [0:*]\n"
     << "plot " << csv << " using 'distance_km':(column('phase') == 1 ? column('late_tiles') : 1/0) with impulses lw 2 lc rgb '#d62728' title 'late tiles', \\\n"
     << "     " << csv << " using 'distance_km':(column('phase') == 1 ? column('queued_now') : 1/0) with lines lc rgb '#ff7f0e' title 'queued, needed now'\n"
-    << "set ylabel 'altitude (m MSL)'\nset xlabel 'distance flown (km)'\nset yrange [*:*]\n"
+    << "set ylabel 'altitude (m MSL)'\nset xlabel 'distance flown (km)'\nset yrange [0:*]\n"
     << "plot " << csv << " using 'distance_km':(column('phase') == 1 ? column('altitude_m') : 1/0) with lines lw 2 lc rgb '#1f77b4' title 'altitude', \\\n"
+    << "     " << csv << " using 'distance_km':(column('phase') == 1 ? column('altitude_m') - column('height_agl_m') : 1/0) with filledcurves y1=0 lc rgb '#a6761d' fs transparent solid 0.4 title 'ground below', \\\n"
     << "     " << csv << " using 'distance_km':(column('phase') == 1 && column('late_tiles') > 0 ? column('altitude_m') : 1/0) with points pt 7 ps 0.6 lc rgb '#d62728' title 'late here'\n"
     << "unset multiplot\n";
   return s.str();

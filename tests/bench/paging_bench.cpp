@@ -1,8 +1,8 @@
 // Paging over the shipped routes (data/routes) and the Shenyang demo database (`make
 // demo-database`): each route with both pagers in deterministic mode at the config's budget
 // (late tiles, late time, peak resident, evictions, latency, and how much faster than real time
-// the headless run goes: the median of three runs); the smallest budget with zero late tiles for
-// each pager on the fast route (bisection over whole MiB); and the read + decode time of the
+// the headless run goes: the median of three runs); the smallest budget with the fewest late
+// tiles (zero for the predictive pager) for each pager on the fast route; and the read + decode time of the
 // finest level's tiles (thread CPU time and wall time, the median over five passes of each
 // pass's p50/p95).
 #include <algorithm>
@@ -74,26 +74,25 @@ void routes_at_default_budget(const std::map<std::string, measure::HeadlessRoute
     }
 }
 
-// Late tiles fall as the budget grows (more stays resident); bisection assumes it, and the
-// neighbours of the answer are flown to show it held there.
-void smallest_budget_without_late_tiles(const measure::HeadlessRoute& route, const std::string& file) {
+// Late tiles fall as the budget grows (more stays resident) down to what the pager's latency
+// leaves (a reactive pager asks for a tile only once the view needs it, so it is late at any
+// budget). Bisection over whole MiB for the smallest budget reaching that floor; the budget
+// below it is flown to show the floor is not reached there.
+void smallest_budget_at_floor(const measure::HeadlessRoute& route, const std::string& file) {
   for (auto policy : {paging::PagerPolicy::kPredictive, paging::PagerPolicy::kReactive}) {
     const auto late_at = [&](std::uint64_t mib) {
       return fly(route, policy, mib << 20).flight->pager().stats().late_episodes;
     };
     std::uint64_t lo = 1, hi = 1024;
-    if (late_at(hi) != 0) {
-      std::printf("%s %s: late tiles even at %llu MiB\n", file.c_str(), name_of(policy), static_cast<unsigned long long>(hi));
-      continue;
-    }
-    if (late_at(lo) == 0) hi = lo;
+    const std::uint64_t floor = late_at(hi);
+    if (late_at(lo) == floor) hi = lo;
     while (hi - lo > 1) {
       const std::uint64_t mid = (lo + hi) / 2;
-      (late_at(mid) == 0 ? hi : lo) = mid;
+      (late_at(mid) == floor ? hi : lo) = mid;
     }
-    std::printf("%s %s: smallest budget with zero late tiles %llu MiB (%llu late tiles at %llu MiB)\n", file.c_str(),
-                name_of(policy), static_cast<unsigned long long>(hi),
-                static_cast<unsigned long long>(hi > 1 ? late_at(hi - 1) : 0), static_cast<unsigned long long>(hi - 1));
+    std::printf("%s %s: %llu late tiles at 1024 MiB; the smallest budget with that few: %llu MiB (%llu late at %llu MiB)\n",
+                file.c_str(), name_of(policy), static_cast<unsigned long long>(floor), static_cast<unsigned long long>(hi),
+                static_cast<unsigned long long>(hi > 1 ? late_at(hi - 1) : floor), static_cast<unsigned long long>(hi - 1));
     std::fflush(stdout);
   }
 }
@@ -149,6 +148,6 @@ int main() {
   finest_tile_loads(database);
   routes_at_default_budget(routes);
   std::printf("\n");
-  smallest_budget_without_late_tiles(routes.at("fast_500kmh.json"), "fast_500kmh.json");
+  smallest_budget_at_floor(routes.at("fast_500kmh.json"), "fast_500kmh.json");
   return 0;
 }

@@ -4,6 +4,8 @@
 // each route is flown to its end with every tile of its last view loaded.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "runtime/app/app_config.h"
 #include "runtime/measure/headless_run.h"
 #include "tests/measure/test_databases.h"
@@ -44,6 +46,16 @@ TEST(ShippedRoutes, PredictiveIsNeverLaterThanReactive) {
     EXPECT_TRUE(predictive.problem.empty()) << name << ": " << predictive.problem;
     EXPECT_TRUE(predictive.end_complete && reactive.end_complete) << name;
     EXPECT_GT(predictive.route_s, 120) << name << ": flown to its end";
+    if (route->height_agl_m) {
+      // Terrain following holds the height over the highest ground ahead: never much below it
+      // (the autopilot's altitude loop lags by some tens of metres on a climb), above it where
+      // the ground falls away.
+      double lowest = 1e9;
+      for (const measure::FrameRecord& f : predictive.flight->records())
+        if (std::isfinite(f.height_agl_m)) lowest = std::min(lowest, f.height_agl_m);
+      EXPECT_GT(lowest, 0.75 * *route->height_agl_m) << name;
+      std::printf("%s: lowest %.0f m above the ground\n", name.c_str(), lowest);
+    }
     std::printf("%s: late tiles predictive %llu (%.3f s), reactive %llu (%.3f s)\n", name.c_str(),
                 static_cast<unsigned long long>(p.late_episodes), p.late_time_total_s,
                 static_cast<unsigned long long>(r.late_episodes), r.late_time_total_s);
