@@ -18,3 +18,12 @@ add_library(fvss_formats
 target_link_libraries(fvss_formats
   PRIVATE fvss_warnings meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::ZSTD)
 target_include_directories(fvss_formats PUBLIC ${PROJECT_SOURCE_DIR})
+
+# Visual content (issue 7): the tile's texture and culture sections, BC1, the .fvm model file.
+target_sources(fvss_formats PRIVATE
+  bc1.cpp
+  culture_section.cpp
+  model_check.cpp
+  model_codec.cpp
+  texture_section.cpp
+)

@@ -13,8 +13,6 @@
 
 namespace fvss::formats {
 
-namespace {
-
 // meshoptimizer chooses its encoding versions through process-wide setters. Pin them once so
 // the bytes do not depend on the library's default: vertex codec 0 and index codec 1 are what
 // tile format version 1 writes (both decodable by meshoptimizer 0.14 and later).
@@ -25,6 +23,8 @@ void pin_meshopt_versions() {
     meshopt_encodeIndexVersion(1);
   });
 }
+
+namespace {
 
 void pack_vertex(const MeshVertex& vertex, std::uint8_t* out) {
   for (int i = 0; i < 4; ++i) out[i] = static_cast<std::uint8_t>(vertex.u >> (8 * i));

@@ -19,6 +19,11 @@
 
 namespace fvss::formats {
 
+// Pins meshoptimizer's encoder versions (process-wide setters) to vertex codec 0 and index codec
+// 1, once; every encoder in formats/ calls it first (the model codec too), so bytes never depend
+// on the library's defaults.
+void pin_meshopt_versions();
+
 // The largest stream a valid mesh of these counts can have (meshoptimizer's encode bounds plus
 // our framing): a section claiming more raw bytes is rejected before it is decompressed.
 std::size_t vertex_stream_bound(std::size_t vertex_count);
