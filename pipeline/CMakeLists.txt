@@ -60,3 +60,12 @@ add_executable(fvss-db
   tool/check_command.cpp
 )
 target_link_libraries(fvss-db PRIVATE fvss_pipeline fvss_version fvss_warnings CLI11::CLI11)
+
+# Visual content (issue 7): terrain textures.
+target_sources(fvss_pipeline PRIVATE
+  texture/bc1_encoder.cpp
+  texture/imagery_source.cpp
+  texture/mip_chain.cpp
+  texture/terrain_texture.cpp
+  texture/tile_texturer.cpp
+)

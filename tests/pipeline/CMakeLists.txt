@@ -14,3 +14,10 @@ add_dependencies(terrain_tests terrain_build_child)
 target_compile_definitions(terrain_tests PRIVATE FVSS_BUILD_CHILD_EXE="$<TARGET_FILE:terrain_build_child>")
 fvss_add_test(terrain_cli_tests SOURCES db_cli_test.cpp test_rasters.cpp LIBS fvss_pipeline GDAL::GDAL)
 add_dependencies(terrain_cli_tests fvss-db)
+
+# Visual content (issue 7).
+add_library(fvss_visual_test_grids STATIC visual_grids.cpp)
+target_link_libraries(fvss_visual_test_grids PUBLIC fvss_pipeline PRIVATE GDAL::GDAL fvss_warnings)
+fvss_add_test(visual_pipeline_tests
+  SOURCES texture_test.cpp
+  LIBS fvss_pipeline fvss_visual_test_grids)
