@@ -69,3 +69,32 @@ target_sources(fvss_pipeline PRIVATE
   texture/terrain_texture.cpp
   texture/tile_texturer.cpp
 )
+
+# Visual content (issue 7): models (parametric aircraft, import, optimisation, levels of detail).
+target_sources(fvss_pipeline PRIVATE
+  model/kitty_hawk.cpp
+  model/kitty_hawk_airframe.cpp
+  model/kitty_hawk_gear.cpp
+  model/kitty_hawk_surfaces.cpp
+  model/lod_chain.cpp
+  model/mesh_cleanup.cpp
+  model/mesh_distance.cpp
+  model/mesh_stats.cpp
+  model/model_optimiser.cpp
+  model/node_transforms.cpp
+  model/shape_builder.cpp
+)
+target_sources(fvss_pipeline PRIVATE
+  model/assimp_import.cpp
+  model/model_file.cpp
+  model/part_map.cpp
+  model/texture_image.cpp
+)
+target_sources(fvss-db PRIVATE tool/model_command.cpp)
+
+target_sources(fvss_pipeline PRIVATE
+  culture/culture_models.cpp
+  culture/culture_placement.cpp
+  culture/tile_culturist.cpp
+  culture/vector_culture.cpp
+)

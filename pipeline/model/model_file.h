@@ -1,0 +1,15 @@
+// Model files on disk: read and decoded, or encoded and written whole or not at all (to
+// "<path>.tmp", then renamed), so an interrupted write never leaves a file that looks complete.
+#pragma once
+
+#include <string>
+
+#include "formats/model.h"
+#include "formats/result.h"
+
+namespace fvss::pipeline {
+
+Status write_model_file(const std::string& path, const formats::Model& model);
+Result<formats::Model> read_model_file(const std::string& path);
+
+}  // namespace fvss::pipeline
