@@ -1,0 +1,201 @@
+#include "pipeline/culture/culture_placement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <unordered_map>
+
+namespace fvss::pipeline {
+
+namespace {
+
+constexpr double kBuildingCell_m = 30;
+constexpr double kTreeCell_m = 25;
+constexpr double kPi = std::numbers::pi;
+
+std::uint64_t mix(std::uint64_t h) {
+  h ^= h >> 30;
+  h *= 0xbf58476d1ce4e5b9ull;
+  h ^= h >> 27;
+  h *= 0x94d049bb133111ebull;
+  return h ^ (h >> 31);
+}
+
+// Uniform [0, 1) numbers for a lattice cell, stream `k`.
+double cell_random(std::int64_t i, std::int64_t j, std::uint64_t salt, int k) {
+  const std::uint64_t h = mix(static_cast<std::uint64_t>(i) * 0x9e3779b97f4a7c15ull ^ mix(static_cast<std::uint64_t>(j) + salt) ^
+                              (static_cast<std::uint64_t>(k) << 56));
+  return static_cast<double>(h >> 11) / 9007199254740992.0;
+}
+
+double value_noise(double x_m, double y_m, double cell_m, std::uint64_t salt) {
+  const double u = x_m / cell_m, v = y_m / cell_m;
+  const double fu = std::floor(u), fv = std::floor(v);
+  const auto i = static_cast<std::int64_t>(fu), j = static_cast<std::int64_t>(fv);
+  auto smooth = [](double t) { return t * t * (3 - 2 * t); };
+  const double su = smooth(u - fu), sv = smooth(v - fv);
+  const double a = cell_random(i, j, salt, 0), b = cell_random(i + 1, j, salt, 0);
+  const double c = cell_random(i, j + 1, salt, 0), d = cell_random(i + 1, j + 1, salt, 0);
+  const double south = a + (b - a) * su, north = c + (d - c) * su;
+  return south + (north - south) * sv;
+}
+
+constexpr std::uint64_t kBuildingSalt = 0xb17d, kTreeSalt = 0x7ee5, kVillageSalt = 0x1a6e, kForestSalt = 0xf0e5;
+
+double city_density(const CultureRules& rules, double x, double y) {
+  if (!rules.city) return 0;
+  const double r = std::hypot(x - rules.city->x_m, y - rules.city->y_m) / rules.city_radius_m;
+  return rules.city_buildings_per_km2 * std::exp(-r * r);
+}
+
+double village_density(const CultureRules& rules, double x, double y) {
+  // Villages: the top 12% of a 1.5 km value noise.
+  const double n = value_noise(x, y, 1500, kVillageSalt);
+  return n > 0.88 ? rules.village_buildings_per_km2 * (n - 0.88) / 0.12 * 2 : 0;
+}
+
+CultureModelId building_type(const CultureRules& rules, double x, double y, double pick) {
+  const double r = rules.city ? std::hypot(x - rules.city->x_m, y - rules.city->y_m) / rules.city_radius_m : 99;
+  if (r < 0.22) return pick < 0.55 ? CultureModelId::kTower : CultureModelId::kApartmentBlock;
+  if (r < 0.8) return pick < 0.75 ? CultureModelId::kApartmentBlock : (pick < 0.9 ? CultureModelId::kWarehouse : CultureModelId::kHouse);
+  return pick < 0.85 ? CultureModelId::kHouse : CultureModelId::kWarehouse;
+}
+
+// The lowest ground under the footprint's corners and centre: no corner floats.
+double footprint_base(const GroundHeight& ground, double x, double y, double heading, double hx, double hy) {
+  double base = ground(x, y);
+  const double c = std::cos(heading), s = std::sin(heading);
+  for (double sx : {-1.0, 1.0})
+    for (double sy : {-1.0, 1.0}) base = std::min(base, ground(x + c * sx * hx - s * sy * hy, y + s * sx * hx + c * sy * hy));
+  return base;
+}
+
+template <class Visit>
+void for_cells(const TileFootprint& tile, double cell, Visit visit) {
+  const auto i0 = static_cast<std::int64_t>(std::floor(tile.origin_x_m / cell)) - 1;
+  const auto j0 = static_cast<std::int64_t>(std::floor(tile.origin_y_m / cell)) - 1;
+  const auto i1 = static_cast<std::int64_t>(std::floor((tile.origin_x_m + tile.size_m) / cell)) + 1;
+  const auto j1 = static_cast<std::int64_t>(std::floor((tile.origin_y_m + tile.size_m) / cell)) + 1;
+  for (std::int64_t j = j0; j <= j1; ++j)
+    for (std::int64_t i = i0; i <= i1; ++i) visit(i, j);
+}
+
+bool inside(const TileFootprint& tile, double x, double y) {
+  return x >= tile.origin_x_m && x < tile.origin_x_m + tile.size_m && y >= tile.origin_y_m &&
+         y < tile.origin_y_m + tile.size_m;
+}
+
+}  // namespace
+
+double grid_height(const HeightGrid& grid, double x_m, double y_m) {
+  const GridWindow& w = grid.window;
+  const double u = std::clamp((x_m - w.min_x_m) / w.spacing_m, 0.0, w.columns - 1.0);
+  const double v = std::clamp((y_m - w.min_y_m) / w.spacing_m, 0.0, w.rows - 1.0);
+  const int i = std::min(static_cast<int>(u), w.columns - 2), j = std::min(static_cast<int>(v), w.rows - 2);
+  const double fu = u - i, fv = v - j;
+  const double south = grid.at(i, j) + fu * (grid.at(i + 1, j) - grid.at(i, j));
+  const double north = grid.at(i, j + 1) + fu * (grid.at(i + 1, j + 1) - grid.at(i, j + 1));
+  return south + fv * (north - south);
+}
+
+double slope_deg(const HeightGrid& grid, double x_m, double y_m) {
+  const double h = grid.window.spacing_m;
+  const double dx = (grid_height(grid, x_m + h, y_m) - grid_height(grid, x_m - h, y_m)) / (2 * h);
+  const double dy = (grid_height(grid, x_m, y_m + h) - grid_height(grid, x_m, y_m - h)) / (2 * h);
+  return std::atan(std::hypot(dx, dy)) * 180 / kPi;
+}
+
+float culture_visibility_m(CultureModelId id) {
+  switch (id) {
+    case CultureModelId::kHouse: return 3500;
+    case CultureModelId::kApartmentBlock: return 7000;
+    case CultureModelId::kTower: return 12000;
+    case CultureModelId::kWarehouse: return 5000;
+    case CultureModelId::kBroadleafTree:
+    case CultureModelId::kConiferTree: return 2500;
+    case CultureModelId::kCount: break;
+  }
+  return 3000;
+}
+
+std::vector<PlacedInstance> place_procedural_culture(const HeightGrid& heights, const TileFootprint& tile,
+                                                     const CultureRules& rules, const GroundHeight& ground) {
+  std::vector<PlacedInstance> placed;
+  // Building sites by their lattice cell, so a tree looks at the 3 x 3 cells around it only.
+  std::unordered_map<std::uint64_t, std::pair<double, double>> building_sites;
+  auto cell_key = [](std::int64_t i, std::int64_t j) {
+    return static_cast<std::uint64_t>(i) * 0x100000001b3ull ^ static_cast<std::uint64_t>(j);
+  };
+  for_cells(tile, kBuildingCell_m, [&](std::int64_t i, std::int64_t j) {
+    const double x = (i + 0.15 + 0.7 * cell_random(i, j, kBuildingSalt, 1)) * kBuildingCell_m;
+    const double y = (j + 0.15 + 0.7 * cell_random(i, j, kBuildingSalt, 2)) * kBuildingCell_m;
+    if (!inside(tile, x, y)) return;
+    const double density = city_density(rules, x, y) + village_density(rules, x, y);
+    if (cell_random(i, j, kBuildingSalt, 3) >= density * 1e-6 * kBuildingCell_m * kBuildingCell_m) return;
+    const double h = grid_height(heights, x, y);
+    if (h <= 0.5 || h > 3000 || slope_deg(heights, x, y) > rules.max_building_slope_deg) return;
+    const CultureModelId model = building_type(rules, x, y, cell_random(i, j, kBuildingSalt, 4));
+    const CultureModelInfo& info = culture_model_info(model);
+    const bool in_city = city_density(rules, x, y) > village_density(rules, x, y);
+    const float heading = in_city ? static_cast<float>(cell_random(i, j, kBuildingSalt, 5) < 0.5 ? 0 : kPi / 2)
+                                  : static_cast<float>(2 * kPi * cell_random(i, j, kBuildingSalt, 5));
+    const float spread = static_cast<float>(cell_random(i, j, kBuildingSalt, 6));
+    const float tall = model == CultureModelId::kTower ? 0.6f + 1.0f * spread : 0.7f + 0.8f * spread;
+    const std::array<float, 3> scale{0.85f + 0.3f * static_cast<float>(cell_random(i, j, kBuildingSalt, 7)),
+                                     0.85f + 0.3f * static_cast<float>(cell_random(i, j, kBuildingSalt, 8)), tall};
+    // A 30 m cell holds at most a 26 m footprint so neighbours never overlap: larger types are
+    // scaled to fit their cell.
+    const float fit = std::min(1.f, 26.f / std::max(info.length_m * scale[0], info.width_m * scale[1]));
+    const std::array<float, 3> fitted{scale[0] * fit, scale[1] * fit, scale[2]};
+    const double z = footprint_base(ground, x, y, heading, info.length_m * fitted[0] / 2, info.width_m * fitted[1] / 2);
+    placed.push_back({model, x, y, z, heading, fitted});
+    building_sites[cell_key(i, j)] = {x, y};
+  });
+  for_cells(tile, kTreeCell_m, [&](std::int64_t i, std::int64_t j) {
+    const double x = (i + cell_random(i, j, kTreeSalt, 1)) * kTreeCell_m;
+    const double y = (j + cell_random(i, j, kTreeSalt, 2)) * kTreeCell_m;
+    if (!inside(tile, x, y)) return;
+    const double forest = value_noise(x, y, 900, kForestSalt) + 0.3 * value_noise(x, y, 200, kForestSalt + 1);
+    double density = forest > 0.85 ? rules.forest_trees_per_km2 : rules.scattered_trees_per_km2;
+    density *= std::max(0.0, 1 - (city_density(rules, x, y) + village_density(rules, x, y)) / 150);
+    if (cell_random(i, j, kTreeSalt, 3) >= density * 1e-6 * kTreeCell_m * kTreeCell_m) return;
+    const double h = grid_height(heights, x, y);
+    if (h <= 0.5 || h > rules.tree_line_m || slope_deg(heights, x, y) > rules.max_tree_slope_deg) return;
+    const auto bi = static_cast<std::int64_t>(std::floor(x / kBuildingCell_m));
+    const auto bj = static_cast<std::int64_t>(std::floor(y / kBuildingCell_m));
+    for (std::int64_t dj = -1; dj <= 1; ++dj)
+      for (std::int64_t di = -1; di <= 1; ++di) {
+        const auto site = building_sites.find(cell_key(bi + di, bj + dj));
+        if (site != building_sites.end() && std::abs(site->second.first - x) < 20 && std::abs(site->second.second - y) < 20)
+          return;
+      }
+    const CultureModelId model = h > 1200 ? CultureModelId::kConiferTree : CultureModelId::kBroadleafTree;
+    const float s = 0.7f + 0.6f * static_cast<float>(cell_random(i, j, kTreeSalt, 4));
+    placed.push_back({model, x, y, ground(x, y), 0.f, {s, s, s}});
+  });
+  return placed;
+}
+
+std::optional<formats::TileCulture> tile_culture(const std::vector<PlacedInstance>& instances,
+                                                 const TileFootprint& tile, const CultureRules& rules) {
+  if (instances.empty()) return std::nullopt;
+  formats::TileCulture culture;
+  std::array<int, static_cast<std::size_t>(CultureModelId::kCount)> slot;
+  slot.fill(-1);
+  for (const PlacedInstance& p : instances) {
+    int& index = slot[static_cast<std::size_t>(p.model)];
+    if (index < 0) {
+      const CultureModelInfo& info = culture_model_info(p.model);
+      index = static_cast<int>(culture.models.size());
+      culture.models.push_back({info.path, info.kind, static_cast<float>(culture_visibility_m(p.model) * rules.visibility_scale)});
+    }
+    culture.instances.push_back({static_cast<std::uint16_t>(index),
+                                 {static_cast<float>(p.x_m - tile.origin_x_m), static_cast<float>(p.y_m - tile.origin_y_m),
+                                  static_cast<float>(p.z_m)},
+                                 p.heading_rad,
+                                 p.scale});
+  }
+  return culture;
+}
+
+}  // namespace fvss::pipeline
