@@ -66,3 +66,9 @@ target_link_libraries(fvss_measure
 
 add_executable(fvss-fly app/main.cpp)
 target_link_libraries(fvss-fly PRIVATE fvss_measure fvss_app fvss_version fvss_warnings CLI11::CLI11)
+
+# Visual content (issue 7): models, the aircraft with moving parts, tile textures and culture.
+target_sources(fvss_runtime PRIVATE
+  scene/aircraft_node.cpp
+  scene/model_node.cpp
+)
