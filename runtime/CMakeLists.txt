@@ -70,5 +70,9 @@ target_link_libraries(fvss-fly PRIVATE fvss_measure fvss_app fvss_version fvss_w
 # Visual content (issue 7): models, the aircraft with moving parts, tile textures and culture.
 target_sources(fvss_runtime PRIVATE
   scene/aircraft_node.cpp
+  scene/culture_node.cpp
+  scene/model_library.cpp
   scene/model_node.cpp
+  scene/tile_texture.cpp
+  scene/tile_visuals.cpp
 )

@@ -79,7 +79,9 @@ osg::ref_ptr<osg::StateSet> make_state(const formats::ModelMaterial& m,
   if (m.texture >= 0) state->setTextureAttributeAndModes(0, textures[static_cast<std::size_t>(m.texture)]);
   if (m.double_sided) {
     state->setMode(GL_CULL_FACE, osg::StateAttribute::OFF);
-    state->setAttribute(new osg::LightModel);  // two-sided lighting is its default in OSG
+    osg::ref_ptr<osg::LightModel> two_sided = new osg::LightModel;
+    two_sided->setTwoSided(true);
+    state->setAttribute(two_sided);
   } else {
     state->setAttributeAndModes(new osg::CullFace(osg::CullFace::BACK));
   }

@@ -14,3 +14,7 @@ fvss_add_test(runtime_terrain_render_tests
   SOURCES terrain_render_test.cpp terrain_scene_test.cpp
   LIBS fvss_runtime fvss_test_terrain
   XVFB)
+
+# Visual content (issue 7): textured terrain, culture, the aircraft with moving parts. Links the
+# pipeline only to make its inputs (models, textures) as a database would hold them.
+fvss_add_test(runtime_visual_tests SOURCES visual_render_test.cpp LIBS fvss_runtime fvss_pipeline XVFB)
