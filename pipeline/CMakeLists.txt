@@ -61,17 +61,18 @@ add_executable(fvss-db
 )
 target_link_libraries(fvss-db PRIVATE fvss_pipeline fvss_version fvss_warnings CLI11::CLI11)
 
-# Visual content (issue 7): terrain textures.
+# Visual content (issue 7): terrain textures, culture, models (the parametric aircraft, import,
+# optimisation, levels of detail).
 target_sources(fvss_pipeline PRIVATE
-  texture/bc1_encoder.cpp
-  texture/imagery_source.cpp
-  texture/mip_chain.cpp
-  texture/terrain_texture.cpp
-  texture/tile_texturer.cpp
-)
-
-# Visual content (issue 7): models (parametric aircraft, import, optimisation, levels of detail).
-target_sources(fvss_pipeline PRIVATE
+  culture/culture_models.cpp
+  culture/culture_placement.cpp
+  culture/tile_culturist.cpp
+  culture/vector_culture.cpp
+  export/database_export.cpp
+  export/export_scene.cpp
+  export/glb_export.cpp
+  export/glb_writer.cpp
+  model/assimp_import.cpp
   model/kitty_hawk.cpp
   model/kitty_hawk_airframe.cpp
   model/kitty_hawk_gear.cpp
@@ -80,21 +81,20 @@ target_sources(fvss_pipeline PRIVATE
   model/mesh_cleanup.cpp
   model/mesh_distance.cpp
   model/mesh_stats.cpp
+  model/model_file.cpp
   model/model_optimiser.cpp
   model/node_transforms.cpp
-  model/shape_builder.cpp
-)
-target_sources(fvss_pipeline PRIVATE
-  model/assimp_import.cpp
-  model/model_file.cpp
   model/part_map.cpp
+  model/shape_builder.cpp
   model/texture_image.cpp
+  texture/bc1_encoder.cpp
+  texture/imagery_source.cpp
+  texture/mip_chain.cpp
+  texture/terrain_texture.cpp
+  texture/tile_texturer.cpp
+  visual/tile_visuals.cpp
 )
-target_sources(fvss-db PRIVATE tool/model_command.cpp)
-
-target_sources(fvss_pipeline PRIVATE
-  culture/culture_models.cpp
-  culture/culture_placement.cpp
-  culture/tile_culturist.cpp
-  culture/vector_culture.cpp
-)
+target_sources(fvss-db PRIVATE tool/export_command.cpp tool/model_command.cpp)
+# The exporters write OpenSceneGraph and OpenFlight files through OSG (the pipeline may; the
+# runtime never links GDAL or assimp).
+target_link_libraries(fvss_pipeline PRIVATE fvss_osg)

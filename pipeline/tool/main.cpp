@@ -19,8 +19,8 @@ int main(int argc, char** argv) {
   fvss::pipeline::tool::add_build_command(app, exit_code);
   fvss::pipeline::tool::add_info_command(app, exit_code);
   fvss::pipeline::tool::add_check_command(app, exit_code);
-
   fvss::pipeline::tool::add_model_command(app, exit_code);
+  fvss::pipeline::tool::add_export_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
