@@ -71,8 +71,10 @@ std::optional<TileOutcome> existing_tile(const fs::path& file, const Job& job) {
   return TileOutcome{tile->mesh.surface_index_count / 3, bytes->size(), tile->measured_error_m, true};
 }
 
-Result<TileOutcome> make_tile(const QuadtreePlan& plan, const SampleGrid& grid, const Job& job, const fs::path& file) {
-  auto built = build_tile(plan, *job.params, grid, job.key);
+Result<TileOutcome> make_tile(const QuadtreePlan& plan, const SampleGrid& grid, const Job& job, const fs::path& file,
+                              const TileVisuals& visuals) {
+  const bool visual = visuals.texturer || visuals.culturist;
+  auto built = build_tile(plan, *job.params, grid, job.key, visual ? &visuals : nullptr);
   if (!built) return built.take_error();
   if (Status valid = formats::check_tile(built->tile); !valid)
     return Error{"internal: tile " + formats::tile_path(job.key) + " breaks the tile rules: " + valid.error()};
@@ -150,6 +152,8 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
 
   const std::vector<Job> jobs = plan_jobs(*plan, levels);
   if (Status s = make_tile_directories(root, jobs); !s) return s.take_error();
+  if (options.visuals.texturer || options.visuals.culturist)
+    if (Status s = write_shared_models(options.output_dir, options.visuals); !s) return s.take_error();
 
   std::vector<TileOutcome> outcomes(jobs.size());
   std::atomic<std::int64_t> done{0};
@@ -162,7 +166,7 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
       outcomes[static_cast<std::size_t>(k)] = *kept;
     } else {
       const double start = thread_cpu_seconds();
-      auto made = make_tile(*plan, *cache, job, file);
+      auto made = make_tile(*plan, *cache, job, file, options.visuals);
       if (!made) return Error{formats::tile_path(job.key) + ": " + made.error()};
       outcomes[static_cast<std::size_t>(k)] = *made;
       outcomes[static_cast<std::size_t>(k)].cpu_seconds = thread_cpu_seconds() - start;

@@ -17,6 +17,7 @@
 #include "formats/result.h"
 #include "pipeline/ingest/elevation_surface.h"
 #include "pipeline/plan/quadtree_plan.h"
+#include "pipeline/visual/tile_visuals.h"
 
 namespace fvss::pipeline {
 
@@ -29,6 +30,9 @@ struct BuildOptions {
   std::string name;           // of the database; default: the output directory's name
   std::string command_line;   // recorded in the manifest's build_options
   std::string created_by;     // "fvss-db 0.1.0"
+  // Textures and culture (issue 7): with either, the shared models are written to DB/models/
+  // before the tiles.
+  TileVisuals visuals;
 };
 
 struct BuildReport {

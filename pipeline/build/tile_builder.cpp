@@ -101,7 +101,7 @@ Result<LevelParams> level_params(const QuadtreePlan& plan, int level, double min
 }
 
 Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params, const SampleGrid& grid,
-                             const formats::TileKey& key) {
+                             const formats::TileKey& key, const TileVisuals* visuals) {
   const std::int32_t stride = static_cast<std::int32_t>(plan.post_step(key.level));
   const std::int32_t size = static_cast<std::int32_t>(plan.tile_samples(key.level));
   const mesh::TileSamples samples{plan.first_column(key), plan.first_row(key), size};
@@ -140,6 +140,13 @@ Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params
   tile.min_height_m = float_at_most(z_min);
   tile.max_height_m = float_at_least(z_max);
   for (const formats::TileKey& child : plan.children_with_data(key)) tile.child_paths.push_back(formats::tile_path(child));
+  if (visuals) {
+    const double post_spacing = plan.spacing_m * stride;
+    HeightGrid posts{{tile.origin_x_m - post_spacing, tile.origin_y_m - post_spacing, post_spacing, inputs->posts + 2,
+                      inputs->posts + 2},
+                     std::move(inputs->posts_with_margin_m)};
+    if (Status added = add_tile_visuals(tile, posts, plan.finest_level, *visuals); !added) return added.take_error();
+  }
   return built;
 }
 

@@ -10,6 +10,7 @@
 #include "formats/tile.h"
 #include "pipeline/plan/quadtree_plan.h"
 #include "pipeline/plan/sample_grid.h"
+#include "pipeline/visual/tile_visuals.h"
 
 namespace fvss::pipeline {
 
@@ -40,7 +41,9 @@ struct BuiltTile {
   std::uint64_t samples_measured = 0;  // samples the verification read and measured
 };
 
+// With `visuals`, the tile also gets its texture and (finest level) culture sections from the
+// posts it was meshed from.
 Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params, const SampleGrid& grid,
-                             const formats::TileKey& key);
+                             const formats::TileKey& key, const TileVisuals* visuals = nullptr);
 
 }  // namespace fvss::pipeline

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "pipeline/build/build_driver.h"
+#include "pipeline/culture/tile_culturist.h"
+#include "pipeline/texture/tile_texturer.h"
 #include "pipeline/ingest/open_surface.h"
 #include "pipeline/tool/commands.h"
 #include "pipeline/tool/surface_cli.h"
@@ -22,6 +24,12 @@ struct BuildCli {
   int threads = 0;
   bool resume = false;
   bool quiet = false;
+  // Visual content: textures and culture.
+  bool no_texture = false;
+  std::uint32_t texture_size = 256;
+  std::string imagery;
+  bool no_culture = false;
+  CultureOptions culture;
 };
 
 // The options as the manifest records them: canonical (fixed order, every value), so the
@@ -45,13 +53,44 @@ int fail(const std::string& message) {
   return 1;
 }
 
+// The texture and culture steps for this surface, as the options ask.
+struct Visuals {
+  std::unique_ptr<TileTexturer> texturer;
+  std::unique_ptr<TileCulturist> culturist;
+};
+
+Result<Visuals> make_visuals(const BuildCli& cli, const SurfaceInfo& info) {
+  Visuals visuals;
+  const FrameExtent extent{info.data_min_x_m, info.data_min_y_m, info.data_max_x_m, info.data_max_y_m};
+  if (!cli.no_texture) {
+    TextureOptions texture;
+    texture.texels_per_side = cli.texture_size;
+    auto texturer = TileTexturer::create(texture, cli.imagery, info.frame, extent);
+    if (!texturer) return texturer.take_error();
+    visuals.texturer = std::move(*texturer);
+  } else if (!cli.imagery.empty()) {
+    return Error{"--imagery needs textures: drop --no-texture"};
+  }
+  if (!cli.no_culture) {
+    auto culturist = TileCulturist::create(cli.culture, info.frame, extent);
+    if (!culturist) return culturist.take_error();
+    visuals.culturist = std::move(*culturist);
+  } else if (!cli.culture.vector_path.empty() || !cli.culture.city.empty()) {
+    return Error{"--culture and --city need culture: drop --no-culture"};
+  }
+  return visuals;
+}
+
 int run_build(const BuildCli& cli) {
   const auto start = std::chrono::steady_clock::now();
   auto surface_opts = surface_options(cli.surface);
   if (!surface_opts) return fail(surface_opts.error());
   auto surface = open_surface(*surface_opts);
   if (!surface) return fail(surface.error());
+  auto visuals = make_visuals(cli, (*surface)->info());
+  if (!visuals) return fail(visuals.error());
   BuildOptions options;
+  options.visuals = {visuals->texturer.get(), visuals->culturist.get()};
   options.output_dir = cli.output;
   if (cli.max_error_m > 0) options.plan.max_error_m = cli.max_error_m;
   if (cli.spacing_m > 0) options.plan.spacing_m = cli.spacing_m;
@@ -64,7 +103,7 @@ int run_build(const BuildCli& cli) {
   options.resume = cli.resume;
   options.progress = !cli.quiet;
   options.name = cli.name;
-  options.command_line = describe(cli);
+  options.command_line = describe(cli) + " " + describe_visuals(options.visuals, cli.imagery, cli.culture);
   options.created_by = std::string("fvss-db ") + FVSS_VERSION;
   auto report = build_database(**surface, options);
   if (!report) return fail(report.error());
@@ -100,6 +139,14 @@ void add_build_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--name", cli->name, "Database name recorded in the manifest (default: the directory's name)");
   cmd->add_flag("--resume", cli->resume, "Finish an interrupted build in -o, keeping its valid finished tiles");
   cmd->add_flag("-q,--quiet", cli->quiet, "No progress on stderr");
+  cmd->add_flag("--no-texture", cli->no_texture, "No terrain textures");
+  cmd->add_option("--texture-size", cli->texture_size, "Texels per tile side, a power of two (default 256: a post's spacing)");
+  cmd->add_option("--imagery", cli->imagery, "Imagery to drape (any 8-bit raster GDAL reads, in the CRS it declares)");
+  cmd->add_flag("--no-culture", cli->no_culture, "No buildings or trees");
+  cmd->add_option("--culture", cli->culture.vector_path,
+                  "Buildings and trees from a vector file (any OGR format: points, footprints); default: procedural");
+  cmd->add_option("--culture-crs", cli->culture.vector_crs, "CRS of --culture when the file declares none (EPSG:4326, ...)");
+  cmd->add_option("--city", cli->culture.city, "NAME,LAT,LON: the centre of the procedural city (Shenyang,41.8,123.4)");
   cmd->callback([cli, &exit_code] { exit_code = run_build(*cli); });
 }
 

@@ -1,0 +1,61 @@
+#include "pipeline/visual/tile_visuals.h"
+
+#include <filesystem>
+#include <sstream>
+#include <system_error>
+
+#include "formats/height_query.h"
+#include "pipeline/culture/culture_placement.h"
+#include "pipeline/model/kitty_hawk.h"
+#include "pipeline/model/model_file.h"
+#include "pipeline/model/model_optimiser.h"
+
+namespace fvss::pipeline {
+
+Status add_tile_visuals(formats::Tile& tile, const HeightGrid& posts, int finest_level, const TileVisuals& visuals) {
+  const TileFootprint footprint{tile.origin_x_m, tile.origin_y_m, tile.size_m()};
+  if (visuals.texturer) {
+    auto section = visuals.texturer->texture_section(posts, footprint);
+    if (!section) return section.take_error();
+    tile.extra_sections.push_back(std::move(*section));
+  }
+  if (visuals.culturist && tile.key.level == finest_level) {
+    const formats::TileHeightField ground(tile);
+    const auto height = [&](double x_m, double y_m) {
+      // On the drawn mesh; at the tile's very edge (or a hole) the posts' surface, which the
+      // mesh is within its budget of.
+      return ground.height_at(x_m, y_m).value_or(grid_height(posts, x_m, y_m));
+    };
+    if (auto section = visuals.culturist->culture_section(posts, footprint, height))
+      tile.extra_sections.push_back(std::move(*section));
+  }
+  return Ok{};
+}
+
+Status write_shared_models(const std::string& database_dir, const TileVisuals& visuals) {
+  std::error_code ec;
+  const std::filesystem::path models = std::filesystem::path(database_dir) / "models";
+  std::filesystem::create_directories(models, ec);
+  if (ec) return Error{"cannot create " + models.string() + ": " + ec.message()};
+  if (visuals.culturist) {
+    auto shared = shared_culture_models();
+    if (!shared) return shared.take_error();
+    for (const auto& [path, model] : *shared)
+      if (Status s = write_model_file((std::filesystem::path(database_dir) / path).string(), model); !s) return s;
+  }
+  auto aircraft = optimise_model(make_kitty_hawk());
+  if (!aircraft) return aircraft.take_error();
+  return write_model_file((std::filesystem::path(database_dir) / kDefaultAircraftModel).string(), aircraft->model);
+}
+
+std::string describe_visuals(const TileVisuals& visuals, const std::string& imagery, const CultureOptions& culture) {
+  std::ostringstream s;
+  s << "texture=" << (visuals.texturer ? std::to_string(visuals.texturer->options().texels_per_side) : "off");
+  if (visuals.texturer) s << " imagery=" << (imagery.empty() ? "none" : imagery);
+  s << " culture=" << (!visuals.culturist ? "off" : culture.vector_path.empty() ? "procedural" : culture.vector_path);
+  if (visuals.culturist && !culture.vector_crs.empty()) s << " culture_crs=" << culture.vector_crs;
+  if (visuals.culturist && !culture.city.empty()) s << " city=" << culture.city;
+  return s.str();
+}
+
+}  // namespace fvss::pipeline
