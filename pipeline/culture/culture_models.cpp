@@ -55,7 +55,9 @@ formats::ModelTexture tree_texture(bool conifer) {
         const double du = u / 0.48, dv = (v - 0.60) / 0.40;
         crown = du * du + dv * dv < 1 - 0.12 * leaf;
       }
-      Rgba c{0, 0, 0, 0};
+      // Transparent texels keep the crown's colour: mip levels average them in, and black
+      // would darken distant trees into dark discs.
+      Rgba c = conifer ? Rgba{30, 82, 42, 0} : Rgba{62, 112, 40, 0};
       if (crown) {
         const double shade = 0.75 + 0.25 * leaf + 0.15 * v;
         c = conifer ? Rgba{static_cast<std::uint8_t>(30 * shade), static_cast<std::uint8_t>(82 * shade),

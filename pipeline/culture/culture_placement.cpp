@@ -157,7 +157,9 @@ std::vector<PlacedInstance> place_procedural_culture(const HeightGrid& heights, 
     if (!inside(tile, x, y)) return;
     const double forest = value_noise(x, y, 900, kForestSalt) + 0.3 * value_noise(x, y, 200, kForestSalt + 1);
     double density = forest > 0.85 ? rules.forest_trees_per_km2 : rules.scattered_trees_per_km2;
-    density *= std::max(0.0, 1 - (city_density(rules, x, y) + village_density(rules, x, y)) / 150);
+    // Thinned where buildings stand dense (parks and street trees remain): a sixth at a
+    // 500-per-km2 city centre.
+    density /= 1 + (city_density(rules, x, y) + village_density(rules, x, y)) / 100;
     if (cell_random(i, j, kTreeSalt, 3) >= density * 1e-6 * kTreeCell_m * kTreeCell_m) return;
     const double h = grid_height(heights, x, y);
     if (h <= 0.5 || h > rules.tree_line_m || slope_deg(heights, x, y) > rules.max_tree_slope_deg) return;

@@ -12,7 +12,7 @@ namespace {
 constexpr float kPropellerX_m = 2.74f;        // blade plane
 constexpr float kPropellerRadius_m = 0.97f;   // 1.94 m two-blade propeller (IO-540 class)
 constexpr float kPropellerPitch_m = 1.9f;     // advance per turn: sets the blade twist
-constexpr float kSpinnerTipX_m = 3.02f;
+constexpr float kSpinnerTipX_m = 2.99f;  // length 7.74 m to the tail cone, as the LE-500's 7.743 m
 constexpr float kSpinnerBaseX_m = 2.62f;
 constexpr float kSpinnerRadius_m = 0.30f;
 

@@ -72,7 +72,7 @@ namespace {
 // swept leading edge, rudder behind 60%.
 constexpr float kTailLeadingX_m = -3.65f, kTailZ_m = 0.30f, kTailHalfSpan_m = 1.8f;
 constexpr float kTailRootChord_m = 0.95f, kTailTipChord_m = 0.65f, kElevatorHinge = 0.62f;
-constexpr float kFinRootX_m = -3.35f, kFinRootZ_m = 0.35f, kFinTopZ_m = 1.70f, kFinSweep_m = 0.75f;
+constexpr float kFinRootX_m = -3.35f, kFinRootZ_m = 0.35f, kFinTopZ_m = 1.70f, kFinSweep_m = 0.68f;
 constexpr float kFinRootChord_m = 1.35f, kFinTipChord_m = 0.70f, kRudderHinge = 0.60f;
 
 shapes::WingStation tail_station(float y) {

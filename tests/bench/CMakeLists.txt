@@ -35,3 +35,6 @@ target_compile_definitions(fdm_bench PRIVATE FVSS_SOURCE_DIR="${PROJECT_SOURCE_D
 # Paging over the shipped routes and the Shenyang demo database (make demo-database).
 fvss_add_bench_command(paging_bench SOURCES paging_bench.cpp LIBS fvss_measure)
 target_compile_definitions(paging_bench PRIVATE FVSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Visual content (issue 7): model optimisation per step, texture formats, culture memory.
+fvss_add_benchmark(visual_bench SOURCES visual_bench.cpp LIBS fvss_pipeline fvss_runtime GDAL::GDAL)

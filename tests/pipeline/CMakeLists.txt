@@ -19,5 +19,10 @@ add_dependencies(terrain_cli_tests fvss-db)
 add_library(fvss_visual_test_grids STATIC visual_grids.cpp)
 target_link_libraries(fvss_visual_test_grids PUBLIC fvss_pipeline PRIVATE GDAL::GDAL fvss_warnings)
 fvss_add_test(visual_pipeline_tests
-  SOURCES texture_test.cpp
-  LIBS fvss_pipeline fvss_visual_test_grids)
+  SOURCES texture_test.cpp culture_test.cpp model_test.cpp model_import_test.cpp
+  LIBS fvss_pipeline fvss_visual_test_grids assimp::assimp)
+add_dependencies(visual_pipeline_tests fvss-db)
+fvss_add_test(visual_build_tests
+  SOURCES visual_build_test.cpp analytic_surface.cpp
+  LIBS fvss_pipeline fvss_osg assimp::assimp)
+add_dependencies(visual_build_tests fvss-db)

@@ -181,7 +181,7 @@ TEST(TerrainTexture, SectionTravelsInTheTileAndDecodes) {
   tile_file.sample_spacing_m = 30;
   tile_file.posts_per_side = 257;
   tile_file.mesh.height_step_m = 0.1;
-  tile_file.mesh.vertices = {{0, 0, 0, {0, 127}}, {256, 0, 0, {0, 127}}, {0, 256, 0, {0, 127}}};
+  tile_file.mesh.vertices = {{0, 0, 0, {0, 0}}, {256, 0, 0, {0, 0}}, {0, 256, 0, {0, 0}}};
   tile_file.mesh.surface_vertex_count = 3;
   tile_file.mesh.indices = {0, 1, 2};
   tile_file.mesh.surface_index_count = 3;
