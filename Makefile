@@ -68,7 +68,7 @@ sanitize: deps
 # libFuzzer with ASan/UBSan (clang), one fuzzer per decoder, FUZZ_SECONDS each; the corpora grow
 # under $(FUZZ_BUILD)/fuzz-corpus. A finding stops the run non-zero and leaves the input as
 # $(FUZZ_BUILD)/crash-*; replay it with `$(FUZZ_BUILD)/tests/fuzz/fuzz_tile FILE`.
-FUZZERS := fuzz_tile fuzz_manifest
+FUZZERS := fuzz_tile fuzz_manifest fuzz_model fuzz_visual_sections
 fuzz: deps
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
 	  -DCMAKE_CXX_COMPILER=clang++ -DFVSS_FUZZ=ON $(CMAKE_ARGS)

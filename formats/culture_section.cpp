@@ -159,4 +159,12 @@ Result<TileCulture> decode_culture_section(std::span<const std::uint8_t> bytes) 
   return culture;
 }
 
+std::size_t culture_section_instance_count(std::span<const std::uint8_t> bytes) {
+  ByteReader in(bytes);
+  const std::uint16_t version = in.u16();
+  in.u16();
+  const std::uint32_t count = in.u32();
+  return in.ok() && version == kCultureSectionVersion && count <= kMaxCultureInstances ? count : 0;
+}
+
 }  // namespace fvss::formats

@@ -59,4 +59,8 @@ TileSection encode_culture_section(const TileCulture& culture);
 // Bounds-checked against hostile bytes: sizes are checked before allocation, one error line.
 Result<TileCulture> decode_culture_section(std::span<const std::uint8_t> bytes);
 
+// The instance count a CULT section's header states (0 when the header is not a valid one),
+// for memory budgets, without decoding.
+std::size_t culture_section_instance_count(std::span<const std::uint8_t> bytes);
+
 }  // namespace fvss::formats

@@ -148,6 +148,15 @@ Result<TileTexture> decode_texture_section(std::span<const std::uint8_t> bytes) 
   return texture;
 }
 
+std::size_t texture_section_texel_bytes(std::span<const std::uint8_t> bytes) {
+  ByteReader in(bytes);
+  const std::uint16_t version = in.u16();
+  in.u16();
+  const std::uint32_t width = in.u16(), height = in.u16();
+  if (!in.ok() || version != kTextureSectionVersion || !valid_extent(width) || !valid_extent(height)) return 0;
+  return chain_bytes(width, height, full_chain_levels(width, height));
+}
+
 const TileSection* find_section(const Tile& tile, std::uint32_t type) {
   for (const TileSection& section : tile.extra_sections)
     if (section.type == type) return &section;

@@ -51,6 +51,10 @@ Status check_tile_texture(const TileTexture& texture);
 // Bounds-checked against hostile bytes: sizes are checked before allocation, one error line.
 Result<TileTexture> decode_texture_section(std::span<const std::uint8_t> bytes);
 
+// The texel bytes a TEXR section's texture occupies once uploaded (all its levels), read from
+// its header alone; 0 when the header is not a valid one. For memory budgets, without decoding.
+std::size_t texture_section_texel_bytes(std::span<const std::uint8_t> bytes);
+
 // The tile's section of `type`, or nullptr (tiles carry each visual section at most once).
 const TileSection* find_section(const Tile& tile, std::uint32_t type);
 

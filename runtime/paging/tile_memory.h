@@ -23,6 +23,9 @@ struct TileMemory {
 inline constexpr std::size_t kRenderVertexBytes = 12 + 12 + 4;
 // Scene-graph objects per tile (transform, geode, geometry, arrays, primitive set): an estimate.
 inline constexpr std::size_t kRenderNodeOverheadBytes = 2048;
+// A culture instance as runtime/scene/culture_node.h draws it: an osg::MatrixTransform (about
+// 400 bytes with its matrix, bound and child list) and its share of the cell's group.
+inline constexpr std::size_t kCultureInstanceBytes = 448;
 
 std::uint64_t render_array_bytes(std::size_t vertex_count, std::size_t index_count);
 // formats::TileHeightField: 24 bytes a surface vertex, 12 a triangle, and its grid of about two

@@ -1,7 +1,9 @@
 #include "runtime/terrain/terrain_scene.h"
 
 #include <atomic>
+#include <cstdio>
 
+#include "runtime/scene/tile_visuals.h"
 #include "runtime/terrain/tile_geometry.h"
 
 namespace fvss::terrain {
@@ -44,28 +46,49 @@ RenderPayload* payload_of(const paging::Pager& pager, const formats::TileKey& ke
 // Reads and decodes through the inner loader, then builds the node, all on the worker.
 class TerrainScene::RenderingLoader final : public paging::TileLoader {
  public:
-  explicit RenderingLoader(std::shared_ptr<paging::TileLoader> inner) : inner_(std::move(inner)) {}
+  RenderingLoader(std::shared_ptr<paging::TileLoader> inner, std::shared_ptr<scene::ModelLibrary> models,
+                  std::function<void(const std::string&)> warn)
+      : inner_(std::move(inner)), models_(std::move(models)), warn_(std::move(warn)) {}
   Result<paging::LoadedTile> load(const formats::TileKey& key) override {
     Result<paging::LoadedTile> loaded = inner_->load(key);
     if (!loaded) return loaded;
-    loaded->payload = std::make_shared<RenderPayload>(build_tile_node(*loaded->tile));
+    osg::ref_ptr<osg::MatrixTransform> node = build_tile_node(*loaded->tile);
+    // A texture or culture that does not decode leaves the tile plain, said once, on screen.
+    const scene::TileVisualsReport visuals = scene::attach_tile_visuals(*node, *loaded->tile, models_.get());
+    for (const std::string& error : visuals.errors) {
+      const std::string line = "warning: " + error + " (the tile is drawn without it)";
+      if (warn_)
+        warn_(line);
+      else
+        std::fprintf(stderr, "%s\n", line.c_str());
+    }
+    loaded->payload = std::make_shared<RenderPayload>(std::move(node));
     return loaded;
   }
 
  private:
   std::shared_ptr<paging::TileLoader> inner_;
+  std::shared_ptr<scene::ModelLibrary> models_;
+  std::function<void(const std::string&)> warn_;
 };
 
 Result<std::unique_ptr<TerrainScene>> TerrainScene::open(const std::filesystem::path& directory,
                                                           paging::PagerOptions options) {
   auto database = paging::open_paged_database(directory);
   if (!database) return database.take_error();
-  return std::make_unique<TerrainScene>(std::move(*database), std::move(options));
+  // The shared culture models under models/, read through the database's reference rules.
+  auto files = formats::Database::open(directory);
+  if (!files) return files.take_error();
+  auto shared = std::make_shared<const formats::Database>(std::move(*files));
+  auto models = std::make_shared<scene::ModelLibrary>(
+      [shared](const std::string& reference) { return shared->read_file(reference); });
+  return std::make_unique<TerrainScene>(std::move(*database), std::move(options), std::move(models));
 }
 
-TerrainScene::TerrainScene(paging::PagedDatabase database, paging::PagerOptions options)
+TerrainScene::TerrainScene(paging::PagedDatabase database, paging::PagerOptions options,
+                           std::shared_ptr<scene::ModelLibrary> models)
     : manifest_(std::move(database.manifest)),
-      loader_(std::make_shared<RenderingLoader>(std::move(database.loader))),
+      loader_(std::make_shared<RenderingLoader>(std::move(database.loader), std::move(models), options.warn)),
       pager_(std::make_unique<paging::Pager>(std::move(database.layout), loader_, std::move(options))),
       root_(new osg::Group) {
   root_->setName("fvss terrain");

@@ -18,6 +18,7 @@
 #include "formats/manifest.h"
 #include "runtime/paging/database_loader.h"
 #include "runtime/paging/pager.h"
+#include "runtime/scene/model_library.h"
 
 namespace fvss::terrain {
 
@@ -26,8 +27,10 @@ class TerrainScene {
   // One error line when the directory cannot be paged (not a database, bad manifest).
   static Result<std::unique_ptr<TerrainScene>> open(const std::filesystem::path& directory,
                                                     paging::PagerOptions options);
-  // The database's loader reads and decodes tiles; the scene adds the node building.
-  TerrainScene(paging::PagedDatabase database, paging::PagerOptions options);
+  // The database's loader reads and decodes tiles; the scene adds the node building, with each
+  // tile's texture and (given the database's shared models) its culture.
+  TerrainScene(paging::PagedDatabase database, paging::PagerOptions options,
+               std::shared_ptr<scene::ModelLibrary> models = nullptr);
   ~TerrainScene();
   TerrainScene(const TerrainScene&) = delete;
   TerrainScene& operator=(const TerrainScene&) = delete;

@@ -7,9 +7,11 @@
 #include <random>
 
 #include "formats/manifest_io.h"
+#include "formats/model_codec.h"
 #include "formats/tile_codec.h"
 #include "tests/formats/manifest_fixtures.h"
 #include "tests/formats/tile_fixtures.h"
+#include "tests/formats/visual_fixtures.h"
 
 namespace fs = std::filesystem;
 using namespace fvss::formats;
@@ -35,6 +37,8 @@ int main(int argc, char** argv) {
   const fs::path out = argv[1];
   fs::create_directories(out / "tile-seeds");
   fs::create_directories(out / "manifest-seeds");
+  fs::create_directories(out / "model-seeds");
+  fs::create_directories(out / "visual_sections-seeds");
   write(out / "tile-seeds/golden.fvt", encode_tile(fvss::test::golden_tile()));
   write(out / "tile-seeds/terrain-17.fvt", encode_tile(fvss::test::terrain_tile(17, 60, 1)));
   write(out / "tile-seeds/terrain-33.fvt", encode_tile(fvss::test::terrain_tile(33, 300, 2)));
@@ -43,6 +47,22 @@ int main(int argc, char** argv) {
   write(out / "tile-seeds/terrain-33-canonical.fvt", encode_tile(canonical));
   std::mt19937 rng(1);
   for (int i = 0; i < 8; ++i) write(out / ("tile-seeds/random-" + std::to_string(i) + ".fvt"), encode_tile(fvss::test::random_tile(rng)));
+
+  // Models, and texture (first byte even) and culture (odd) sections for fuzz_visual_sections.
+  write(out / "model-seeds/golden.fvm", encode_model(fvss::test::golden_model()));
+  auto section_seed = [&](const std::string& name, std::uint8_t selector, const std::vector<std::uint8_t>& bytes) {
+    std::vector<std::uint8_t> seed{selector};
+    seed.insert(seed.end(), bytes.begin(), bytes.end());
+    write(out / ("visual_sections-seeds/" + name), seed);
+  };
+  section_seed("golden-texture", 0, encode_texture_section(fvss::test::golden_texture()).bytes);
+  section_seed("golden-culture", 1, encode_culture_section(fvss::test::golden_culture()).bytes);
+  std::mt19937 visual_rng(2);
+  for (int i = 0; i < 4; ++i) {
+    write(out / ("model-seeds/random-" + std::to_string(i) + ".fvm"), encode_model(fvss::test::random_model(visual_rng)));
+    section_seed("texture-" + std::to_string(i), 0, encode_texture_section(fvss::test::random_texture(visual_rng)).bytes);
+    section_seed("culture-" + std::to_string(i), 1, encode_culture_section(fvss::test::random_culture(visual_rng)).bytes);
+  }
 
   Manifest manifest = fvss::test::sample_manifest();
   write(out / "manifest-seeds/sample.json", write_manifest_json(manifest));

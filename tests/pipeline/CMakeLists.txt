@@ -23,6 +23,6 @@ fvss_add_test(visual_pipeline_tests
   LIBS fvss_pipeline fvss_visual_test_grids assimp::assimp)
 add_dependencies(visual_pipeline_tests fvss-db)
 fvss_add_test(visual_build_tests
-  SOURCES visual_build_test.cpp analytic_surface.cpp
-  LIBS fvss_pipeline fvss_osg assimp::assimp)
+  SOURCES visual_build_test.cpp
+  LIBS fvss_pipeline fvss_test_surfaces fvss_osg assimp::assimp)
 add_dependencies(visual_build_tests fvss-db)

@@ -36,22 +36,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The analytic surface with a source checksum, as a real build records one: the manifest reader
-// (formats::Database) insists on 64 hex digits.
-class RecordedSurface final : public ElevationSurface {
- public:
-  RecordedSurface() : inner_(5110, 3830, 10, test::rugged_terrain(300, 8, 3)), info_(inner_.info()) {
-    info_.sources[0].sha256 = std::string(64, '0');
-  }
-  const SurfaceInfo& info() const override { return info_; }
-  Result<HeightGrid> sample(const GridWindow& window) const override { return inner_.sample(window); }
-
- private:
-  test::AnalyticSurface inner_;
-  SurfaceInfo info_;
-};
-
-RecordedSurface surface() { return {}; }
+test::AnalyticSurface surface() { return test::AnalyticSurface(5110, 3830, 10, test::rugged_terrain(300, 8, 3)); }
 
 // A city at the data's middle (the analytic frame is a transverse Mercator at 0 N, 0 E).
 CultureOptions city() {

@@ -17,4 +17,4 @@ fvss_add_test(runtime_terrain_render_tests
 
 # Visual content (issue 7): textured terrain, culture, the aircraft with moving parts. Links the
 # pipeline only to make its inputs (models, textures) as a database would hold them.
-fvss_add_test(runtime_visual_tests SOURCES visual_render_test.cpp LIBS fvss_runtime fvss_pipeline XVFB)
+fvss_add_test(runtime_visual_tests SOURCES visual_render_test.cpp LIBS fvss_runtime fvss_pipeline fvss_test_surfaces XVFB)

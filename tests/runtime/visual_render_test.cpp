@@ -17,7 +17,9 @@
 #include <set>
 
 #include "formats/culture_section.h"
+#include "formats/database.h"
 #include "formats/model_codec.h"
+#include "pipeline/build/build_driver.h"
 #include "pipeline/culture/tile_culturist.h"
 #include "pipeline/model/kitty_hawk.h"
 #include "pipeline/model/model_optimiser.h"
@@ -28,6 +30,7 @@
 #include "runtime/scene/offscreen_render.h"
 #include "runtime/scene/tile_visuals.h"
 #include "runtime/terrain/tile_geometry.h"
+#include "tests/pipeline/analytic_surface.h"
 #include "tests/support/shared_data.h"
 
 using namespace fvss;
@@ -399,4 +402,60 @@ TEST(Aircraft, SwitchesToCoarserLevelsWithDistance) {
   for (const auto* g : fine.geometries) fine_triangles += g->asGeometry()->getPrimitiveSet(0)->getNumIndices() / 3;
   for (const auto* g : coarse.geometries) coarse_triangles += g->asGeometry()->getPrimitiveSet(0)->getNumIndices() / 3;
   EXPECT_LT(coarse_triangles * 4, fine_triangles);
+}
+
+TEST(Database, ItsTilesShowTheirTextureAndCultureInTheViewer) {
+  // A database built by fvss-db's own driver with textures and a city, then a finest tile as
+  // the viewer makes it (terrain node, attach_tile_visuals, models read from models/).
+  const test::AnalyticSurface surface(5110, 3830, 10, test::rugged_terrain(300, 12, 5));
+  const auto dir = test::scratch_dir("visual_render_database") / "db";
+  auto texturer = pipeline::TileTexturer::create({}, "", surface.info().frame, {0, 0, 5110, 3830});
+  pipeline::CultureOptions city;
+  city.city = "Middle,0.0173,0.0230";
+  // A small town: the view, 900 m from its centre, sees its red-roofed outskirts and woods.
+  city.rules.city_radius_m = 1000;
+  auto culturist = pipeline::TileCulturist::create(city, surface.info().frame, {0, 0, 5110, 3830});
+  ASSERT_TRUE(texturer.ok() && culturist.ok());
+  pipeline::BuildOptions options;
+  options.output_dir = dir.string();
+  options.plan.max_error_m = 0.5;
+  options.progress = false;
+  options.visuals = {texturer->get(), culturist->get()};
+  auto built = pipeline::build_database(surface, options);
+  ASSERT_TRUE(built.ok()) << built.error();
+  auto db = formats::Database::open(dir);
+  ASSERT_TRUE(db.ok()) << db.error();
+  scene::ModelLibrary models([&](const std::string& path) { return db->read_file(path); });
+  auto tile = db->read_tile(formats::TileKey{1, 0, 0});
+  ASSERT_TRUE(tile.ok()) << tile.error();
+  osg::ref_ptr<osg::MatrixTransform> node = terrain::build_tile_node(*tile);
+  const auto report = scene::attach_tile_visuals(*node, *tile, &models);
+  ASSERT_TRUE(report.errors.empty()) << report.errors.front();
+  EXPECT_TRUE(report.textured);
+  EXPECT_GT(report.culture.instances, 100u);
+  EXPECT_EQ(report.culture.missing, 0u);
+  osg::ref_ptr<osg::Group> scene = new osg::Group;
+  scene->setStateSet(terrain::make_terrain_state());
+  scene->addChild(node);
+  runtime::OffscreenView view;
+  view.width_px = 640;
+  view.height_px = 400;
+  view.clear_color = osg::Vec4(0.55f, 0.7f, 0.9f, 1);
+  const osg::Vec3d centre(1900, 1300, 0.5 * (tile->min_height_m + tile->max_height_m));
+  view.view = osg::Matrixd::lookAt(centre + osg::Vec3d(-300, -1000, 500), centre, osg::Vec3d(0, 0, 1));
+  view.projection = osg::Matrixd::perspective(45, 1.6, 5, 20000);
+  const auto image = render(*lit(scene, {0.3f, -0.4f, 0.85f}, 0.35f), view, "database_tile");
+  ASSERT_TRUE(image);
+  // The baked texture varies with the relief (not one flat tint), and red roofs stand on it.
+  // Over a grid of ground pixels (not sky, not a red roof), the colours spread over many
+  // steps of 8: an untextured lit tile of this relief shows a handful.
+  std::set<int> shades;
+  for (int y = 10; y < 300; y += 10)
+    for (int x = 10; x < 640; x += 10) {
+      const Rgb c = pixel(*image, x, y);
+      if (c.b < c.g && c.r <= c.g + 45) shades.insert(c.r / 8 * 64 + c.g / 8);
+    }
+  EXPECT_GT(shades.size(), 12u) << "the hillshade and tint vary across the terrain";
+  EXPECT_GT(count_pixels(*image, 0, 0, 640, 400, [](Rgb c) { return c.r > c.g + 45 && c.r > c.b + 45; }), 200)
+      << "red roofs";
 }
