@@ -100,7 +100,8 @@ DEMO_OUT      ?= out/demo
 FVSS_DB       := $(BUILD)/pipeline/fvss-db
 FVSS_FLY      := $(BUILD)/runtime/fvss-fly
 XVFB_RUN      := xvfb-run -a -s "-screen 0 1280x720x24"
-DEMO_BUILD_OPTIONS := --bounds $(DEMO_BOUNDS) --detail --spacing $(DEMO_SPACING) --detail-spacing $(DEMO_SPACING) --name shenyang
+DEMO_BUILD_OPTIONS := --bounds $(DEMO_BOUNDS) --detail --spacing $(DEMO_SPACING) --detail-spacing $(DEMO_SPACING) --name shenyang \
+  --city Shenyang,41.80,123.43
 
 demo: deps
 	$(MAKE) build
