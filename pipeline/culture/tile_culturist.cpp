@@ -55,6 +55,7 @@ Result<std::unique_ptr<TileCulturist>> TileCulturist::create(const CultureOption
 
 std::optional<formats::TileCulture> TileCulturist::culture(const HeightGrid& heights, const TileFootprint& tile,
                                                            const GroundHeight& ground) const {
+  if (!vector_ && heights.window.spacing_m > kMaxProceduralPostSpacing_m) return std::nullopt;
   const auto placed = vector_ ? vector_instances_in_tile(*vector_, tile, ground)
                               : place_procedural_culture(heights, tile, rules_, ground);
   return tile_culture(placed, tile, rules_);

@@ -22,6 +22,11 @@
 
 namespace fvss::pipeline {
 
+// Procedural culture reads slopes from the finest posts and visits 30 m building cells over the
+// whole tile: with posts coarser than this (ETOPO5's 9 km tiles span 2300 km) it places nothing,
+// and only a vector file gives such a database culture.
+inline constexpr double kMaxProceduralPostSpacing_m = 100;
+
 struct CultureOptions {
   CultureRules rules;
   std::string city;          // "Name,LAT,LON" (degrees, WGS 84), empty: no city

@@ -156,6 +156,17 @@ TEST(CultureSection, TravelsInTheTileAndDecodes) {
   EXPECT_LT(found->bytes.size(), culture->instances.size() * 30) << "compressed below its raw 30 bytes an instance";
 }
 
+TEST(CultureSection, CoarsePostsGetNoProceduralCulture) {
+  // An ETOPO5-like finest tile (9 km posts, 2300 km wide): placing 30 m cells over it would take
+  // hours for culture nobody sees at that resolution; the culturist places none, at once.
+  const auto made = culturist(city_options());
+  ASSERT_TRUE(made);
+  const TileFootprint footprint{-1152000, -1152000, 2304000};
+  const auto grid = test::sample_tile_grid(footprint, 257, [](double, double) { return 45.0; });
+  ASSERT_GT(grid.window.spacing_m, pipeline::kMaxProceduralPostSpacing_m);
+  EXPECT_FALSE(made->culture_section(grid, footprint, [](double, double) { return 45.0; }).has_value());
+}
+
 TEST(CultureModels, EveryCatalogueModelIsAValidSharedFile) {
   auto models = pipeline::shared_culture_models();
   ASSERT_TRUE(models.ok()) << models.error();
