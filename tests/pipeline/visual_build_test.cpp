@@ -61,10 +61,12 @@ Result<BuildReport> build_visual(const fs::path& dir, const ElevationSurface& s)
   return build_database(s, o);
 }
 
-// Built once for all the tests below.
+// Built once per test program: ctest runs each test in its own process, in parallel, so each
+// builds its own (about 10 s) in a folder of its own name.
 const fs::path& database() {
   static const fs::path dir = [] {
-    const fs::path d = test::scratch_dir("visual_build") / "db";
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const fs::path d = test::scratch_dir("visual_build_" + test) / "db";
     const auto s = surface();
     auto report = build_visual(d, s);
     EXPECT_TRUE(report.ok()) << report.error();
