@@ -96,6 +96,7 @@ DEMO_SECONDS  ?= 60
 DEMO_CONFIG   ?= data/configs/shenyang.json
 DEMO_WORK     ?= out/db/work
 DEMO_DB       ?= out/db/shenyang
+DEMO_MODEL    ?= out/db/kitty_hawk_500.fvm
 DEMO_OUT      ?= out/demo
 FVSS_DB       := $(BUILD)/pipeline/fvss-db
 FVSS_FLY      := $(BUILD)/runtime/fvss-fly
@@ -108,7 +109,12 @@ demo: deps
 	$(MAKE) demo-database
 	$(MAKE) demo-fly
 
-demo-database: $(DEMO_DB)/manifest.json
+demo-database: $(DEMO_DB)/manifest.json $(DEMO_MODEL)
+
+# The aircraft the viewer draws: the parametric Kitty Hawk 500 with its moving parts.
+$(DEMO_MODEL): $(FVSS_DB)
+	@mkdir -p $(dir $@)
+	$(FVSS_DB) model --default-aircraft $@ --quiet
 
 # ETOPO5 cropped to the region (with a margin) as ERDAS Imagine, then as a USGS DEM: the
 # paper's .img -> .dem step, each a real file of its format that the next step reads.

@@ -27,6 +27,7 @@ target_link_libraries(fvss_runtime
 
 # The application behind fvss-fly (a library so the tests reach its parts).
 add_library(fvss_app
+  app/aircraft_model.cpp
   app/app_config.cpp
   app/benchmark_run.cpp
   app/control_inputs.cpp

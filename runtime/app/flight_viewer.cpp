@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "formats/geo_frame.h"
+#include "runtime/app/aircraft_model.h"
 #include "runtime/app/flight_setup.h"
 #include "runtime/app/process_memory.h"
 #include "runtime/fdm_io/vehicle_file.h"
@@ -63,6 +64,11 @@ Result<std::unique_ptr<FlightViewer>> FlightViewer::create(const AppConfig& conf
   v->terrain_ = std::move(*terrain);
   auto vehicle = fdm_io::load_vehicle_file(config.aircraft.vehicle);
   if (!vehicle) return Error{"aircraft: " + vehicle.error()};
+  if (config.aircraft.model) {
+    auto model = load_aircraft_model(*config.aircraft.model);
+    if (!model) return model.take_error();
+    v->aircraft_model_ = std::move(*model);
+  }
   auto setup = make_flight_setup(config, v->terrain_->manifest());
   if (!setup) return setup.take_error();
   auto flight = Flight::create(*vehicle, std::move(*setup), v->terrain_->flight_model_terrain());
@@ -108,6 +114,7 @@ void FlightViewer::build_scene(const AppConfig& config) {
   hud_ = std::make_unique<scene::Hud>();
   aircraft_ = new osg::MatrixTransform;
   aircraft_->setName("fvss aircraft");
+  if (aircraft_model_) aircraft_->addChild(aircraft_model_->node());
 
   root_ = new osg::Group;
   root_->setName("fvss scene");
@@ -224,6 +231,7 @@ void FlightViewer::update() {
   aircraft_->setMatrix(osg::Matrixd::rotate(scene::db_from_model(pose.q_body_to_ned)) *
                        osg::Matrixd::translate(placement.position));
   aircraft_->setNodeMask(view_ == ViewMode::kCockpit ? 0u : ~0u);
+  if (aircraft_model_) aircraft_model_->update(parts_state(pose));
 
   const scene::CameraPose camera = camera_pose(placement, wall_dt_);
   last_camera_ = camera;
@@ -232,6 +240,9 @@ void FlightViewer::update() {
   const double aspect = vp->width() / vp->height(), far_m = far_plane(config_.weather);
   cam->setViewMatrix(scene::view_matrix(camera));
   cam->setProjectionMatrixAsPerspective(camera.vertical_fov / kDeg, aspect, camera.near_m, far_m);
+  // Models switch their levels of detail by distance; a narrower lens (the tower's zoom) shows
+  // them larger, so their distances shrink by the same factor as the picture grows.
+  cam->setLODScale(static_cast<float>(std::tan(camera.vertical_fov / 2) / std::tan(config_.view.vertical_fov / 2)));
 
   const fdm::Outputs& o = flight_->outputs();
   const double yaw_rate = (o.omega_body.y() * std::sin(o.euler.roll) + o.omega_body.z() * std::cos(o.euler.roll)) /

@@ -21,6 +21,7 @@
 #include "runtime/app/joystick.h"
 #include "runtime/app/keyboard.h"
 #include "runtime/app/terrain_layer.h"
+#include "runtime/scene/aircraft_node.h"
 #include "runtime/scene/camera_views.h"
 #include "runtime/scene/environment.h"
 #include "runtime/scene/hud.h"
@@ -78,7 +79,8 @@ class FlightViewer {
   std::unique_ptr<scene::Hud> hud_;
   osg::ref_ptr<osgViewer::Viewer> viewer_;
   osg::ref_ptr<osg::Group> root_;
-  osg::ref_ptr<osg::MatrixTransform> aircraft_;
+  osg::ref_ptr<osg::MatrixTransform> aircraft_;      // placed in the database frame
+  std::optional<scene::AircraftNode> aircraft_model_;  // the configured model, when there is one
   osg::ref_ptr<Keyboard> keyboard_;
   osg::ref_ptr<scene::ScreenCapture> capture_;
   std::optional<Joystick> joystick_;

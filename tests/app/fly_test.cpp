@@ -2,7 +2,8 @@
 // a synthetic DEM: the chase and cockpit screenshots show
 // terrain, sky and the flight information; a scripted flight keeps to its route and above the
 // ground; a corrupt tile does not stop the flight; a bad config, a missing database and a
-// missing aircraft are one clear error line each.
+// missing aircraft are one clear error line each; a configured aircraft model is drawn in the
+// chase view and hidden in the cockpit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -243,6 +244,68 @@ TEST(Fly, ACorruptTileIsReportedAndTheFlightContinues) {
   EXPECT_EQ(rows.back()[column(header, "crashed")], 0);
 }
 
+// The default Kitty Hawk 500 as a model file, made by fvss-db once per test process.
+const fs::path& aircraft_model() {
+  static const fs::path model = [] {
+    const fs::path path = scratch_dir("fly_model") / "kitty_hawk_500.fvm";
+    const auto r = run_process(FVSS_DB_EXE, {"model", "--default-aircraft", path.string(), "--quiet"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return path;
+  }();
+  return model;
+}
+
+fs::path config_with_model(const fs::path& dir, const std::string& model) {
+  fs::path config = write_config(dir, kLevelStart, "", database());
+  std::stringstream text;
+  text << std::ifstream(config).rdbuf();
+  std::string s = text.str();
+  const std::string vehicle_field = "\"vehicle\": \"" + vehicle() + "\"";
+  s.replace(s.find(vehicle_field), vehicle_field.size(), vehicle_field + ", \"model\": \"" + model + "\"");
+  std::ofstream(config) << s;
+  return config;
+}
+
+// Pixels of the region where two pictures differ clearly (more than 0.2 in some channel).
+int differing_pixels(const osg::Image& a, const osg::Image& b, const Region& r) {
+  int n = 0;
+  const int x0 = static_cast<int>(r.x0 * a.s()), x1 = static_cast<int>(r.x1 * a.s());
+  const int y0 = static_cast<int>(r.y0 * a.t()), y1 = static_cast<int>(r.y1 * a.t());
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const osg::Vec4 p = a.getColor(x, a.t() - 1 - y), q = b.getColor(x, b.t() - 1 - y);
+      n += std::abs(p.r() - q.r()) > 0.2f || std::abs(p.g() - q.g()) > 0.2f || std::abs(p.b() - q.b()) > 0.2f;
+    }
+  return n;
+}
+
+TEST(Fly, TheConfiguredAircraftModelIsDrawnInTheChaseViewAndHiddenInTheCockpit) {
+  const fs::path dir = scratch_dir("fly_model_views");
+  const fs::path with = dir / "with.png", without = dir / "without.png";
+  fs::create_directories(dir / "a");
+  fs::create_directories(dir / "b");
+  const auto a = run_process(FVSS_FLY_EXE, {config_with_model(dir / "a", aircraft_model().string()).string(), "--screenshot",
+                                            with.string(), "--screenshot-views", "chase,cockpit", "--after", "2"});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto b = run_process(FVSS_FLY_EXE, {write_config(dir / "b", kLevelStart, "", database()).string(), "--screenshot",
+                                            without.string(), "--screenshot-views", "chase,cockpit", "--after", "2"});
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const auto chase_with = read_png((dir / "with-chase.png").string()), chase_without = read_png((dir / "without-chase.png").string());
+  const auto cockpit_with = read_png((dir / "with-cockpit.png").string());
+  const auto cockpit_without = read_png((dir / "without-cockpit.png").string());
+  ASSERT_TRUE(chase_with && chase_without && cockpit_with && cockpit_without);
+  // From 22 m behind, the 10 m span covers about a third of the 80-degree-wide picture around
+  // its centre: thousands of pixels there change; the two flights are otherwise the same
+  // deterministic flight, so away from the aircraft (the sky top right) nothing does.
+  const Region centre{0.30, 0.35, 0.70, 0.70};
+  EXPECT_GT(differing_pixels(*chase_with, *chase_without, centre), 3000);
+  EXPECT_LT(differing_pixels(*chase_with, *chase_without, Region{0.75, 0.20, 1.0, 0.40}), 20);
+  // From the pilot's seat the aircraft is not drawn (the cockpit frame stands for it): the
+  // pictures agree but for the system readouts top right (frame time and memory differ).
+  EXPECT_LT(differing_pixels(*cockpit_with, *cockpit_without, Region{0.0, 0.0, 0.62, 1.0}), 20);
+  EXPECT_LT(differing_pixels(*cockpit_with, *cockpit_without, Region{0.62, 0.20, 1.0, 1.0}), 20);
+}
+
 struct ErrorCase {
   const char* name;
   std::string config_text;  // empty: the config path itself is missing
@@ -293,6 +356,13 @@ TEST(Fly, UnknownScreenshotViewIsOneClearError) {
   expect_one_error_line(run_process(FVSS_FLY_EXE, {config.string(), "--screenshot", (dir / "x.png").string(),
                                                    "--screenshot-views", "chase,wing"}),
                         "'wing' is not a view");
+}
+
+TEST(Fly, AModelFileThatIsNotAModelIsOneClearError) {
+  const fs::path dir = scratch_dir("fly_bad_model");
+  const fs::path bad = dir / "plane.fvm";
+  std::ofstream(bad) << "not a model";
+  expect_one_error_line(run_process(FVSS_FLY_EXE, {config_with_model(dir, bad.string()).string()}), "aircraft.model");
 }
 
 }  // namespace
