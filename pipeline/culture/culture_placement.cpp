@@ -87,17 +87,6 @@ bool inside(const TileFootprint& tile, double x, double y) {
 
 }  // namespace
 
-double grid_height(const HeightGrid& grid, double x_m, double y_m) {
-  const GridWindow& w = grid.window;
-  const double u = std::clamp((x_m - w.min_x_m) / w.spacing_m, 0.0, w.columns - 1.0);
-  const double v = std::clamp((y_m - w.min_y_m) / w.spacing_m, 0.0, w.rows - 1.0);
-  const int i = std::min(static_cast<int>(u), w.columns - 2), j = std::min(static_cast<int>(v), w.rows - 2);
-  const double fu = u - i, fv = v - j;
-  const double south = grid.at(i, j) + fu * (grid.at(i + 1, j) - grid.at(i, j));
-  const double north = grid.at(i, j + 1) + fu * (grid.at(i + 1, j + 1) - grid.at(i, j + 1));
-  return south + fv * (north - south);
-}
-
 double slope_deg(const HeightGrid& grid, double x_m, double y_m) {
   const double h = grid.window.spacing_m;
   const double dx = (grid_height(grid, x_m + h, y_m) - grid_height(grid, x_m - h, y_m)) / (2 * h);

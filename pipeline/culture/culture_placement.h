@@ -20,6 +20,7 @@
 #include "formats/culture_section.h"
 #include "pipeline/culture/culture_models.h"
 #include "pipeline/ingest/elevation_surface.h"
+#include "pipeline/ingest/grid_height.h"
 #include "pipeline/texture/terrain_texture.h"
 
 namespace fvss::pipeline {
@@ -69,6 +70,5 @@ std::optional<formats::TileCulture> tile_culture(const std::vector<PlacedInstanc
 
 // The slope (degrees) of the grid's bilinear surface at a point.
 double slope_deg(const HeightGrid& heights, double x_m, double y_m);
-double grid_height(const HeightGrid& heights, double x_m, double y_m);
 
 }  // namespace fvss::pipeline

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "pipeline/ingest/grid_height.h"
 #include "pipeline/texture/bc1_encoder.h"
 
 namespace fvss::pipeline {
@@ -61,20 +62,6 @@ double value_noise(double x_m, double y_m, double cell_m) {
   return (a + (b - a) * su) + ((c + (d - c) * su) - (a + (b - a) * su)) * sv;
 }
 
-struct GridSampler {
-  const HeightGrid& grid;
-  double height(double x_m, double y_m) const {
-    const GridWindow& w = grid.window;
-    const double u = std::clamp((x_m - w.min_x_m) / w.spacing_m, 0.0, w.columns - 1.0);
-    const double v = std::clamp((y_m - w.min_y_m) / w.spacing_m, 0.0, w.rows - 1.0);
-    const int i = std::min(static_cast<int>(u), w.columns - 2), j = std::min(static_cast<int>(v), w.rows - 2);
-    const double fu = u - i, fv = v - j;
-    const double south = grid.at(i, j) + fu * (grid.at(i + 1, j) - grid.at(i, j));
-    const double north = grid.at(i, j + 1) + fu * (grid.at(i + 1, j + 1) - grid.at(i, j + 1));
-    return south + fv * (north - south);
-  }
-};
-
 }  // namespace
 
 Result<RgbaImage> bake_terrain_colours(const HeightGrid& heights, const TileFootprint& tile,
@@ -89,7 +76,6 @@ Result<RgbaImage> bake_terrain_colours(const HeightGrid& heights, const TileFoot
       w.min_x_m + (w.columns - 1) * w.spacing_m < tile.origin_x_m + tile.size_m - slack ||
       w.min_y_m + (w.rows - 1) * w.spacing_m < tile.origin_y_m + tile.size_m - slack)
     return Error{"the height grid does not cover the tile to texture"};
-  const GridSampler sampler{heights};
   const double spacing = texel_spacing_m(tile, n);
   const double h = w.spacing_m;  // normals at the grid's own resolution
   const double azimuth = options.sun_azimuth_deg * std::numbers::pi / 180;
@@ -101,9 +87,9 @@ Result<RgbaImage> bake_terrain_colours(const HeightGrid& heights, const TileFoot
   for (std::uint32_t j = 0; j < n; ++j)
     for (std::uint32_t i = 0; i < n; ++i) {
       const double x = tile.origin_x_m + i * spacing, y = tile.origin_y_m + j * spacing;
-      const double z = sampler.height(x, y);
-      const double dzdx = (sampler.height(x + h, y) - sampler.height(x - h, y)) / (2 * h);
-      const double dzdy = (sampler.height(x, y + h) - sampler.height(x, y - h)) / (2 * h);
+      const double z = grid_height(heights, x, y);
+      const double dzdx = (grid_height(heights, x + h, y) - grid_height(heights, x - h, y)) / (2 * h);
+      const double dzdy = (grid_height(heights, x, y + h) - grid_height(heights, x, y - h)) / (2 * h);
       const double norm = std::sqrt(dzdx * dzdx + dzdy * dzdy + 1);
       const std::array<double, 3> normal{-dzdx / norm, -dzdy / norm, 1 / norm};
       const double slope_deg = std::acos(normal[2]) * 180 / std::numbers::pi;
