@@ -17,6 +17,7 @@
 #include "formats/database.h"
 #include "formats/tile_key.h"
 #include "tests/app/image_regions.h"
+#include "tests/support/hills_grid.h"
 #include "tests/support/process.h"
 #include "tests/support/shared_data.h"
 
@@ -25,29 +26,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A synthetic DEM near Shenyang (ESRI ASCII grid, 3 arc-second posts, 16.6 x 16.7 km): rolling
-// hills of 450 +- 440 m, so the terrain shades under the sun and a low route has ground to hit.
-double hill_height(double lon, double lat) {
-  const double x = (lon - 123.4) * 83000, y = (lat - 41.8) * 111000;
-  return 450 + 260 * std::sin(x / 1700) * std::cos(y / 2300) + 120 * std::sin((x + y) / 900) +
-         60 * std::cos((x - 2 * y) / 500);
-}
-constexpr double kHighestHill_m = 890;
-
-fs::path write_hills(const fs::path& dir) {
-  constexpr int kColumns = 241, kRows = 181;
-  constexpr double kCell = 1.0 / 1200, kWest = 123.3, kSouth = 41.75;
-  const fs::path path = dir / "hills.asc";
-  std::ofstream out(path);
-  out << "ncols " << kColumns << "\nnrows " << kRows << "\nxllcorner " << kWest << "\nyllcorner " << kSouth
-      << "\ncellsize " << std::setprecision(12) << kCell << "\nNODATA_value -9999\n" << std::fixed << std::setprecision(1);
-  for (int r = 0; r < kRows; ++r) {
-    for (int c = 0; c < kColumns; ++c)
-      out << (c ? " " : "") << hill_height(kWest + (c + 0.5) * kCell, kSouth + (kRows - 1 - r + 0.5) * kCell);
-    out << "\n";
-  }
-  return path;
-}
+// The hills grid at 3 arc-second posts, 16.6 x 16.7 km.
+fs::path write_hills(const fs::path& dir) { return write_hills_grid(dir, {241, 181, 123.3, 41.75}); }
 
 // Each test builds its own (ctest runs every test in its own process, in parallel): 1 s.
 const fs::path& database() {

@@ -138,31 +138,12 @@ void BM_TileLoad_ShenyangDetail30m(benchmark::State& state) {
                                  "--bounds 123.2,41.6,123.6,42.0 --frame 41.8,123.4 --detail --spacing 30"));
 }
 
-// The analytic database of the paging tests: 7 levels, 5461 tiles of 17 x 17 posts.
-const fvss::test::AnalyticDatabase& paging_db() {
-  static const fvss::test::AnalyticDatabase database = [] {
-    fvss::test::AnalyticSpec spec;
-    spec.levels = 7;
-    spec.root_size_m = 20480;
-    spec.height_m = fvss::test::hills_m;
-    return fvss::test::AnalyticDatabase(spec);
-  }();
-  return database;
-}
+// The analytic database of the paging tests.
+const fvss::test::AnalyticDatabase& paging_db() { return fvss::test::hills_database(); }
 
 // Everything resident: selection's cost for a pilot's view 300 m above the hills.
 void BM_SelectionPerFrame(benchmark::State& state) {
-  struct All final : TileLookup {
-    std::map<TileKey, std::vector<TileKey>> children;
-    std::map<TileKey, ReadyTile> tiles;
-    const ReadyTile* ready(const TileKey& k) const override { return &tiles.at(k); }
-    bool failed(const TileKey&) const override { return false; }
-  } all;
-  for (const auto& [key, tile] : paging_db().tiles()) {
-    all.children[key] = child_keys(tile).value();
-    all.tiles[key] = {tile.min_height_m, tile.max_height_m, tile.measured_error_m, {}};
-  }
-  for (auto& [key, tile] : all.tiles) tile.children = all.children[key];
+  const fvss::test::AllResident all(paging_db());
   const auto layout = QuadtreeLayout::from_manifest(paging_db().manifest()).value();
   const ViewCamera camera = fvss::test::pilot_view(paging_db(), 4000, 3000, 300, 0.8);
   std::size_t drawn = 0;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iomanip>
 
+#include "tests/support/hills_grid.h"
 #include "tests/support/process.h"
 #include "tests/support/shared_data.h"
 
@@ -15,26 +16,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double hill_height(double lon, double lat) {
-  const double x = (lon - 123.4) * 83000, y = (lat - 41.8) * 111000;
-  return 450 + 260 * std::sin(x / 1700) * std::cos(y / 2300) + 120 * std::sin((x + y) / 900) +
-         60 * std::cos((x - 2 * y) / 500);
-}
-
-fs::path write_hills_grid(const fs::path& dir) {
-  constexpr int kColumns = 289, kRows = 217;  // 3 arc-second posts: about 20 x 20 km
-  constexpr double kCell = 1.0 / 1200, kWest = 123.28, kSouth = 41.71;
-  const fs::path path = dir / "hills.asc";
-  std::ofstream out(path);
-  out << "ncols " << kColumns << "\nnrows " << kRows << "\nxllcorner " << kWest << "\nyllcorner " << kSouth
-      << "\ncellsize " << std::setprecision(12) << kCell << "\nNODATA_value -9999\n" << std::fixed << std::setprecision(1);
-  for (int r = 0; r < kRows; ++r) {
-    for (int c = 0; c < kColumns; ++c)
-      out << (c ? " " : "") << hill_height(kWest + (c + 0.5) * kCell, kSouth + (kRows - 1 - r + 0.5) * kCell);
-    out << "\n";
-  }
-  return path;
-}
+// About 20 x 20 km of the hills grid.
+fs::path write_hills(const fs::path& dir) { return write_hills_grid(dir, {289, 217, 123.28, 41.71}); }
 
 fs::path fvss_db_build(const std::vector<std::string>& args, const fs::path& output) {
   std::vector<std::string> all = {"build"};
@@ -48,7 +31,7 @@ fs::path fvss_db_build(const std::vector<std::string>& args, const fs::path& out
 }  // namespace
 
 fs::path build_hills_database(const fs::path& dir) {
-  return fvss_db_build({write_hills_grid(dir).string(), "--source-crs", "EPSG:4326", "--spacing", "10", "--max-error", "2"}, dir / "hills");
+  return fvss_db_build({write_hills(dir).string(), "--source-crs", "EPSG:4326", "--spacing", "10", "--max-error", "2"}, dir / "hills");
 }
 
 fs::path build_coarse_shenyang_database(const fs::path& dir) {

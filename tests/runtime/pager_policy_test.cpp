@@ -20,16 +20,7 @@ using namespace fvss::paging;
 using fvss::test::AnalyticDatabase;
 using fvss::test::PagerRig;
 
-const AnalyticDatabase& db() {
-  static const AnalyticDatabase database = [] {
-    fvss::test::AnalyticSpec spec;
-    spec.levels = 7;
-    spec.root_size_m = 20480;
-    spec.height_m = fvss::test::hills_m;
-    return AnalyticDatabase(spec);
-  }();
-  return database;
-}
+const AnalyticDatabase& db() { return fvss::test::hills_database(); }
 
 // A slow disk: 40 ms a tile, so a camera-driven pager falls behind at 250 km/h.
 PagerOptions slow_disk(PagerPolicy policy) {

@@ -19,16 +19,7 @@ using namespace fvss::paging;
 using fvss::test::AnalyticDatabase;
 using fvss::test::PagerRig;
 
-const AnalyticDatabase& db() {
-  static const AnalyticDatabase database = [] {
-    fvss::test::AnalyticSpec spec;
-    spec.levels = 7;
-    spec.root_size_m = 20480;
-    spec.height_m = fvss::test::hills_m;
-    return AnalyticDatabase(spec);
-  }();
-  return database;
-}
+const AnalyticDatabase& db() { return fvss::test::hills_database(); }
 
 std::uint64_t largest_tile_bytes() {
   std::uint64_t most = 0;
@@ -38,17 +29,7 @@ std::uint64_t largest_tile_bytes() {
 
 // What a pager with everything loaded would draw.
 std::vector<TileKey> ideal_selection(const ViewCamera& camera, const SelectionOptions& options = {}) {
-  struct All final : TileLookup {
-    std::map<TileKey, std::vector<TileKey>> children;
-    std::map<TileKey, ReadyTile> tiles;
-    const ReadyTile* ready(const TileKey& k) const override { return &tiles.at(k); }
-    bool failed(const TileKey&) const override { return false; }
-  } all;
-  for (const auto& [key, tile] : db().tiles()) {
-    all.children[key] = child_keys(tile).value();
-    all.tiles[key] = {tile.min_height_m, tile.max_height_m, tile.measured_error_m, {}};
-  }
-  for (auto& [key, tile] : all.tiles) tile.children = all.children[key];
+  const fvss::test::AllResident all(db());
   const auto layout = QuadtreeLayout::from_manifest(db().manifest()).value();
   return select_tiles(layout, all, camera, view_frustum(camera), options).drawn;
 }

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <string>
 #include <thread>
@@ -13,6 +14,34 @@
 #include "tests/runtime/support/analytic_database.h"
 
 namespace fvss::test {
+
+// The paging tests' database: 7 levels of analytic hills over 20.48 km, 5461 tiles of 17 x 17 posts.
+inline const AnalyticDatabase& hills_database() {
+  static const AnalyticDatabase database = [] {
+    AnalyticSpec spec;
+    spec.levels = 7;
+    spec.root_size_m = 20480;
+    spec.height_m = hills_m;
+    return AnalyticDatabase(spec);
+  }();
+  return database;
+}
+
+// Every tile of a database resident: what a pager with everything loaded would draw.
+struct AllResident final : paging::TileLookup {
+  std::map<formats::TileKey, std::vector<formats::TileKey>> children;  // what the spans below view
+  std::map<formats::TileKey, paging::ReadyTile> tiles;
+
+  explicit AllResident(const AnalyticDatabase& db) {
+    for (const auto& [key, tile] : db.tiles()) {
+      children[key] = paging::child_keys(tile).value();
+      tiles[key] = {tile.min_height_m, tile.max_height_m, tile.measured_error_m, children[key]};
+    }
+  }
+  AllResident(const AllResident&) = delete;  // the spans point into `children`
+  const paging::ReadyTile* ready(const formats::TileKey& k) const override { return &tiles.at(k); }
+  bool failed(const formats::TileKey&) const override { return false; }
+};
 
 // Updates a pager with a fixed camera until the view is complete and nothing is loading or
 // compiling (prefetch the budget holds back may stay queued).
