@@ -152,13 +152,17 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
 
   const std::vector<Job> jobs = plan_jobs(*plan, levels);
   if (Status s = make_tile_directories(root, jobs); !s) return s.take_error();
-  if (options.visuals.texturer || options.visuals.culturist)
-    if (Status s = write_shared_models(options.output_dir, options.visuals); !s) return s.take_error();
+  // The shared models (the aircraft's level-of-detail chain is a second of work) are one more
+  // item of the tile pool, the first handed out, so they overlap the tiles.
+  const bool shared_models = options.visuals.texturer || options.visuals.culturist;
+  const std::int64_t first_tile = shared_models ? 1 : 0;
 
   std::vector<TileOutcome> outcomes(jobs.size());
   std::atomic<std::int64_t> done{0};
   Progress tiles("tiles", "tiles", static_cast<std::int64_t>(jobs.size()), options.progress);
-  Status status = pool.run(static_cast<std::int64_t>(jobs.size()), [&](std::int64_t k) -> Status {
+  Status status = pool.run(first_tile + static_cast<std::int64_t>(jobs.size()), [&](std::int64_t item) -> Status {
+    if (item < first_tile) return write_shared_models(options.output_dir, options.visuals);
+    const std::int64_t k = item - first_tile;
     const Job& job = jobs[static_cast<std::size_t>(k)];
     const fs::path file = root / formats::tile_path(job.key);
     std::optional<TileOutcome> kept = options.resume ? existing_tile(file, job) : std::nullopt;

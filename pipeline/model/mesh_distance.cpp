@@ -51,55 +51,114 @@ V3 corner(std::span<const float> positions, std::uint32_t index) {
 
 }  // namespace
 
-SurfaceDistance::SurfaceDistance(std::span<const float> positions, std::span<const std::uint32_t> indices) {
-  const std::size_t triangles = indices.size() / 3;
+namespace {
+
+// A node's box: the triangles under it lie within [lo, hi].
+struct Box {
   V3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
   V3 hi{std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest()};
-  for (std::size_t i = 0; i < 3 * triangles; ++i) {
-    corners_.push_back(corner(positions, indices[i]));
-    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], corners_.back()[a]), hi[a] = std::max(hi[a], corners_.back()[a]);
+  void add(const V3& p) {
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
   }
+};
+
+double box_distance_squared(const V3& p, const V3& lo, const V3& hi) {
+  double d2 = 0;
+  for (int a = 0; a < 3; ++a) {
+    const double d = p[a] < lo[a] ? lo[a] - p[a] : p[a] > hi[a] ? p[a] - hi[a] : 0;
+    d2 += d * d;
+  }
+  return d2;
+}
+
+constexpr std::uint32_t kLeafTriangles = 4;
+
+}  // namespace
+
+SurfaceDistance::SurfaceDistance(std::span<const float> positions, std::span<const std::uint32_t> indices) {
+  const std::size_t triangles = indices.size() / 3;
   if (triangles == 0) return;
-  // About two triangles per cell of a cubic grid over the bounding box.
-  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-6});
-  const double volume = std::max((hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]), extent * extent * extent * 1e-6);
-  cell_ = std::max(std::cbrt(volume / std::max<double>(1, triangles / 2.0)), extent / 256);
-  origin_ = lo;
-  for (int a = 0; a < 3; ++a) cells_[a] = std::max(1, static_cast<int>(std::ceil((hi[a] - lo[a]) / cell_)) + 1);
-  grid_.resize(static_cast<std::size_t>(cells_[0]) * cells_[1] * cells_[2]);
+  std::vector<std::uint32_t> order(triangles);
+  std::vector<V3> centroids(triangles);
   for (std::uint32_t t = 0; t < triangles; ++t) {
-    std::array<int, 3> from{}, to{};
-    for (int a = 0; a < 3; ++a) {
-      const double mn = std::min({corners_[3 * t][a], corners_[3 * t + 1][a], corners_[3 * t + 2][a]});
-      const double mx = std::max({corners_[3 * t][a], corners_[3 * t + 1][a], corners_[3 * t + 2][a]});
-      from[a] = std::clamp(static_cast<int>((mn - origin_[a]) / cell_), 0, cells_[a] - 1);
-      to[a] = std::clamp(static_cast<int>((mx - origin_[a]) / cell_), 0, cells_[a] - 1);
+    order[t] = t;
+    const V3 a = corner(positions, indices[3 * t]), b = corner(positions, indices[3 * t + 1]),
+             c = corner(positions, indices[3 * t + 2]);
+    centroids[t] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
+  }
+  // Top-down median split on the longest axis of the centroids' box; a node's two children
+  // are stored side by side.
+  struct Pending {
+    std::uint32_t node, begin, end;
+  };
+  std::vector<Pending> pending{{0, 0, static_cast<std::uint32_t>(triangles)}};
+  nodes_.emplace_back();
+  while (!pending.empty()) {
+    const Pending job = pending.back();
+    pending.pop_back();
+    Box box, centres;
+    for (std::uint32_t i = job.begin; i < job.end; ++i) {
+      for (int k = 0; k < 3; ++k) box.add(corner(positions, indices[3 * order[i] + k]));
+      centres.add(centroids[order[i]]);
     }
-    for (int z = from[2]; z <= to[2]; ++z)
-      for (int y = from[1]; y <= to[1]; ++y)
-        for (int x = from[0]; x <= to[0]; ++x)
-          grid_[(static_cast<std::size_t>(z) * cells_[1] + y) * cells_[0] + x].push_back(t);
+    nodes_[job.node].lo = box.lo;
+    nodes_[job.node].hi = box.hi;
+    if (job.end - job.begin <= kLeafTriangles) {
+      nodes_[job.node].first = static_cast<std::uint32_t>(corners_.size() / 3);
+      nodes_[job.node].count = job.end - job.begin;
+      for (std::uint32_t i = job.begin; i < job.end; ++i)
+        for (int k = 0; k < 3; ++k) corners_.push_back(corner(positions, indices[3 * order[i] + k]));
+      continue;
+    }
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+      if (centres.hi[a] - centres.lo[a] > centres.hi[axis] - centres.lo[axis]) axis = a;
+    const std::uint32_t middle = job.begin + (job.end - job.begin) / 2;
+    std::nth_element(order.begin() + job.begin, order.begin() + middle, order.begin() + job.end,
+                     [&](std::uint32_t x, std::uint32_t y) {
+                       return centroids[x][axis] < centroids[y][axis] || (centroids[x][axis] == centroids[y][axis] && x < y);
+                     });
+    const auto left = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.resize(nodes_.size() + 2);
+    nodes_[job.node].first = left;  // count 0: an inner node
+    // Depth first, left before right, so leaves are laid out in the order of the tree.
+    pending.push_back({left + 1, middle, job.end});
+    pending.push_back({left, job.begin, middle});
   }
 }
 
 double SurfaceDistance::distance(const std::array<double, 3>& p) const {
-  if (corners_.empty()) return std::numeric_limits<double>::infinity();
-  std::array<int, 3> home{};
-  for (int a = 0; a < 3; ++a) home[a] = static_cast<int>(std::floor((p[a] - origin_[a]) / cell_));
+  if (nodes_.empty()) return std::numeric_limits<double>::infinity();
   double best = std::numeric_limits<double>::infinity();
-  // Rings of cells around p's cell: after ring r every triangle within r * cell of p has been
-  // seen (cells outside the grid hold nothing), so the search stops once best <= r * cell.
-  const int max_ring = std::max({cells_[0], cells_[1], cells_[2]}) + std::max({std::abs(home[0]), std::abs(home[1]), std::abs(home[2])});
-  for (int ring = 0; ring <= max_ring; ++ring) {
-    for (int z = home[2] - ring; z <= home[2] + ring; ++z)
-      for (int y = home[1] - ring; y <= home[1] + ring; ++y)
-        for (int x = home[0] - ring; x <= home[0] + ring; ++x) {
-          if (std::max({std::abs(x - home[0]), std::abs(y - home[1]), std::abs(z - home[2])}) != ring) continue;
-          if (x < 0 || y < 0 || z < 0 || x >= cells_[0] || y >= cells_[1] || z >= cells_[2]) continue;
-          for (std::uint32_t t : grid_[(static_cast<std::size_t>(z) * cells_[1] + y) * cells_[0] + x])
-            best = std::min(best, point_triangle_distance(p, corners_[3 * t], corners_[3 * t + 1], corners_[3 * t + 2]));
-        }
-    if (best <= ring * cell_) break;
+  // A subtree is skipped only when its box is farther than the best distance found (with a
+  // margin far above the rounding of either distance): no triangle in it can be nearer, so
+  // the result is the minimum over every triangle, the same number a brute-force scan gives.
+  const auto beyond = [&](double box_d2) {
+    const double reach = best + 1e-9 + best * 1e-12;
+    return box_d2 > reach * reach;
+  };
+  std::uint32_t stack[64];
+  int depth = 0;
+  stack[depth++] = 0;
+  while (depth > 0) {
+    const Node& node = nodes_[stack[--depth]];
+    if (beyond(box_distance_squared(p, node.lo, node.hi))) continue;
+    if (node.count > 0) {
+      for (std::uint32_t t = node.first; t < node.first + node.count; ++t)
+        best = std::min(best, point_triangle_distance(p, corners_[3 * t], corners_[3 * t + 1], corners_[3 * t + 2]));
+      continue;
+    }
+    const std::uint32_t left = node.first, right = node.first + 1;
+    const double dl = box_distance_squared(p, nodes_[left].lo, nodes_[left].hi);
+    const double dr = box_distance_squared(p, nodes_[right].lo, nodes_[right].hi);
+    // Nearer child last, so it is visited first and tightens `best` for the other.
+    if (dl <= dr) {
+      if (!beyond(dr)) stack[depth++] = right;
+      if (!beyond(dl)) stack[depth++] = left;
+    } else {
+      if (!beyond(dl)) stack[depth++] = left;
+      if (!beyond(dr)) stack[depth++] = right;
+    }
   }
   return best;
 }

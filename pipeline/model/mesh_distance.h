@@ -12,8 +12,9 @@
 
 namespace fvss::pipeline {
 
-// A triangle mesh (x, y, z float positions, triangle list) with a uniform grid over its
-// triangles, for nearest-surface queries.
+// A triangle mesh (x, y, z float positions, triangle list) with a bounding-volume hierarchy
+// over its triangles, for nearest-surface queries. Exact: the distance is the minimum over
+// every triangle (subtrees are pruned only when their box is beyond the best found).
 class SurfaceDistance {
  public:
   SurfaceDistance(std::span<const float> positions, std::span<const std::uint32_t> indices);
@@ -21,11 +22,13 @@ class SurfaceDistance {
   double distance(const std::array<double, 3>& p) const;
 
  private:
-  std::vector<std::array<double, 3>> corners_;  // 3 per triangle
-  std::array<double, 3> origin_{};
-  double cell_ = 1;
-  std::array<int, 3> cells_{};
-  std::vector<std::vector<std::uint32_t>> grid_;  // triangle ids per cell
+  struct Node {
+    std::array<double, 3> lo{}, hi{};
+    std::uint32_t first = 0;  // leaf: its first triangle; inner: its left child (the right is next)
+    std::uint32_t count = 0;  // triangles of a leaf; 0 for an inner node
+  };
+  std::vector<std::array<double, 3>> corners_;  // 3 per triangle, in leaf order
+  std::vector<Node> nodes_;
 };
 
 // Upper bound of the distance from every point of mesh `from` to mesh `to`. It exceeds

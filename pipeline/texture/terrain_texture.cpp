@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "pipeline/ingest/grid_height.h"
 #include "pipeline/texture/bc1_encoder.h"
@@ -51,15 +52,88 @@ double hash01(std::int64_t x, std::int64_t y) {
   return static_cast<double>(h >> 11) / 9007199254740992.0;
 }
 
-// Value noise in [0, 1] on a lattice of `cell_m` metres of the frame.
-double value_noise(double x_m, double y_m, double cell_m) {
-  const double u = x_m / cell_m, v = y_m / cell_m;
-  const double fu = std::floor(u), fv = std::floor(v);
-  const auto ix = static_cast<std::int64_t>(fu), iy = static_cast<std::int64_t>(fv);
-  auto smooth = [](double t) { return t * t * (3 - 2 * t); };
-  const double su = smooth(u - fu), sv = smooth(v - fv);
-  const double a = hash01(ix, iy), b = hash01(ix + 1, iy), c = hash01(ix, iy + 1), d = hash01(ix + 1, iy + 1);
-  return (a + (b - a) * su) + ((c + (d - c) * su) - (a + (b - a) * su)) * sv;
+// Value noise in [0, 1] on a lattice of `cell_m` metres of the frame, sampled on a tile's
+// texel rows: each column's lattice cell and smoothed fraction are found once per tile, the
+// lattice hashes once per row (a texel costs two lerps, not four hashes).
+class TileNoise {
+ public:
+  TileNoise(const std::vector<double>& xs_m, double cell_m) : cell_m_(cell_m) {
+    for (double x : xs_m) columns_.push_back(axis(x));
+    first_cell_ = columns_.front().cell;
+    const auto span = static_cast<std::size_t>(columns_.back().cell - first_cell_) + 2;
+    south_.resize(span);
+    north_.resize(span);
+  }
+  void start_row(double y_m) {
+    row_ = axis(y_m);
+    for (std::size_t k = 0; k < south_.size(); ++k) {
+      south_[k] = hash01(first_cell_ + static_cast<std::int64_t>(k), row_.cell);
+      north_[k] = hash01(first_cell_ + static_cast<std::int64_t>(k), row_.cell + 1);
+    }
+  }
+  double at(std::size_t column) const {
+    const Axis& c = columns_[column];
+    const auto k = static_cast<std::size_t>(c.cell - first_cell_);
+    const double a = south_[k], b = south_[k + 1], cc = north_[k], d = north_[k + 1];
+    const double su = c.smooth, sv = row_.smooth;
+    return (a + (b - a) * su) + ((cc + (d - cc) * su) - (a + (b - a) * su)) * sv;
+  }
+
+ private:
+  struct Axis {
+    std::int64_t cell = 0;
+    double smooth = 0;  // the fraction within the cell, smoothstepped
+  };
+  Axis axis(double coord_m) const {
+    const double u = coord_m / cell_m_, f = std::floor(u), t = u - f;
+    return {static_cast<std::int64_t>(f), t * t * (3 - 2 * t)};
+  }
+  double cell_m_;
+  std::vector<Axis> columns_;
+  Axis row_;
+  std::int64_t first_cell_ = 0;
+  std::vector<double> south_, north_;  // hashes of the row's lattice lines, from first_cell_
+};
+
+double slope_deg(double normal_z) { return std::acos(normal_z) * 180 / std::numbers::pi; }
+
+// Share of rock colour by slope: 0 below the start slope, 1 beyond the full one. The slope's
+// acos is taken only between the two, whose cosines (widened a little beyond the rounding of
+// acos) bracket the band; outside it the share is exactly what the clamp would give.
+class RockShare {
+ public:
+  RockShare()
+      : cos_start_(std::cos((kRockSlopeStartDeg - 1e-3) * std::numbers::pi / 180)),
+        cos_full_(std::cos((kRockSlopeFullDeg + 1e-3) * std::numbers::pi / 180)) {}
+  double operator()(double normal_z) const {
+    if (normal_z > cos_start_) return 0;
+    if (normal_z < cos_full_) return 1;
+    return std::clamp((slope_deg(normal_z) - kRockSlopeStartDeg) / (kRockSlopeFullDeg - kRockSlopeStartDeg), 0.0, 1.0);
+  }
+
+ private:
+  double cos_start_, cos_full_;
+};
+
+// std::lround of a value clamped to 0..255 (v + 0.5 is exact there from 0.5 up).
+std::uint8_t to_byte(double v) {
+  const double c = std::clamp(v, 0.0, 255.0);
+  return static_cast<std::uint8_t>(c < 0.5 ? 0 : static_cast<int>(c + 0.5));
+}
+
+// The three lookups (one grid spacing before, at, and after) of every texel column or row.
+struct TexelAxis {
+  std::vector<PostLerp> before, at, after;
+};
+
+TexelAxis texel_axis(const std::vector<double>& coords_m, double min_m, double spacing_m, int posts) {
+  TexelAxis axis;
+  for (double c : coords_m) {
+    axis.before.push_back(post_lerp(c - spacing_m, min_m, spacing_m, posts));
+    axis.at.push_back(post_lerp(c, min_m, spacing_m, posts));
+    axis.after.push_back(post_lerp(c + spacing_m, min_m, spacing_m, posts));
+  }
+  return axis;
 }
 
 }  // namespace
@@ -83,33 +157,41 @@ Result<RgbaImage> bake_terrain_colours(const HeightGrid& heights, const TileFoot
   const std::array<double, 3> sun{std::sin(azimuth) * std::cos(elevation), std::cos(azimuth) * std::cos(elevation),
                                   std::sin(elevation)};
   const double flat_light = sun[2];
+  std::vector<double> xs(n), ys(n);
+  for (std::uint32_t i = 0; i < n; ++i) xs[i] = tile.origin_x_m + i * spacing, ys[i] = tile.origin_y_m + i * spacing;
+  const TexelAxis columns = texel_axis(xs, w.min_x_m, h, w.columns), rows = texel_axis(ys, w.min_y_m, h, w.rows);
+  TileNoise fields(xs, 420), woods(xs, 90);
+  const RockShare rock_share;
   RgbaImage image(n, n);
-  for (std::uint32_t j = 0; j < n; ++j)
+  for (std::uint32_t j = 0; j < n; ++j) {
+    fields.start_row(ys[j]);
+    woods.start_row(ys[j]);
+    const PostLerp south = rows.before[j], row = rows.at[j], north = rows.after[j];
     for (std::uint32_t i = 0; i < n; ++i) {
-      const double x = tile.origin_x_m + i * spacing, y = tile.origin_y_m + j * spacing;
-      const double z = grid_height(heights, x, y);
-      const double dzdx = (grid_height(heights, x + h, y) - grid_height(heights, x - h, y)) / (2 * h);
-      const double dzdy = (grid_height(heights, x, y + h) - grid_height(heights, x, y - h)) / (2 * h);
+      const PostLerp column = columns.at[i];
+      const double z = grid_height(heights, column, row);
+      const double dzdx = (grid_height(heights, columns.after[i], row) - grid_height(heights, columns.before[i], row)) / (2 * h);
+      const double dzdy = (grid_height(heights, column, north) - grid_height(heights, column, south)) / (2 * h);
       const double norm = std::sqrt(dzdx * dzdx + dzdy * dzdy + 1);
       const std::array<double, 3> normal{-dzdx / norm, -dzdy / norm, 1 / norm};
-      const double slope_deg = std::acos(normal[2]) * 180 / std::numbers::pi;
       Rgb colour;
-      if (z <= 0.5 && slope_deg < 0.5) {
+      if (z <= 0.5 && slope_deg(normal[2]) < 0.5) {
         colour = kWater;
       } else {
         colour = tint(z);
-        const double rock = std::clamp((slope_deg - kRockSlopeStartDeg) / (kRockSlopeFullDeg - kRockSlopeStartDeg), 0.0, 1.0);
+        const double rock = rock_share(normal[2]);
         for (int ch = 0; ch < 3; ++ch) colour[ch] += rock * (kRock[ch] - colour[ch]);
         // Fields and woods at two scales: +-8% brightness, continuous in the frame.
-        const double pattern = 0.92 + 0.10 * value_noise(x, y, 420) + 0.06 * value_noise(x, y, 90);
+        const double pattern = 0.92 + 0.10 * fields.at(i) + 0.06 * woods.at(i);
         for (double& c : colour) c *= pattern;
       }
       const double light = std::max(0.0, normal[0] * sun[0] + normal[1] * sun[1] + normal[2] * sun[2]);
       const double shade = std::clamp(0.40 + 0.60 * light / flat_light, 0.40, 1.25);
       std::uint8_t* out = image.at(i, j);
-      for (int ch = 0; ch < 3; ++ch) out[ch] = static_cast<std::uint8_t>(std::lround(std::clamp(colour[ch] * shade, 0.0, 255.0)));
+      for (int ch = 0; ch < 3; ++ch) out[ch] = to_byte(colour[ch] * shade);
       out[3] = 255;
     }
+  }
   return image;
 }
 

@@ -19,7 +19,7 @@ add_dependencies(terrain_cli_tests fvss-db)
 add_library(fvss_visual_test_grids STATIC visual_grids.cpp)
 target_link_libraries(fvss_visual_test_grids PUBLIC fvss_pipeline PRIVATE GDAL::GDAL fvss_warnings)
 fvss_add_test(visual_pipeline_tests
-  SOURCES texture_test.cpp culture_test.cpp model_test.cpp model_import_test.cpp
+  SOURCES texture_test.cpp culture_test.cpp model_test.cpp model_import_test.cpp mesh_distance_test.cpp
   LIBS fvss_pipeline fvss_visual_test_grids assimp::assimp)
 add_dependencies(visual_pipeline_tests fvss-db)
 fvss_add_test(visual_build_tests

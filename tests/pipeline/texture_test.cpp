@@ -116,6 +116,41 @@ TEST(MipChain, AveragesInLinearLight) {
   EXPECT_NEAR(chain[1].texels[0], 188, 1);
 }
 
+TEST(MipChain, EveryTexelIsTheRoundedSrgbOfTheLinearMean) {
+  // The sRGB curve (IEC 61966-2-1) evaluated directly for every texel of every level: the
+  // encoder's table search must give the same byte, including at the steps between bytes.
+  const auto decode = [](int b) {
+    const double c = b / 255.0;
+    return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+  };
+  const auto encode = [](float linear) {
+    const double c = std::clamp(static_cast<double>(linear), 0.0, 1.0);
+    return std::lround(255 * (c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055));
+  };
+  std::mt19937 rng(3);
+  RgbaImage base(64, 64);
+  for (std::size_t i = 0; i < base.texels.size(); ++i) base.texels[i] = static_cast<std::uint8_t>(rng() % 256);
+  const auto chain = pipeline::mip_chain(base);
+  int checked = 0;
+  for (std::size_t l = 1; l < chain.size(); ++l)
+    for (std::uint32_t y = 0; y < chain[l].height; ++y)
+      for (std::uint32_t x = 0; x < chain[l].width; ++x)
+        for (int ch = 0; ch < 3; ++ch) {
+          const RgbaImage& above = chain[l - 1];
+          const float mean = (decode(above.at(2 * x, 2 * y)[ch]) + decode(above.at(2 * x + 1, 2 * y)[ch]) +
+                              decode(above.at(2 * x, 2 * y + 1)[ch]) + decode(above.at(2 * x + 1, 2 * y + 1)[ch])) / 4;
+          ASSERT_EQ(chain[l].at(x, y)[ch], encode(mean)) << "level " << l << " at " << x << ", " << y;
+          ++checked;
+        }
+  EXPECT_EQ(checked, 3 * (32 * 32 + 16 * 16 + 8 * 8 + 4 * 4 + 2 * 2 + 1));
+  // Every byte decodes and encodes back to itself (the steps sit between the bytes' values).
+  for (int b = 0; b < 256; ++b) {
+    RgbaImage grey(2, 2);
+    for (std::size_t i = 0; i < grey.texels.size(); ++i) grey.texels[i] = static_cast<std::uint8_t>(b);
+    ASSERT_EQ(pipeline::mip_chain(grey)[1].texels[0], b);
+  }
+}
+
 TEST(TerrainTexture, ShowsWaterPlainsSnowAndRock) {
   const TileFootprint tile{0, 0, 7680};
   const auto grid = test::sample_tile_grid(tile, 257, [](double x, double y) {
