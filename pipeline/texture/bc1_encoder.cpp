@@ -18,7 +18,11 @@ struct Block {
 };
 
 std::uint16_t to_565(const Vec3& c) {
-  auto q = [](float v, int max) { return static_cast<unsigned>(std::lround(std::clamp(v, 0.f, 255.f) * max / 255.f)); };
+  // std::lround of a non-negative float below 64: x + 0.5f is exact from 0.5 up.
+  auto q = [](float v, int max) {
+    const float x = std::clamp(v, 0.f, 255.f) * static_cast<float>(max) / 255.f;
+    return x < 0.5f ? 0u : static_cast<unsigned>(x + 0.5f);
+  };
   return static_cast<std::uint16_t>(q(c[0], 31) << 11 | q(c[1], 63) << 5 | q(c[2], 31));
 }
 
