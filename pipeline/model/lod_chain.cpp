@@ -50,8 +50,10 @@ double vertex_distance(const formats::ModelMesh& a, const formats::ModelMesh& b)
   const auto pa = dequantised_positions(a), pb = dequantised_positions(b);
   const SurfaceDistance to_a(pa, a.indices), to_b(pb, b.indices);
   double worst = 0;
-  for (std::size_t i = 0; i < pa.size(); i += 3) worst = std::max(worst, to_b.distance({pa[i], pa[i + 1], pa[i + 2]}));
-  for (std::size_t i = 0; i < pb.size(); i += 3) worst = std::max(worst, to_a.distance({pb[i], pb[i + 1], pb[i + 2]}));
+  std::uint32_t near = 0;  // vertices in fetch order: neighbours are near each other
+  for (std::size_t i = 0; i < pa.size(); i += 3) worst = std::max(worst, to_b.distance({pa[i], pa[i + 1], pa[i + 2]}, near));
+  near = 0;
+  for (std::size_t i = 0; i < pb.size(); i += 3) worst = std::max(worst, to_a.distance({pb[i], pb[i + 1], pb[i + 2]}, near));
   return worst;
 }
 

@@ -106,8 +106,15 @@ SurfaceDistance::SurfaceDistance(std::span<const float> positions, std::span<con
     if (job.end - job.begin <= kLeafTriangles) {
       nodes_[job.node].first = static_cast<std::uint32_t>(corners_.size() / 3);
       nodes_[job.node].count = job.end - job.begin;
-      for (std::uint32_t i = job.begin; i < job.end; ++i)
-        for (int k = 0; k < 3; ++k) corners_.push_back(corner(positions, indices[3 * order[i] + k]));
+      for (std::uint32_t i = job.begin; i < job.end; ++i) {
+        Box triangle;
+        for (int k = 0; k < 3; ++k) {
+          corners_.push_back(corner(positions, indices[3 * order[i] + k]));
+          triangle.add(corners_.back());
+        }
+        boxes_.push_back(triangle.lo);
+        boxes_.push_back(triangle.hi);
+      }
       continue;
     }
     int axis = 0;
@@ -128,8 +135,16 @@ SurfaceDistance::SurfaceDistance(std::span<const float> positions, std::span<con
 }
 
 double SurfaceDistance::distance(const std::array<double, 3>& p) const {
+  std::uint32_t near = 0;
+  return distance(p, near);
+}
+
+double SurfaceDistance::distance(const std::array<double, 3>& p, std::uint32_t& near) const {
   if (nodes_.empty()) return std::numeric_limits<double>::infinity();
-  double best = std::numeric_limits<double>::infinity();
+  const auto triangles = static_cast<std::uint32_t>(corners_.size() / 3);
+  if (near >= triangles) near = 0;
+  // The start is one triangle's distance: the minimum over all of them is unchanged by it.
+  double best = point_triangle_distance(p, corners_[3 * near], corners_[3 * near + 1], corners_[3 * near + 2]);
   // A subtree is skipped only when its box is farther than the best distance found (with a
   // margin far above the rounding of either distance): no triangle in it can be nearer, so
   // the result is the minimum over every triangle, the same number a brute-force scan gives.
@@ -144,8 +159,11 @@ double SurfaceDistance::distance(const std::array<double, 3>& p) const {
     const Node& node = nodes_[stack[--depth]];
     if (beyond(box_distance_squared(p, node.lo, node.hi))) continue;
     if (node.count > 0) {
-      for (std::uint32_t t = node.first; t < node.first + node.count; ++t)
-        best = std::min(best, point_triangle_distance(p, corners_[3 * t], corners_[3 * t + 1], corners_[3 * t + 2]));
+      for (std::uint32_t t = node.first; t < node.first + node.count; ++t) {
+        if (beyond(box_distance_squared(p, boxes_[2 * t], boxes_[2 * t + 1]))) continue;
+        const double d = point_triangle_distance(p, corners_[3 * t], corners_[3 * t + 1], corners_[3 * t + 2]);
+        if (d < best) best = d, near = t;
+      }
       continue;
     }
     const std::uint32_t left = node.first, right = node.first + 1;
@@ -185,10 +203,11 @@ double directed_distance_bound(std::span<const float> from_positions, std::span<
   // in four; the rest are settled by their bound.
   std::vector<Piece> pieces;
   double found = floor_m;
+  std::uint32_t near = 0;  // queries follow the mesh: the last nearest triangle starts the next
   for (std::size_t t = 0; t + 2 < from_indices.size(); t += 3) {
     Piece p{corner(from_positions, from_indices[t]), corner(from_positions, from_indices[t + 1]),
             corner(from_positions, from_indices[t + 2]), 0, 0, 0};
-    p.da = to.distance(p.a), p.db = to.distance(p.b), p.dc = to.distance(p.c);
+    p.da = to.distance(p.a, near), p.db = to.distance(p.b, near), p.dc = to.distance(p.c, near);
     found = std::max({found, p.da, p.db, p.dc});
     pieces.push_back(p);
   }
@@ -205,7 +224,7 @@ double directed_distance_bound(std::span<const float> from_positions, std::span<
       continue;
     }
     const V3 ab = midpoint(p.a, p.b), bc = midpoint(p.b, p.c), ca = midpoint(p.c, p.a);
-    const double dab = to.distance(ab), dbc = to.distance(bc), dca = to.distance(ca);
+    const double dab = to.distance(ab, near), dbc = to.distance(bc, near), dca = to.distance(ca, near);
     found = std::max({found, dab, dbc, dca});
     pieces.push_back({p.a, ab, ca, p.da, dab, dca});
     pieces.push_back({ab, p.b, bc, dab, p.db, dbc});

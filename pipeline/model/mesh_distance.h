@@ -20,6 +20,9 @@ class SurfaceDistance {
   SurfaceDistance(std::span<const float> positions, std::span<const std::uint32_t> indices);
   // Distance from p to the nearest point of any triangle; +inf for a mesh without triangles.
   double distance(const std::array<double, 3>& p) const;
+  // The same number, starting from triangle `near` (any value; the nearest found is left in
+  // it): queries along a path pass it on and prune far more.
+  double distance(const std::array<double, 3>& p, std::uint32_t& near) const;
 
  private:
   struct Node {
@@ -28,6 +31,7 @@ class SurfaceDistance {
     std::uint32_t count = 0;  // triangles of a leaf; 0 for an inner node
   };
   std::vector<std::array<double, 3>> corners_;  // 3 per triangle, in leaf order
+  std::vector<std::array<double, 3>> boxes_;    // each triangle's box (low, high corners)
   std::vector<Node> nodes_;
 };
 

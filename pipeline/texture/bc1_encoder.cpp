@@ -15,6 +15,9 @@ using Vec3 = std::array<float, 3>;
 
 struct Block {
   std::array<Vec3, 16> texels;
+  // The same texels as integers: palette colours are integers too (565 expanded, and the
+  // thirds floored), so squared distances are exact in either form and assign() works on these.
+  std::array<std::int32_t, 16> r, g, b;
 };
 
 std::uint16_t to_565(const Vec3& c) {
@@ -26,42 +29,41 @@ std::uint16_t to_565(const Vec3& c) {
   return static_cast<std::uint16_t>(q(c[0], 31) << 11 | q(c[1], 63) << 5 | q(c[2], 31));
 }
 
-Vec3 from_565(std::uint16_t c) {
-  const unsigned r = c >> 11 & 31, g = c >> 5 & 63, b = c & 31;
-  return {static_cast<float>(r << 3 | r >> 2), static_cast<float>(g << 2 | g >> 4), static_cast<float>(b << 3 | b >> 2)};
-}
-
-float distance2(const Vec3& a, const Vec3& b) {
-  const float dr = a[0] - b[0], dg = a[1] - b[1], db = a[2] - b[2];
-  return dr * dr + dg * dg + db * db;
+std::array<std::int32_t, 3> from_565(std::uint16_t c) {
+  const std::int32_t r = c >> 11 & 31, g = c >> 5 & 63, b = c & 31;
+  return {r << 3 | r >> 2, g << 2 | g >> 4, b << 3 | b >> 2};
 }
 
 struct Encoded {
   std::uint16_t c0 = 0, c1 = 0;
   std::array<std::uint8_t, 16> index{};
-  float error = 0;
+  std::int32_t error = 0;  // sum of squared distances (at most 16 * 3 * 255^2)
 };
 
 // Nearest of the four-colour palette for every texel (as formats::decode_bc1_block builds it,
-// integer-exact, so the error measured here is the decoded one).
+// integer-exact, so the error measured here is the decoded one); ties go to the lower index.
 Encoded assign(const Block& block, std::uint16_t c0, std::uint16_t c1) {
   Encoded e{c0, c1, {}, 0};
-  const Vec3 a = from_565(c0), b = from_565(c1);
-  std::array<Vec3, 4> palette{a, b, Vec3{}, Vec3{}};
-  for (int ch = 0; ch < 3; ++ch) {
-    palette[2][ch] = std::floor((2 * a[ch] + b[ch]) / 3);
-    palette[3][ch] = std::floor((a[ch] + 2 * b[ch]) / 3);
+  const auto a = from_565(c0), b = from_565(c1);
+  std::array<std::int32_t, 4> pr{}, pg{}, pb{};
+  for (int k = 0; k < 4; ++k) {
+    const std::int32_t wa = k == 0 ? 3 : k == 1 ? 0 : k == 2 ? 2 : 1;  // thirds of end a
+    pr[k] = (wa * a[0] + (3 - wa) * b[0]) / 3;
+    pg[k] = (wa * a[1] + (3 - wa) * b[1]) / 3;
+    pb[k] = (wa * a[2] + (3 - wa) * b[2]) / 3;
   }
+  std::int32_t total = 0;
   for (int i = 0; i < 16; ++i) {
-    float best = distance2(block.texels[i], palette[0]);
-    std::uint8_t best_index = 0;
-    for (std::uint8_t k = 1; k < 4; ++k) {
-      const float d = distance2(block.texels[i], palette[k]);
-      if (d < best) best = d, best_index = k;
+    std::int32_t best = 0, best_index = 0;
+    for (std::int32_t k = 0; k < 4; ++k) {
+      const std::int32_t dr = block.r[i] - pr[k], dg = block.g[i] - pg[k], db = block.b[i] - pb[k];
+      const std::int32_t d = dr * dr + dg * dg + db * db;
+      if (k == 0 || d < best) best = d, best_index = k;
     }
-    e.index[i] = best_index;
-    e.error += best;
+    e.index[i] = static_cast<std::uint8_t>(best_index);
+    total += best;
   }
+  e.error = total;
   return e;
 }
 
@@ -159,6 +161,7 @@ std::vector<std::uint8_t> encode_bc1(std::span<const std::uint8_t> rgba, std::ui
           const std::uint32_t sx = std::min(4 * bx + x, width - 1), sy = std::min(4 * by + y, height - 1);
           const std::uint8_t* t = &rgba[4 * (std::size_t{sy} * width + sx)];
           block.texels[4 * y + x] = {static_cast<float>(t[0]), static_cast<float>(t[1]), static_cast<float>(t[2])};
+          block.r[4 * y + x] = t[0], block.g[4 * y + x] = t[1], block.b[4 * y + x] = t[2];
         }
       const Encoded e = encode_block(block);
       std::uint8_t* o = &out[(std::size_t{by} * blocks_x + bx) * formats::kBc1BlockBytes];
