@@ -40,9 +40,11 @@ Status stream_cells(const SampleGrid& grid, std::int64_t first_column, std::int6
   high.assign(in.cells.above_m.size(), {-1, -1, 0});
   low.assign(in.cells.above_m.size(), {-1, -1, 0});
   const std::int32_t strip_rows = static_cast<std::int32_t>(std::max<std::int64_t>(1, kStripFloats / width));
-  SampleBlock block;
+  SampleBlock block{first_column, first_row, width, 0, {}};
   for (std::int32_t v0 = 0; v0 < width; v0 += strip_rows) {
-    block = {first_column, first_row + v0, width, std::min(strip_rows, width - v0), {}};
+    // The block's buffer is kept from strip to strip (not zeroed and refilled each time).
+    block.first_row = first_row + v0;
+    block.rows = std::min(strip_rows, width - v0);
     if (Status s = grid.read(block); !s) return s;
     for (std::int32_t r = 0; r < block.rows; ++r) {
       const std::int32_t v = v0 + r;

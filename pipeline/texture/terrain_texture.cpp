@@ -156,7 +156,8 @@ Result<RgbaImage> bake_terrain_colours(const HeightGrid& heights, const TileFoot
   const double elevation = options.sun_elevation_deg * std::numbers::pi / 180;
   const std::array<double, 3> sun{std::sin(azimuth) * std::cos(elevation), std::cos(azimuth) * std::cos(elevation),
                                   std::sin(elevation)};
-  const double flat_light = sun[2];
+  // Products with reciprocals, not quotients, per texel (a division is several multiplies).
+  const double inv_flat_light = 1 / sun[2], inv_2h = 1 / (2 * h);
   std::vector<double> xs(n), ys(n);
   for (std::uint32_t i = 0; i < n; ++i) xs[i] = tile.origin_x_m + i * spacing, ys[i] = tile.origin_y_m + i * spacing;
   const TexelAxis columns = texel_axis(xs, w.min_x_m, h, w.columns), rows = texel_axis(ys, w.min_y_m, h, w.rows);
@@ -170,10 +171,10 @@ Result<RgbaImage> bake_terrain_colours(const HeightGrid& heights, const TileFoot
     for (std::uint32_t i = 0; i < n; ++i) {
       const PostLerp column = columns.at[i];
       const double z = grid_height(heights, column, row);
-      const double dzdx = (grid_height(heights, columns.after[i], row) - grid_height(heights, columns.before[i], row)) / (2 * h);
-      const double dzdy = (grid_height(heights, column, north) - grid_height(heights, column, south)) / (2 * h);
-      const double norm = std::sqrt(dzdx * dzdx + dzdy * dzdy + 1);
-      const std::array<double, 3> normal{-dzdx / norm, -dzdy / norm, 1 / norm};
+      const double dzdx = (grid_height(heights, columns.after[i], row) - grid_height(heights, columns.before[i], row)) * inv_2h;
+      const double dzdy = (grid_height(heights, column, north) - grid_height(heights, column, south)) * inv_2h;
+      const double inv_norm = 1 / std::sqrt(dzdx * dzdx + dzdy * dzdy + 1);
+      const std::array<double, 3> normal{-dzdx * inv_norm, -dzdy * inv_norm, inv_norm};
       Rgb colour;
       if (z <= 0.5 && slope_deg(normal[2]) < 0.5) {
         colour = kWater;
@@ -186,7 +187,7 @@ Result<RgbaImage> bake_terrain_colours(const HeightGrid& heights, const TileFoot
         for (double& c : colour) c *= pattern;
       }
       const double light = std::max(0.0, normal[0] * sun[0] + normal[1] * sun[1] + normal[2] * sun[2]);
-      const double shade = std::clamp(0.40 + 0.60 * light / flat_light, 0.40, 1.25);
+      const double shade = std::clamp(0.40 + 0.60 * light * inv_flat_light, 0.40, 1.25);
       std::uint8_t* out = image.at(i, j);
       for (int ch = 0; ch < 3; ++ch) out[ch] = to_byte(colour[ch] * shade);
       out[3] = 255;
