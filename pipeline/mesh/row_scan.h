@@ -45,15 +45,22 @@ inline double row_max_error(const float* z, std::int64_t count, std::int64_t i0,
 #if defined(__SSE2__)
   if (count >= 4) {
     const __m128d sign = _mm_set1_pd(-0.0), b = _mm_set1_pd(base), g = _mm_set1_pd(dz_du);
-    const __m128d du = _mm_set1_pd(static_cast<double>(2 * stride));
-    __m128d u = _mm_set_pd(static_cast<double>((i0 + 1) * stride), static_cast<double>(i0 * stride));
-    __m128d m = _mm_set1_pd(floor);
-    for (; k + 1 < count; k += 2) {
-      const __m128d e = _mm_andnot_pd(sign, _mm_sub_pd(detail::load_two_floats(z + k), _mm_add_pd(b, _mm_mul_pd(g, u))));
-      m = _mm_max_pd(m, e);
-      u = _mm_add_pd(u, du);
+    // Two independent chains of two lanes (u stays an exact integer in either), so the
+    // latency of max and add is paid once per four samples; max is exact in any order.
+    const __m128d du = _mm_set1_pd(static_cast<double>(4 * stride));
+    __m128d u0 = _mm_set_pd(static_cast<double>((i0 + 1) * stride), static_cast<double>(i0 * stride));
+    __m128d u1 = _mm_set_pd(static_cast<double>((i0 + 3) * stride), static_cast<double>((i0 + 2) * stride));
+    __m128d m0 = _mm_set1_pd(floor), m1 = m0;
+    for (; k + 3 < count; k += 4) {
+      const __m128d e0 = _mm_andnot_pd(sign, _mm_sub_pd(detail::load_two_floats(z + k), _mm_add_pd(b, _mm_mul_pd(g, u0))));
+      const __m128d e1 =
+          _mm_andnot_pd(sign, _mm_sub_pd(detail::load_two_floats(z + k + 2), _mm_add_pd(b, _mm_mul_pd(g, u1))));
+      m0 = _mm_max_pd(m0, e0);
+      m1 = _mm_max_pd(m1, e1);
+      u0 = _mm_add_pd(u0, du);
+      u1 = _mm_add_pd(u1, du);
     }
-    largest = detail::larger_lane(m);
+    largest = detail::larger_lane(_mm_max_pd(m0, m1));
   }
 #endif
   for (; k < count; ++k)
