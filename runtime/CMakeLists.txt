@@ -10,6 +10,7 @@ add_library(fvss_runtime
   scene/dials.cpp
   scene/environment.cpp
   scene/frames.cpp
+  scene/haze.cpp
   scene/hud.cpp
   scene/hud_canvas.cpp
   scene/offscreen_render.cpp
@@ -18,7 +19,9 @@ add_library(fvss_runtime
   scene/sky_dome.cpp
   scene/solar_position.cpp
   terrain/osg_view.cpp
+  terrain/field_pattern.cpp
   terrain/terrain_scene.cpp
+  terrain/terrain_shading.cpp
   terrain/tile_geometry.cpp
 )
 target_link_libraries(fvss_runtime

@@ -158,6 +158,7 @@ PagingConfig paging(ObjectReader r) {
   p.budget_bytes = static_cast<std::uint64_t>(mib * (1 << 20));
   p.policy = static_cast<PagingPolicy>(r.choice("policy", {"predictive", "reactive"}, 0));
   p.max_pixel_error = r.number_or("max_pixel_error", p.max_pixel_error, Range{0.25, 64});
+  p.max_texel_pixels = r.number_or("max_texel_pixels", p.max_texel_pixels, Range{1, 1024});
   p.prediction_horizon_s = r.number_or("prediction_s", p.prediction_horizon_s, Range{0, 600});
   p.workers = integer(r, "workers", p.workers, 1, 64);
   r.finish();

@@ -100,6 +100,7 @@ struct PagingConfig {
   std::uint64_t budget_bytes = std::uint64_t{512} << 20;
   PagingPolicy policy = PagingPolicy::kPredictive;
   double max_pixel_error = 2.0;
+  double max_texel_pixels = 4.0;  // a texel over 4 pixels wide looks blurred: the next level is read
   double prediction_horizon_s = 20;
   int workers = 2;
 };

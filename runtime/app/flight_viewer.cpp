@@ -24,8 +24,14 @@ double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// Fog hides the terrain beyond about 1.3 visibilities; the far plane stops a little after.
-double far_plane(const WeatherConfig& w) { return std::clamp(w.visibility_m * 1.6, 20000.0, 250000.0); }
+// The sky dome's radius fits inside the nearest far plane: 0.8 of 1.6 visibilities.
+double sky_radius(const WeatherConfig& w) { return 0.8 * std::clamp(w.visibility_m * 1.6, 20000.0, 250000.0); }
+
+// The haze hides the ground beyond its visual range from the eye (2 % contrast left, so the cut
+// does not show); from 3000 m over a plain that is well beyond the visibility along the ground.
+double far_plane(const WeatherConfig& w, const scene::Haze& haze, double eye_m) {
+  return std::clamp(std::max(w.visibility_m * 1.6, 1.05 * haze.ground_visual_range_m(eye_m)), 20000.0, 250000.0);
+}
 
 paging::ViewCamera paging_camera(const scene::CameraPose& p, double aspect, int height_px, double far_m) {
   paging::ViewCamera c;
@@ -105,11 +111,12 @@ void FlightViewer::build_scene(const AppConfig& config) {
   env.sun = scene::solar_position(config.weather.time_unix_s, start_geo.latitude_deg, start_geo.longitude_deg);
   env.grid_convergence = flight_->setup().grid_convergence;
   env.visibility_m = config.weather.visibility_m;
+  env.ground_m = m.min_height_m;
   if (config.weather.clouds) {
     env.cloud_base_msl_m = config.weather.clouds->base_msl_m;
     env.cloud_coverage = config.weather.clouds->coverage;
   }
-  env.sky_radius_m = far_plane(config.weather) * 0.8;
+  env.sky_radius_m = sky_radius(config.weather);
   environment_ = std::make_unique<scene::Environment>(env);
   hud_ = std::make_unique<scene::Hud>();
   aircraft_ = new osg::MatrixTransform;
@@ -237,7 +244,7 @@ void FlightViewer::update() {
   last_camera_ = camera;
   osg::Camera* cam = viewer_->getCamera();
   const osg::Viewport* vp = cam->getViewport();
-  const double aspect = vp->width() / vp->height(), far_m = far_plane(config_.weather);
+  const double aspect = vp->width() / vp->height(), far_m = far_plane(config_.weather, environment_->haze(), camera.eye.z());
   cam->setViewMatrix(scene::view_matrix(camera));
   cam->setProjectionMatrixAsPerspective(camera.vertical_fov / kDeg, aspect, camera.near_m, far_m);
   // Models switch their levels of detail by distance; a narrower lens (the tower's zoom) shows

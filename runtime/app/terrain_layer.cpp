@@ -16,6 +16,7 @@ Result<std::unique_ptr<TerrainLayer>> TerrainLayer::open(const std::filesystem::
                                                             : paging::PagerPolicy::kPredictive;
   options.budget_bytes = paging.budget_bytes;
   options.selection.max_pixel_error = paging.max_pixel_error;
+  options.selection.max_texel_pixels = paging.max_texel_pixels;
   options.workers = paging.workers;
   options.warn = std::move(warn);
   auto scene = terrain::TerrainScene::open(database, std::move(options));

@@ -17,6 +17,7 @@ paging::PagerOptions pager_options(const app::AppConfig& config, const HeadlessO
   p.policy = reactive ? paging::PagerPolicy::kReactive : paging::PagerPolicy::kPredictive;
   p.budget_bytes = o.budget_bytes.value_or(config.paging.budget_bytes);
   p.selection.max_pixel_error = config.paging.max_pixel_error;
+  p.selection.max_texel_pixels = config.paging.max_texel_pixels;
   p.workers = config.paging.workers;
   if (o.deterministic) p.deterministic = o.load_model;
   p.warn = o.warn;

@@ -81,6 +81,7 @@ nlohmann::ordered_json headless_summary(const HeadlessResult& result) {
   j["frame_step_s"] = f.options().frame_step_s;
   j["prediction_s"] = f.route().config.paging.prediction_horizon_s;
   j["max_pixel_error"] = po.selection.max_pixel_error;
+  j["max_texel_pixels"] = po.selection.max_texel_pixels;
 
   nlohmann::ordered_json p;
   p["spin_up_s"] = rounded(result.spin_up_s);

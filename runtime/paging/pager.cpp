@@ -104,7 +104,8 @@ void Pager::deliver(LoadCompletion completion, double now_s) {
   }
   Resident resident;
   resident.children = child_keys(*loaded.tile).value();  // checked by load_checked
-  resident.view = {loaded.tile->min_height_m, loaded.tile->max_height_m, loaded.tile->measured_error_m, {}};
+  const formats::Tile& t = *loaded.tile;
+  resident.view = {t.min_height_m, t.max_height_m, t.measured_error_m, {}, static_cast<float>(t.post_spacing_m())};
   resident.requested_s = completion.request.issued_s;
   resident.use = use;
   resident.last_used_s = now_s;

@@ -38,8 +38,11 @@ class Traversal {
 
   void visit(const formats::TileKey& key, const ReadyTile& tile) {
     out_.in_use.push_back(key);
-    const double error_px = pixel_error(tile.error_m, bounds(key, tile));
-    if (error_px <= options_.max_pixel_error || tile.children.empty()) {
+    const Aabb box = bounds(key, tile);
+    const double error_px = pixel_error(tile.error_m, box);
+    const bool texels_fine =
+        options_.max_texel_pixels <= 0 || pixel_error(tile.texel_m, box) <= options_.max_texel_pixels;
+    if ((error_px <= options_.max_pixel_error && texels_fine) || tile.children.empty()) {
       out_.drawn.push_back(key);
       return;
     }

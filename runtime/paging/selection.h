@@ -2,7 +2,9 @@
 // view is waiting for. A pure function of the layout, what is ready, and the view.
 //
 // A tile is refined when its geometric error, seen from the camera at the distance of its
-// bounding box, spans more than max_pixel_error pixels. It is drawn in place of its children
+// bounding box, spans more than max_pixel_error pixels, or (when max_texel_pixels is set) when
+// one of its texels does more than max_texel_pixels: a flat plain needs little geometry but its
+// texture blurs when a coarse level is drawn near the eye. It is drawn in place of its children
 // until every child inside the view is ready, so the drawn set is always a cut through the
 // quadtree that covers everything in view: never a hole, only a coarser tile for a while.
 // Traversal descends only through ready tiles (their child references say which children exist).
@@ -21,6 +23,7 @@ namespace fvss::paging {
 
 struct SelectionOptions {
   double max_pixel_error = 2.0;  // refine while a tile's error projects to more pixels than this
+  double max_texel_pixels = 0;   // and while a texel spans more pixels than this; 0: geometry only
 };
 
 // What selection needs of a ready (decoded and drawable) tile.
@@ -28,6 +31,9 @@ struct ReadyTile {
   float min_height_m = 0, max_height_m = 0;  // of its surface
   float error_m = 0;                         // its measured geometric error
   std::span<const formats::TileKey> children;
+  // Its texel size: the level's post spacing, as the pipeline bakes one texel per post
+  // (pipeline/texture/terrain_texture.h).
+  float texel_m = 0;
 };
 
 class TileLookup {

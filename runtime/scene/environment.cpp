@@ -3,6 +3,7 @@
 #include <osg/Fog>
 #include <osg/LightModel>
 
+#include <algorithm>
 #include <cmath>
 
 #include "runtime/scene/sky_dome.h"
@@ -17,7 +18,14 @@ Environment::Environment(const EnvironmentSettings& s)
   sun_direction_ = osg::Vec3(static_cast<float>(std::cos(s.sun.elevation) * std::sin(azimuth)),
                              static_cast<float>(std::cos(s.sun.elevation) * std::cos(azimuth)),
                              static_cast<float>(std::sin(s.sun.elevation)));
-  fog_density_ = fog_density_exp2(s.visibility_m);
+  haze_ = Haze::from_visibility(s.visibility_m, s.ground_m);
+  fog_ = new osg::Fog;
+  fog_->setMode(osg::Fog::EXP);
+  fog_->setColor(osg::Vec4(colors_.horizon, 1.0f));
+  fog_->setFogCoordinateSource(osg::Fog::FRAGMENT_DEPTH);
+  fog_->setDataVariance(osg::Object::DYNAMIC);
+  haze_uniform_ = new osg::Uniform(kHazeUniform, osg::Vec4());
+  set_eye_height(s.ground_m);
 
   sky_ = make_sky_dome(colors_, sun_direction_, static_cast<float>(s.sky_radius_m));
   root_->addChild(sky_);
@@ -28,6 +36,11 @@ Environment::Environment(const EnvironmentSettings& s)
     cloud_settings_.radius_m = std::min(s.sky_radius_m * 0.95, s.visibility_m * 1.3 + cloud_settings_.period_m);
     cloud_settings_.color = colors_.cloud;
     clouds_ = make_cloud_layer(cloud_settings_);
+    osg::ref_ptr<osg::Fog> deck_fog = new osg::Fog;
+    deck_fog->setMode(osg::Fog::EXP2);
+    deck_fog->setDensity(static_cast<float>(fog_density_exp2(s.visibility_m)));
+    deck_fog->setColor(osg::Vec4(colors_.horizon, 1.0f));
+    clouds_->getOrCreateStateSet()->setAttributeAndModes(deck_fog, osg::StateAttribute::ON);
     root_->addChild(clouds_);
   }
 
@@ -45,12 +58,8 @@ Environment::Environment(const EnvironmentSettings& s)
 
 void Environment::apply(osg::StateSet& state, osg::Camera& camera) const {
   const osg::Vec4 fog_color(colors_.horizon, 1.0f);
-  osg::ref_ptr<osg::Fog> fog = new osg::Fog;
-  fog->setMode(osg::Fog::EXP2);
-  fog->setDensity(static_cast<float>(fog_density_));
-  fog->setColor(fog_color);
-  fog->setFogCoordinateSource(osg::Fog::FRAGMENT_DEPTH);
-  state.setAttributeAndModes(fog, osg::StateAttribute::ON);
+  state.setAttributeAndModes(fog_, osg::StateAttribute::ON);
+  state.addUniform(haze_uniform_);
   osg::ref_ptr<osg::LightModel> model = new osg::LightModel;
   model->setAmbientIntensity(osg::Vec4(colors_.ambient, 1.0f));
   state.setAttributeAndModes(model, osg::StateAttribute::ON);
@@ -59,7 +68,14 @@ void Environment::apply(osg::StateSet& state, osg::Camera& camera) const {
   camera.setClearColor(fog_color);
 }
 
+void Environment::set_eye_height(double eye_m) {
+  fog_->setDensity(static_cast<float>(haze_.mean_extinction_per_m(eye_m, std::min(eye_m, haze_.ground_m))));
+  haze_uniform_->set(osg::Vec4(static_cast<float>(haze_.beta_ground_per_m), static_cast<float>(haze_.ground_m),
+                               static_cast<float>(haze_.scale_height_m), static_cast<float>(eye_m)));
+}
+
 void Environment::follow(const osg::Vec3d& eye) {
+  set_eye_height(eye.z());
   sky_->setMatrix(osg::Matrixd::translate(eye));
   if (clouds_) follow_eye(*clouds_, cloud_settings_, eye);
 }

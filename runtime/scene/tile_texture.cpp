@@ -33,7 +33,8 @@ osg::ref_ptr<osg::Texture2D> make_tile_texture(const formats::TileTexture& textu
   result->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
   result->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR_MIPMAP_LINEAR);
   result->setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
-  result->setMaxAnisotropy(4);
+  // Trilinear only: anisotropic filtering tripled the terrain's frame time under llvmpipe
+  // (measured, make bench-fly), and the haze softens the grazing distance where it would show.
   return result;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "runtime/scene/tile_visuals.h"
+#include "runtime/terrain/terrain_shading.h"
 #include "runtime/terrain/tile_geometry.h"
 
 namespace fvss::terrain {
@@ -13,13 +14,15 @@ namespace {
 // (the compile operation runs there), read on the update thread.
 class RenderPayload final : public paging::TilePayload {
  public:
-  explicit RenderPayload(osg::ref_ptr<osg::MatrixTransform> node) : node_(std::move(node)) {}
+  RenderPayload(osg::ref_ptr<osg::MatrixTransform> node, bool textured) : node_(std::move(node)), textured_(textured) {}
   bool ready() const override { return compiled_.load(std::memory_order_acquire); }
   void mark_compiled() { compiled_.store(true, std::memory_order_release); }
   osg::MatrixTransform* node() const { return node_.get(); }
+  bool textured() const { return textured_; }
 
  private:
   osg::ref_ptr<osg::MatrixTransform> node_;
+  bool textured_;
   std::atomic<bool> compiled_{false};
 };
 
@@ -62,7 +65,7 @@ class TerrainScene::RenderingLoader final : public paging::TileLoader {
       else
         std::fprintf(stderr, "%s\n", line.c_str());
     }
-    loaded->payload = std::make_shared<RenderPayload>(std::move(node));
+    loaded->payload = std::make_shared<RenderPayload>(std::move(node), visuals.textured);
     return loaded;
   }
 
@@ -90,7 +93,7 @@ TerrainScene::TerrainScene(paging::PagedDatabase database, paging::PagerOptions 
     : manifest_(std::move(database.manifest)),
       loader_(std::make_shared<RenderingLoader>(std::move(database.loader), std::move(models), options.warn)),
       pager_(std::make_unique<paging::Pager>(std::move(database.layout), loader_, std::move(options))),
-      root_(new osg::Group) {
+      root_(new osg::Group), surface_(make_surface_state()) {
   root_->setName("fvss terrain");
   root_->setStateSet(make_terrain_state());
 }
@@ -109,6 +112,8 @@ void TerrainScene::start_compiling(const std::vector<formats::TileKey>& admitted
   for (const formats::TileKey& key : admitted) {
     const paging::LoadedTile* loaded = pager_->tile(key);
     auto payload = std::static_pointer_cast<RenderPayload>(loaded->payload);
+    // Here, on the update thread: the shared surface state's parent list is not thread-safe.
+    shade_tile(*payload->node(), *loaded->tile, payload->textured(), surface_.get());
     if (!compile_ || !compile_->isActive()) {
       payload->mark_compiled();  // compiled by the first draw instead
       continue;

@@ -60,6 +60,7 @@ class TerrainScene {
   std::shared_ptr<RenderingLoader> loader_;
   std::unique_ptr<paging::Pager> pager_;
   osg::ref_ptr<osg::Group> root_;
+  osg::ref_ptr<osg::StateSet> surface_;  // every tile's surface shading (terrain_shading.h)
   osg::ref_ptr<osgUtil::IncrementalCompileOperation> compile_;
   std::vector<formats::TileKey> attached_;  // root_'s children, in order
 };

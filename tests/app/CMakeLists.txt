@@ -3,3 +3,5 @@ fvss_add_test(app_tests
   LIBS fvss_app)
 fvss_add_test(app_fly_tests SOURCES fly_test.cpp image_regions.cpp LIBS fvss_runtime XVFB LABELS slow)
 add_dependencies(app_fly_tests fvss-fly fvss-db)
+fvss_add_test(app_fly_ground_tests SOURCES fly_ground_test.cpp image_regions.cpp LIBS fvss_runtime XVFB LABELS slow)
+add_dependencies(app_fly_ground_tests fvss-fly fvss-db)

@@ -42,6 +42,21 @@ RegionStats region_stats(const osg::Image& image, const Region& r) {
   return s;
 }
 
+double fine_detail(const osg::Image& image, const Region& r) {
+  const int x0 = static_cast<int>(r.x0 * image.s()), x1 = static_cast<int>(r.x1 * image.s()) - 1;
+  const int y0 = static_cast<int>(r.y0 * image.t()), y1 = static_cast<int>(r.y1 * image.t()) - 1;
+  double sum = 0;
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const osg::Vec3 c = pixel(image, x, y), right = c - pixel(image, x + 1, y), below = c - pixel(image, x, y + 1);
+      sum += (std::abs(right.x()) + std::abs(right.y()) + std::abs(right.z()) + std::abs(below.x()) +
+              std::abs(below.y()) + std::abs(below.z())) / 6;
+      ++n;
+    }
+  return n ? sum / n : 0;
+}
+
 int count_pixels(const osg::Image& image, const Region& r, const std::function<bool(const osg::Vec3&)>& test) {
   int n = 0;
   for_each_pixel(image, r, [&](const osg::Vec3& c) { n += test(c); });

@@ -23,6 +23,10 @@ struct RegionStats {
 
 osg::ref_ptr<osg::Image> read_png(const std::string& path);
 RegionStats region_stats(const osg::Image& image, const Region& region);
+// Mean absolute colour difference (0..1, averaged over R, G, B) between each pixel of the region
+// and its right and lower neighbours: detail at the scale of pixels (field edges, roads, town
+// blocks) that smooth gradients of haze, tint and hillshade do not have.
+double fine_detail(const osg::Image& image, const Region& region);
 // Pixels of the region whose RGB (0..1) satisfies `test`.
 int count_pixels(const osg::Image& image, const Region& region, const std::function<bool(const osg::Vec3&)>& test);
 // Within `tolerance` of `color` in every channel.
