@@ -9,6 +9,7 @@
 
 #include "runtime/app/app_config.h"
 #include "runtime/scene/cloud_layer.h"
+#include "runtime/scene/haze.h"
 #include "runtime/scene/sky_colors.h"
 #include "runtime/scene/sky_dome.h"
 #include "runtime/scene/solar_position.h"
@@ -64,6 +65,44 @@ TEST(Fog, ReachesTheContrastThresholdAtTheVisibility) {
     EXPECT_NEAR(std::exp(-std::pow(d * visibility, 2)), 0.05, 1e-12);
     EXPECT_GT(std::exp(-std::pow(d * visibility * 0.5, 2)), 0.45);  // half the visibility: clearly seen
   }
+}
+
+// The mean extinction between two heights by the midpoint rule on 20,000 steps: independent of
+// the closed form under test.
+double numeric_mean_extinction(const Haze& haze, double a_m, double b_m) {
+  constexpr int kSteps = 20000;
+  double sum = 0;
+  for (int i = 0; i < kSteps; ++i) {
+    const double h = a_m + (b_m - a_m) * (i + 0.5) / kSteps;
+    sum += haze.beta_ground_per_m * std::exp(-(h - haze.ground_m) / haze.scale_height_m);
+  }
+  return sum / kSteps;
+}
+
+TEST(Haze, KoschmiedersContrastAtTheVisibilityAlongTheGround) {
+  for (double visibility : {500.0, 8000.0, 30000.0}) {
+    const Haze haze = Haze::from_visibility(visibility, 63);
+    // 2 % of the contrast is left at the visibility, along the ground where it is observed.
+    EXPECT_NEAR(std::exp(-haze.optical_depth(visibility, 63, 63)), 0.02, 1e-12);
+    EXPECT_NEAR(haze.ground_visual_range_m(63), visibility, 1e-6 * visibility);
+  }
+}
+
+TEST(Haze, ClosedFormMatchesTheIntegralAndThinsWithHeight) {
+  const Haze haze = Haze::from_visibility(30000, 63);
+  for (const auto& [a, b] : {std::pair{3000.0, 63.0}, {63.0, 3000.0}, {1500.0, 400.0}, {63.0, 63.5}, {5000.0, 4999.9}})
+    // Relative 1e-7: the closed form's midpoint value for heights closer than a thousandth of a
+    // scale height is within dz^2 / 24 < 4.2e-8 of the mean.
+    EXPECT_NEAR(haze.mean_extinction_per_m(a, b), numeric_mean_extinction(haze, a, b), 1e-7 * haze.beta_ground_per_m)
+        << a << " to " << b;
+  // From 3000 m the line down to the ground crosses (1 - e^-2.45) / 2.45 = 0.373 of the haze
+  // the same length along the ground does: the plain 10 km ahead keeps 61 % of its contrast
+  // instead of 27 %, and the ground stays visible out to 80 km.
+  const double down = haze.optical_depth(10000, 3000, 63), along = haze.optical_depth(10000, 63, 63);
+  EXPECT_NEAR(down / along, (1 - std::exp(-2937.0 / 1200)) / (2937.0 / 1200), 1e-9);
+  EXPECT_NEAR(std::exp(-down), 0.61, 0.01);
+  EXPECT_NEAR(std::exp(-along), 0.27, 0.01);
+  EXPECT_NEAR(haze.ground_visual_range_m(3000) / 1000, 80.4, 0.5);
 }
 
 TEST(SkyDome, HorizonRingHasExactlyTheFogColour) {

@@ -8,7 +8,7 @@ fvss_add_test(runtime_paging_tests
           database_paging_test.cpp
   LIBS fvss_paging fvss_test_terrain)
 fvss_add_test(runtime_terrain_tests
-  SOURCES tile_geometry_test.cpp
+  SOURCES tile_geometry_test.cpp field_pattern_test.cpp
   LIBS fvss_runtime fvss_test_terrain)
 fvss_add_test(runtime_terrain_render_tests
   SOURCES terrain_render_test.cpp terrain_scene_test.cpp

@@ -24,7 +24,8 @@ class Lookup final : public TileLookup {
   explicit Lookup(const fvss::test::AnalyticDatabase& db) {
     for (const auto& [key, tile] : db.tiles()) {
       children_[key] = child_keys(tile).value();
-      tiles_[key] = {tile.min_height_m, tile.max_height_m, tile.measured_error_m, {}};
+      tiles_[key] = {tile.min_height_m, tile.max_height_m, tile.measured_error_m, {},
+                     static_cast<float>(tile.post_spacing_m())};
     }
     for (auto& [key, tile] : tiles_) tile.children = children_[key];
   }
@@ -133,6 +134,33 @@ TEST(Selection, RefinesNearTheCameraAndHoldsThePixelThreshold) {
     previous_count = s.drawn.size();
     expect_exact_cover(s, camera);
   }
+}
+
+// A loose geometric threshold alone keeps coarse tiles near the camera; with a texel threshold
+// every drawn tile that has children shows its texels (one per post) at most that many pixels
+// wide, and a parent gave way only because one of the two thresholds required it.
+TEST(Selection, TexelThresholdRefinesWhereGeometryAloneWouldNot) {
+  Lookup lookup(db());
+  const ViewCamera camera = oblique_camera();
+  const auto texel_px = [&](const TileKey& key) {
+    const double d = std::max(box_of(key).distance_to(camera.position_m), 1.0);
+    return db().tile(key).post_spacing_m() * camera.viewport_height_px / (2 * std::tan(camera.vertical_fov_rad / 2)) / d;
+  };
+  SelectionOptions geometry_only{64.0, 0.0}, with_texels{64.0, 4.0};
+  const Selection coarse = select_tiles(layout(), lookup, camera, view_frustum(camera), geometry_only);
+  const Selection fine = select_tiles(layout(), lookup, camera, view_frustum(camera), with_texels);
+  EXPECT_GT(fine.drawn.size(), coarse.drawn.size() + 4);
+  for (const TileKey& key : fine.drawn) {
+    const bool leaf = key.level + 1 == static_cast<int>(db().manifest().levels.size());
+    if (!leaf) {
+      EXPECT_LE(texel_px(key), 4.0) << "texels too coarse for the view";
+    }
+    if (key.level > 0) {
+      EXPECT_TRUE(texel_px(key.parent()) > 4.0 || pixel_error(key.parent(), camera) > 64.0)
+          << "tile finer than either threshold needs";
+    }
+  }
+  expect_exact_cover(fine, camera);
 }
 
 TEST(Selection, CullsTilesOutOfView) {
