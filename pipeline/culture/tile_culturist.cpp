@@ -72,6 +72,7 @@ Result<std::vector<std::pair<std::string, formats::Model>>> shared_culture_model
   std::vector<std::pair<std::string, formats::Model>> models;
   OptimiseOptions options;
   options.lod.max_levels = 1;  // boxes and quads: nothing to simplify
+  options.measure_steps = false;
   for (const CultureModelInfo& info : culture_model_catalogue()) {
     auto optimised = optimise_model(make_culture_model(info.id), options);
     if (!optimised) return optimised.take_error();

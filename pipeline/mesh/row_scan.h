@@ -100,15 +100,23 @@ inline RowExtremes extremes_in_row(const float* z, std::int64_t count, std::int6
   std::int64_t k = 0;
 #if defined(__SSE2__)
   if (count >= 4) {
-    const __m128d base = _mm_set1_pd(z0), g = _mm_set1_pd(dz), inv = _mm_set1_pd(inv_n), two = _mm_set1_pd(2.0);
-    __m128d kk = _mm_set_pd(static_cast<double>(k0 + 1), static_cast<double>(k0));
-    __m128d hi = _mm_set1_pd(above), lo = _mm_set1_pd(-below);
-    for (; k + 1 < count; k += 2) {
-      const __m128d d = _mm_sub_pd(detail::load_two_floats(z + k), _mm_add_pd(base, _mm_mul_pd(g, _mm_mul_pd(kk, inv))));
-      hi = _mm_max_pd(hi, d);
-      lo = _mm_min_pd(lo, d);
-      kk = _mm_add_pd(kk, two);
+    const __m128d base = _mm_set1_pd(z0), g = _mm_set1_pd(dz), inv = _mm_set1_pd(inv_n), four = _mm_set1_pd(4.0);
+    // Two independent chains, as in row_max_error.
+    __m128d k_a = _mm_set_pd(static_cast<double>(k0 + 1), static_cast<double>(k0));
+    __m128d k_b = _mm_set_pd(static_cast<double>(k0 + 3), static_cast<double>(k0 + 2));
+    __m128d hi_a = _mm_set1_pd(above), lo_a = _mm_set1_pd(-below), hi_b = hi_a, lo_b = lo_a;
+    for (; k + 3 < count; k += 4) {
+      const __m128d d_a = _mm_sub_pd(detail::load_two_floats(z + k), _mm_add_pd(base, _mm_mul_pd(g, _mm_mul_pd(k_a, inv))));
+      const __m128d d_b =
+          _mm_sub_pd(detail::load_two_floats(z + k + 2), _mm_add_pd(base, _mm_mul_pd(g, _mm_mul_pd(k_b, inv))));
+      hi_a = _mm_max_pd(hi_a, d_a);
+      lo_a = _mm_min_pd(lo_a, d_a);
+      hi_b = _mm_max_pd(hi_b, d_b);
+      lo_b = _mm_min_pd(lo_b, d_b);
+      k_a = _mm_add_pd(k_a, four);
+      k_b = _mm_add_pd(k_b, four);
     }
+    const __m128d hi = _mm_max_pd(hi_a, hi_b), lo = _mm_min_pd(lo_a, lo_b);
     above = detail::larger_lane(hi);
     below = -std::min(_mm_cvtsd_f64(lo), _mm_cvtsd_f64(_mm_unpackhi_pd(lo, lo)));
   }

@@ -43,11 +43,11 @@ std::vector<SourceMesh> merged_by_material(const SourceModel& model, const Sourc
 }
 
 template <class Step>
-void run_step(std::vector<OptimisationStep>& steps, std::vector<NodeMeshes>& nodes, const char* name, Step step) {
-  const MeshStats before = stats_of(nodes);
+void run_step(std::vector<OptimisationStep>* steps, std::vector<NodeMeshes>& nodes, const char* name, Step step) {
+  const MeshStats before = steps ? stats_of(nodes) : MeshStats{};
   for (auto& node : nodes)
     for (auto& mesh : node.meshes) step(mesh);
-  steps.push_back({name, before, stats_of(nodes)});
+  if (steps) steps->push_back({name, before, stats_of(nodes)});
 }
 
 float round_up(double value) {
@@ -71,12 +71,13 @@ Result<OptimisedModel> optimise_model(const SourceModel& source, const OptimiseO
     imported.push_back(std::move(as_imported));
     nodes.push_back(std::move(merged));
   }
-  out.steps.push_back({"merge meshes sharing a material", stats_of(imported), stats_of(nodes)});
-  run_step(out.steps, nodes, "merge duplicate vertices", merge_duplicate_vertices);
-  run_step(out.steps, nodes, "remove degenerate/redundant tris", remove_degenerate_and_redundant_triangles);
-  run_step(out.steps, nodes, "vertex cache order", optimise_vertex_cache);
-  run_step(out.steps, nodes, "overdraw order", optimise_overdraw);
-  run_step(out.steps, nodes, "vertex fetch order", optimise_vertex_fetch);
+  std::vector<OptimisationStep>* steps = options.measure_steps ? &out.steps : nullptr;
+  if (steps) steps->push_back({"merge meshes sharing a material", stats_of(imported), stats_of(nodes)});
+  run_step(steps, nodes, "merge duplicate vertices", merge_duplicate_vertices);
+  run_step(steps, nodes, "remove degenerate/redundant tris", remove_degenerate_and_redundant_triangles);
+  run_step(steps, nodes, "vertex cache order", optimise_vertex_cache);
+  run_step(steps, nodes, "overdraw order", optimise_overdraw);
+  run_step(steps, nodes, "vertex fetch order", optimise_vertex_fetch);
 
   // Level-of-detail chain over all meshes at once (one error per level for the whole model),
   // errors measured in each mesh's node frame and scaled to the model frame.

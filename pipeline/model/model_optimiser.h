@@ -18,6 +18,9 @@ namespace fvss::pipeline {
 
 struct OptimiseOptions {
   LodOptions lod;
+  // Measure every step (OptimisedModel::steps; the overdraw analysis is most of the cost
+  // outside the LOD chain). A database build, which prints no report, turns it off.
+  bool measure_steps = true;
 };
 
 struct OptimisationStep {

@@ -43,7 +43,9 @@ Status write_shared_models(const std::string& database_dir, const TileVisuals& v
     for (const auto& [path, model] : *shared)
       if (Status s = write_model_file((std::filesystem::path(database_dir) / path).string(), model); !s) return s;
   }
-  auto aircraft = optimise_model(make_kitty_hawk());
+  OptimiseOptions options;
+  options.measure_steps = false;  // no report is printed; the model is the same
+  auto aircraft = optimise_model(make_kitty_hawk(), options);
   if (!aircraft) return aircraft.take_error();
   return write_model_file((std::filesystem::path(database_dir) / kDefaultAircraftModel).string(), aircraft->model);
 }

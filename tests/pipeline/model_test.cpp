@@ -245,3 +245,13 @@ TEST(ModelFile, TheOptimisedAircraftRoundTrips) {
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(formats::encode_model(again->model), bytes) << "deterministic";
 }
+
+TEST(ModelOptimiser, UnmeasuredStepsMakeTheSameModel) {
+  // The database build skips the step measurements (no report): the file must not change.
+  pipeline::OptimiseOptions quiet;
+  quiet.measure_steps = false;
+  const auto unmeasured = pipeline::optimise_model(pipeline::make_kitty_hawk(), quiet);
+  ASSERT_TRUE(unmeasured.ok()) << unmeasured.error();
+  EXPECT_TRUE(unmeasured->steps.empty());
+  EXPECT_EQ(formats::encode_model(unmeasured->model), formats::encode_model(optimised_aircraft().model));
+}

@@ -39,3 +39,28 @@ TEST(RowScan, LargestErrorIsTheScalarDefinitionsBitForBit) {
         }
       }
 }
+
+TEST(RowScan, ExtremesAboveAndBelowALineAreTheScalarDefinitionsBitForBit) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> height(600, 2600);
+  for (std::int64_t count = 1; count <= 41; ++count)
+    for (double inv_n : {1.0, 0.5, 1.0 / 32})
+      for (int trial = 0; trial < 20; ++trial) {
+        std::vector<float> z(static_cast<std::size_t>(count));
+        for (float& h : z) h = height(rng);
+        const std::int64_t k0 = rng() % 4;
+        const double z0 = height(rng), dz = height(rng) - 1600.0;
+        auto d_at = [&](std::int64_t k) { return static_cast<double>(z[k]) - (z0 + dz * (static_cast<double>(k0 + k) * inv_n)); };
+        double above = 0, below = 0;
+        std::int64_t above_at = -1, below_at = -1;
+        for (std::int64_t k = 0; k < count; ++k) {
+          if (d_at(k) > above) above = d_at(k), above_at = k;
+          if (-d_at(k) > below) below = -d_at(k), below_at = k;
+        }
+        const RowExtremes e = extremes_in_row(z.data(), count, k0, inv_n, z0, dz, 0, 0);
+        ASSERT_EQ(e.above, above) << "count " << count;
+        ASSERT_EQ(e.below, below) << "count " << count;
+        ASSERT_EQ(e.above_at, above_at);
+        ASSERT_EQ(e.below_at, below_at);
+      }
+}
