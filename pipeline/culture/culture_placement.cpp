@@ -94,6 +94,10 @@ double slope_deg(const HeightGrid& grid, double x_m, double y_m) {
   return std::atan(std::hypot(dx, dy)) * 180 / kPi;
 }
 
+double building_density_per_km2(const CultureRules& rules, double x_m, double y_m) {
+  return city_density(rules, x_m, y_m) + village_density(rules, x_m, y_m);
+}
+
 float culture_visibility_m(CultureModelId id) {
   switch (id) {
     case CultureModelId::kHouse: return 3500;

@@ -48,6 +48,11 @@ struct CultureRules {
   double visibility_scale = 1;  // multiplies every model's visibility range
 };
 
+// Buildings per km2 the rules place around a point (the city's Gaussian plus the villages): the
+// texture baker shades the same ground as built-up, so town and villages seen from afar match
+// the buildings seen close.
+double building_density_per_km2(const CultureRules& rules, double x_m, double y_m);
+
 // Visibility range of a model's instances (before visibility_scale): what a pilot still
 // resolves of it (towers from 12 km, trees from 2.5 km).
 float culture_visibility_m(CultureModelId id);

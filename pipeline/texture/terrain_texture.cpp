@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "pipeline/ingest/grid_height.h"
@@ -31,6 +32,19 @@ constexpr Rgb kWater{52, 92, 140};
 constexpr Rgb kRock{128, 118, 104};
 constexpr double kRockSlopeStartDeg = 28;
 constexpr double kRockSlopeFullDeg = 48;
+// Broadleaf and mixed forest, darker than any field; on slopes too steep to plough.
+constexpr Rgb kForest{52, 80, 44};
+constexpr double kForestSlopeStartDeg = 4, kForestSlopeFullDeg = 10, kTreeLineM = 2800;
+// Villages (tiled roofs among gardens) and the town's concrete; the share of built-up ground
+// grows from 30 buildings/km2 (scattered houses) to all of it at 150 (the culture's village
+// peak is 120, the city centre's 500).
+constexpr Rgb kVillage{122, 110, 96}, kTown{126, 123, 118};
+constexpr double kBuiltUpStart = 30, kBuiltUpFull = 150;
+// Streets every 240 m, 24 m wide, arterial roads every 960 m, drawn where a texel is at most
+// 40 m; coarser texels take their mean darkening.
+constexpr double kStreetPeriodM = 240, kStreetWidthM = 24, kStreetMaxTexelM = 40, kStreetShade = 0.86;
+constexpr double kArterialPeriodM = 960, kArterialShade = 0.66;
+constexpr int kDensityStep = 8;  // texels between samples of the building density
 
 Rgb tint(double height_m) {
   if (height_m <= kTint[0].height_m) return kTint[0].colour;
@@ -115,6 +129,64 @@ class RockShare {
   double cos_start_, cos_full_;
 };
 
+// Share of a band of slopes between two angles, from the normal's z (no acos per texel).
+class SlopeBand {
+ public:
+  SlopeBand(double start_deg, double full_deg)
+      : cos_start_(std::cos(start_deg * std::numbers::pi / 180)), cos_full_(std::cos(full_deg * std::numbers::pi / 180)) {}
+  double operator()(double normal_z) const { return std::clamp((cos_start_ - normal_z) / (cos_start_ - cos_full_), 0.0, 1.0); }
+
+ private:
+  double cos_start_, cos_full_;
+};
+
+// The building density on a lattice every kDensityStep texels of the tile (one point beyond the
+// last texel), bilinear in between.
+class DensityLattice {
+ public:
+  DensityLattice(const std::function<double(double, double)>& density, const TileFootprint& tile, std::uint32_t n,
+                 double spacing_m)
+      : points_(static_cast<int>(n + kDensityStep - 1) / kDensityStep + 1), values_(points_ * points_) {
+    for (int b = 0; b < points_; ++b)
+      for (int a = 0; a < points_; ++a)
+        values_[b * points_ + a] = density(tile.origin_x_m + a * kDensityStep * spacing_m,
+                                           tile.origin_y_m + b * kDensityStep * spacing_m);
+  }
+  double at(std::uint32_t i, std::uint32_t j) const {
+    const int a = static_cast<int>(i) / kDensityStep, b = static_cast<int>(j) / kDensityStep;
+    const double fa = static_cast<double>(i % kDensityStep) / kDensityStep, fb = static_cast<double>(j % kDensityStep) / kDensityStep;
+    const double* south = &values_[b * points_ + a];
+    const double* north = south + points_;
+    const double s = south[0] + (south[1] - south[0]) * fa, t = north[0] + (north[1] - north[0]) * fa;
+    return s + (t - s) * fb;
+  }
+
+ private:
+  int points_;
+  std::vector<double> values_;
+};
+
+// Town colour by density (villages brown, the centre concrete grey), streets where visible.
+Rgb built_up_colour(double density, double x_m, double y_m, double texel_m) {
+  const double t = std::clamp((density - 100) / 300, 0.0, 1.0);
+  Rgb c;
+  for (int ch = 0; ch < 3; ++ch) c[ch] = kVillage[ch] + t * (kTown[ch] - kVillage[ch]);
+  if (density < kBuiltUpFull) return c;  // villages have lanes, not a street grid
+  double shade;
+  if (texel_m <= kStreetMaxTexelM) {
+    const double ax = std::fmod(std::abs(x_m), kArterialPeriodM), ay = std::fmod(std::abs(y_m), kArterialPeriodM);
+    const double sx = std::fmod(ax, kStreetPeriodM), sy = std::fmod(ay, kStreetPeriodM);
+    shade = ax < kStreetWidthM || ay < kStreetWidthM ? kArterialShade
+            : sx < kStreetWidthM || sy < kStreetWidthM ? kStreetShade
+                                                       : 1.0;
+  } else {
+    const double f = kStreetWidthM / kStreetPeriodM, street_share = 2 * f - f * f;
+    shade = 1 - street_share * (1 - kStreetShade);
+  }
+  for (double& v : c) v *= shade;
+  return c;
+}
+
 // std::lround of a value clamped to 0..255 (v + 0.5 is exact there from 0.5 up).
 std::uint8_t to_byte(double v) {
   const double c = std::clamp(v, 0.0, 255.0);
@@ -163,6 +235,9 @@ Result<RgbaImage> bake_terrain_colours(const HeightGrid& heights, const TileFoot
   const TexelAxis columns = texel_axis(xs, w.min_x_m, h, w.columns), rows = texel_axis(ys, w.min_y_m, h, w.rows);
   TileNoise fields(xs, 420), woods(xs, 90);
   const RockShare rock_share;
+  const SlopeBand forest_share(kForestSlopeStartDeg, kForestSlopeFullDeg);
+  std::optional<DensityLattice> density;
+  if (options.built_up_per_km2) density.emplace(options.built_up_per_km2, tile, n, spacing);
   RgbaImage image(n, n);
   for (std::uint32_t j = 0; j < n; ++j) {
     fields.start_row(ys[j]);
@@ -182,6 +257,20 @@ Result<RgbaImage> bake_terrain_colours(const HeightGrid& heights, const TileFoot
         colour = tint(z);
         const double rock = rock_share(normal[2]);
         for (int ch = 0; ch < 3; ++ch) colour[ch] += rock * (kRock[ch] - colour[ch]);
+        const double forest = z < kTreeLineM ? forest_share(normal[2]) * (1 - rock) : 0;
+        for (int ch = 0; ch < 3; ++ch) colour[ch] += forest * (kForest[ch] - colour[ch]);
+        if (density) {
+          const double d = density->at(i, j);
+          // Parks, gardens and open ground keep part of the town green (the 420 m noise).
+          const double built = std::clamp((d - kBuiltUpStart) / (kBuiltUpFull - kBuiltUpStart), 0.0, 1.0) *
+                               std::clamp(0.45 + 0.9 * fields.at(i), 0.0, 1.0);
+          if (built > 0) {
+            Rgb town = built_up_colour(d, xs[i], ys[j], spacing);
+            // Roofs and courtyards vary block by block (the 90 m noise): +-15 %.
+            for (double& c : town) c *= 0.85 + 0.30 * woods.at(i);
+            for (int ch = 0; ch < 3; ++ch) colour[ch] += built * (town[ch] - colour[ch]);
+          }
+        }
         // Fields and woods at two scales: +-8% brightness, continuous in the frame.
         const double pattern = 0.92 + 0.10 * fields.at(i) + 0.06 * woods.at(i);
         for (double& c : colour) c *= pattern;

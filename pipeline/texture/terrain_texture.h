@@ -1,7 +1,11 @@
 // A tile's terrain texture, baked from the elevation: hypsometric tint (colour by height), slope
 // shading (steep ground turns to rock) and a hillshade (Lambert, sun from the north-west at 45
 // degrees, the cartographic convention), plus a faint ground pattern that follows the frame's
-// coordinates so it is continuous across tiles and levels.
+// coordinates so it is continuous across tiles and levels. Land cover on top: forest on slopes
+// between 4 and 10 degrees (below the tree line, above the rock band), and, given the culture's
+// building density, town fabric (grey roofs and concrete, with the street grid where texels are
+// fine enough to show it) and villages where the culture places its buildings. What is left is
+// farmland: the runtime lays its field pattern where the colour is bright green or tan.
 //
 // Texel grid: N x N texels whose outermost centres lie on the tile's edges (spacing size/(N-1)),
 // so neighbouring tiles agree on their shared edge. With the build's 257-post tiles and N = 256
@@ -10,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 
 #include "formats/result.h"
 #include "formats/texture_section.h"
@@ -22,6 +27,9 @@ struct TextureOptions {
   std::uint32_t texels_per_side = 256;  // a power of two, 4..4096
   double sun_azimuth_deg = 315;         // clockwise from north
   double sun_elevation_deg = 45;
+  // Buildings per km2 at a point of the frame (the procedural culture's rules); empty: no town.
+  // Sampled on a lattice of 8 texels per tile and interpolated: it must vary smoothly.
+  std::function<double(double x_m, double y_m)> built_up_per_km2;
 };
 
 // A tile's square in the database frame.

@@ -62,21 +62,27 @@ struct Visuals {
 Result<Visuals> make_visuals(const BuildCli& cli, const SurfaceInfo& info) {
   Visuals visuals;
   const FrameExtent extent{info.data_min_x_m, info.data_min_y_m, info.data_max_x_m, info.data_max_y_m};
-  if (!cli.no_texture) {
-    TextureOptions texture;
-    texture.texels_per_side = cli.texture_size;
-    auto texturer = TileTexturer::create(texture, cli.imagery, info.frame, extent);
-    if (!texturer) return texturer.take_error();
-    visuals.texturer = std::move(*texturer);
-  } else if (!cli.imagery.empty()) {
-    return Error{"--imagery needs textures: drop --no-texture"};
-  }
   if (!cli.no_culture) {
     auto culturist = TileCulturist::create(cli.culture, info.frame, extent);
     if (!culturist) return culturist.take_error();
     visuals.culturist = std::move(*culturist);
   } else if (!cli.culture.vector_path.empty() || !cli.culture.city.empty()) {
     return Error{"--culture and --city need culture: drop --no-culture"};
+  }
+  if (!cli.no_texture) {
+    TextureOptions texture;
+    texture.texels_per_side = cli.texture_size;
+    // The ground under procedural buildings is baked as town and villages; a vector file's
+    // buildings have no density to follow.
+    if (visuals.culturist && cli.culture.vector_path.empty())
+      texture.built_up_per_km2 = [rules = visuals.culturist->rules()](double x_m, double y_m) {
+        return building_density_per_km2(rules, x_m, y_m);
+      };
+    auto texturer = TileTexturer::create(texture, cli.imagery, info.frame, extent);
+    if (!texturer) return texturer.take_error();
+    visuals.texturer = std::move(*texturer);
+  } else if (!cli.imagery.empty()) {
+    return Error{"--imagery needs textures: drop --no-texture"};
   }
   return visuals;
 }

@@ -100,7 +100,9 @@ struct PagingConfig {
   std::uint64_t budget_bytes = std::uint64_t{512} << 20;
   PagingPolicy policy = PagingPolicy::kPredictive;
   double max_pixel_error = 2.0;
-  double max_texel_pixels = 4.0;  // a texel over 4 pixels wide looks blurred: the next level is read
+  // A texel wider than this many pixels looks blurred: the next level is read. 6 keeps the
+  // demo's frame time at the texture-less figure (4 cost llvmpipe a third more triangles).
+  double max_texel_pixels = 6.0;
   double prediction_horizon_s = 20;
   int workers = 2;
 };

@@ -195,6 +195,54 @@ TEST(TerrainTexture, SlopesFacingTheSunAreBrighterThanSlopesAway) {
   EXPECT_GT(north_face, 1.12 * south_face) << north_face << " vs " << south_face;
 }
 
+TEST(TerrainTexture, ForestOnModerateSlopesFarmlandOnTheFlat) {
+  const TileFootprint tile{0, 0, 7680};
+  // West half flat at 100 m, east half a 12-degree slope up to the east (0.2126 rise per metre),
+  // facing west: lit more than the flat by the north-western sun, so darker only by its cover.
+  const auto grid = test::sample_tile_grid(tile, 257, [](double x, double) { return x < 3840 ? 100.0 : 100.0 + 0.2126 * (x - 3840); });
+  auto colours = pipeline::bake_terrain_colours(grid, tile, {});
+  ASSERT_TRUE(colours.ok()) << colours.error();
+  const std::uint8_t* flat = colours->at(60, 128);
+  const std::uint8_t* slope = colours->at(200, 128);
+  EXPECT_LT(slope[0] + slope[1] + slope[2], 0.75 * (flat[0] + flat[1] + flat[2])) << "forest is darker than fields";
+  EXPECT_GT(slope[1], slope[0] + 15) << "forest is green";
+  EXPECT_GT(slope[1], slope[2] + 15);
+}
+
+TEST(TerrainTexture, BuiltUpGroundFollowsTheBuildingDensity) {
+  const TileFootprint tile{0, 0, 7680};
+  const auto grid = test::sample_tile_grid(tile, 257, [](double, double) { return 60.0; });
+  pipeline::TextureOptions options;
+  // A town of the culture's kind at the tile's centre: 500 buildings/km2 falling off over 2 km.
+  options.built_up_per_km2 = [](double x, double y) {
+    const double r = std::hypot(x - 3840, y - 3840) / 2000;
+    return 500 * std::exp(-r * r);
+  };
+  auto town = pipeline::bake_terrain_colours(grid, tile, options);
+  auto country = pipeline::bake_terrain_colours(grid, tile, {});
+  ASSERT_TRUE(town.ok() && country.ok());
+  // The centre (1.1 km square, parks included) is grey: far less green than the same ground
+  // without the town.
+  auto greenness = [](const pipeline::RgbaImage& image, std::uint32_t i0, std::uint32_t i1, std::uint32_t j0,
+                      std::uint32_t j1) {
+    double sum = 0;
+    for (std::uint32_t j = j0; j < j1; ++j)
+      for (std::uint32_t i = i0; i < i1; ++i) sum += image.at(i, j)[1] - 0.5 * (image.at(i, j)[0] + image.at(i, j)[2]);
+    return sum / ((i1 - i0) * (j1 - j0));
+  };
+  EXPECT_LT(greenness(*town, 110, 146, 110, 146), 0.4 * greenness(*country, 110, 146, 110, 146));
+  // Streets run every 240 m from the frame's origin, arterials every 960 m: texel column 128
+  // (x = 3855 m, 15 m past an arterial) is darker than column 132 (x = 3976 m, mid-block).
+  auto column_brightness = [&](std::uint32_t i) {
+    double sum = 0;
+    for (std::uint32_t j = 110; j < 146; ++j) sum += town->at(i, j)[0] + town->at(i, j)[1] + town->at(i, j)[2];
+    return sum / 36;
+  };
+  EXPECT_LT(column_brightness(128), 0.85 * column_brightness(132)) << "streets are darker than the blocks";
+  // 6 km from the centre (under 0.01 buildings/km2) the ground is the farmland without a town.
+  for (std::uint32_t c = 0; c < 3; ++c) EXPECT_EQ(town->at(5, 5)[c], country->at(5, 5)[c]);
+}
+
 TEST(TerrainTexture, NeighboursAgreeOnTheirSharedEdge) {
   auto height = [](double x, double y) { return 400 + 300 * std::sin(x / 900) * std::cos(y / 700); };
   const TileFootprint west{0, 0, 7680}, east{7680, 0, 7680};
