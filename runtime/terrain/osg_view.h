@@ -10,7 +10,9 @@
 
 namespace fvss::terrain {
 
-// Fails when `projection` is not a perspective projection.
+// Fails when `projection` is not a perspective projection. When OpenSceneGraph computes near
+// and far itself, the projection's far is last frame's scene depth, not the visibility: set
+// far_m of the result to the application's own view distance.
 Result<paging::ViewCamera> view_camera(const osg::Matrixd& view, const osg::Matrixd& projection,
                                        double viewport_height_px);
 
