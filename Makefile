@@ -47,9 +47,13 @@ test: deps
 # Benchmarks run one at a time so they do not compete for the cores they measure; paging_bench
 # flies the shipped routes over the demo database, so it is built first. The viewer's
 # (first frame with terrain, frame times while flying under Xvfb at 1280x720) fly the demo's
-# database, FLY_BENCH_RUNS times FLY_BENCH_FRAMES frames.
+# database, FLY_BENCH_RUNS times FLY_BENCH_FRAMES frames: the demo's flight at 3000 m (little
+# pages after the first view), then FLY_BENCH_ROUTE, low over the hills, where tiles page in all
+# along (FLY_BENCH_ROUTE_FRAMES frames): its paging frames against the median.
 FLY_BENCH_RUNS   ?= 5
 FLY_BENCH_FRAMES ?= 600
+FLY_BENCH_ROUTE  ?= data/routes/low_level_300m_agl.json
+FLY_BENCH_ROUTE_FRAMES ?= 600
 bench: build
 	$(MAKE) demo-database
 	cmake --build $(BUILD) --target bench -j 1
@@ -58,6 +62,8 @@ bench: build
 bench-fly:
 	$(MAKE) demo-database
 	tests/bench/fly_bench.sh $(FVSS_FLY) $(DEMO_CONFIG) $(DEMO_DB) $(BUILD)/bench-fly $(FLY_BENCH_RUNS) $(FLY_BENCH_FRAMES)
+	tests/bench/fly_bench.sh $(FVSS_FLY) $(DEMO_CONFIG) $(DEMO_DB) $(BUILD)/bench-fly-route $(FLY_BENCH_RUNS) \
+	  $(FLY_BENCH_ROUTE_FRAMES) $(FLY_BENCH_ROUTE)
 
 sanitize: deps
 	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFVSS_SANITIZE=ON $(CMAKE_ARGS)

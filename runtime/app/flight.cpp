@@ -23,10 +23,10 @@ double degrees_0_360(double rad) {
 Result<std::unique_ptr<Flight>> Flight::create(const fdm::Vehicle& vehicle, FlightSetup setup,
                                                fdm::TerrainHeight terrain) {
   fdm::SimulationOptions options = setup.options;
-  options.terrain = std::move(terrain);
+  options.terrain = terrain;
   auto sim = fdm::Simulation::create(vehicle, options);
   if (!sim) return Error{"the flight model: " + sim.error()};
-  std::unique_ptr<Flight> flight(new Flight(std::move(*sim), std::move(setup)));
+  std::unique_ptr<Flight> flight(new Flight(std::move(*sim), std::move(setup), std::move(terrain)));
   if (auto s = flight->reset(); !s) return s.take_error();
   return flight;
 }
@@ -43,6 +43,7 @@ Status Flight::reset() {
 
 void Flight::advance(double elapsed) {
   if (paused_ || !(elapsed > 0)) return;
+  if (terrain_following_agl_m_ && terrain_ && autopilot_engaged() && !crashed()) follow_terrain();
   const double dt = sim_->step_size();
   remainder_s_ += std::min(elapsed, kMaxFrame_s);
   while (remainder_s_ >= dt * (1 - 1e-9)) {
@@ -59,6 +60,16 @@ void Flight::advance(double elapsed) {
       reported_crash_ = out.crashed;
     }
   }
+}
+
+void Flight::follow_terrain() {
+  const fdm::Outputs& o = sim_->outputs();
+  std::optional<double> highest;
+  for (double t = 0; t <= kTerrainLookahead_s; t += 1) {
+    const double north = o.position_ned.x() + o.v_ned.x() * t, east = o.position_ned.y() + o.v_ned.y() * t;
+    if (const auto h = terrain_(north, east)) highest = std::max(highest.value_or(*h), *h);
+  }
+  if (highest) sim_->autopilot().hold_altitude(*highest + *terrain_following_agl_m_);
 }
 
 void Flight::set_pilot_controls(const fdm::Controls& c) {

@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "formats/result.h"
@@ -38,6 +39,11 @@ class Flight {
   void set_autopilot(bool on);
   bool autopilot_engaged() const;
   std::string autopilot_summary() const;  // "off", "ALT 3000 HDG 045 SPD 250", "ROUTE 2/5 ..."
+  // Terrain following: while the autopilot is engaged, its altitude target becomes the highest
+  // ground the terrain knows along the next kTerrainLookahead_s of the track plus `height_agl_m`,
+  // so it climbs before a ridge instead of at it. nullopt: the route's altitudes.
+  void set_terrain_following(std::optional<double> height_agl_m) { terrain_following_agl_m_ = height_agl_m; }
+  static constexpr double kTerrainLookahead_s = 20;
 
   fdm::Pose pose() const;  // interpolated at the carried remainder
   const fdm::Outputs& outputs() { return sim_->outputs(); }
@@ -51,10 +57,14 @@ class Flight {
   void on_step(std::function<void(const fdm::Outputs&)> callback) { on_step_ = std::move(callback); }
 
  private:
-  Flight(std::unique_ptr<fdm::Simulation> sim, FlightSetup setup) : sim_(std::move(sim)), setup_(std::move(setup)) {}
+  Flight(std::unique_ptr<fdm::Simulation> sim, FlightSetup setup, fdm::TerrainHeight terrain)
+      : sim_(std::move(sim)), setup_(std::move(setup)), terrain_(std::move(terrain)) {}
+  void follow_terrain();
 
   std::unique_ptr<fdm::Simulation> sim_;
   FlightSetup setup_;
+  fdm::TerrainHeight terrain_;
+  std::optional<double> terrain_following_agl_m_;
   fdm::Controls pilot_;
   double remainder_s_ = 0;
   bool paused_ = false;

@@ -80,6 +80,7 @@ Result<std::unique_ptr<FlightViewer>> FlightViewer::create(const AppConfig& conf
   auto flight = Flight::create(*vehicle, std::move(*setup), v->terrain_->flight_model_terrain());
   if (!flight) return flight.take_error();
   v->flight_ = std::move(*flight);
+  v->flight_->set_terrain_following(options.terrain_following_agl_m);
   v->controls_ = v->flight_->pilot_controls();
   if (options.record_csv) {
     v->recorder_ = std::make_unique<FlightLog>(formats::GeoFrame(v->terrain_->manifest().frame),
@@ -91,7 +92,10 @@ Result<std::unique_ptr<FlightViewer>> FlightViewer::create(const AppConfig& conf
   }
   v->build_scene(config);
   if (auto s = v->open_window(config); !s) return s.take_error();
-  v->joystick_ = Joystick::open(options.joystick_device);
+  if (auto joystick = Joystick::open(options.joystick_device))
+    v->joystick_ = std::move(*joystick);
+  else if (options.joystick_asked_for && options.warn)
+    options.warn(joystick.error() + "; flying with the keyboard");
   v->set_view(config.view.initial);
   return v;
 }
@@ -226,8 +230,16 @@ Status FlightViewer::screenshot(const std::filesystem::path& path) {
 }
 
 void FlightViewer::update() {
-  keyboard_->update(std::min(wall_dt_, 0.1), controls_);
-  if (joystick_ && !joystick_->poll(controls_)) joystick_.reset();
+  // Held keys move the controls at their rates in the flight's time: the wall time in real time,
+  // the fixed step of a scripted run (so a scripted key press means the same on any machine).
+  keyboard_->update(std::min(pending_flight_dt_, 0.1), controls_);
+  if (joystick_)
+    if (const Status polled = joystick_->poll(controls_); !polled) {
+      if (options_.warn) options_.warn(polled.error() + "; flying with the keyboard");
+      message_ = "joystick unplugged: keyboard only";
+      message_until_s_ = now_s() + 3;
+      joystick_.reset();
+    }
   handle(keyboard_->take());
   flight_->set_pilot_controls(controls_);
   flight_->advance(pending_flight_dt_);

@@ -7,6 +7,7 @@
 
 #include <osg/Group>
 #include <osg/MatrixTransform>
+#include <osgGA/EventQueue>
 #include <osgViewer/Viewer>
 
 #include <filesystem>
@@ -30,9 +31,14 @@
 namespace fvss::app {
 
 struct ViewerOptions {
+  // The joystick, when the device opens; otherwise the keyboard flies alone. A device that
+  // cannot be opened is said (one warning line) only when it was asked for, not for the default.
   std::string joystick_device = "/dev/input/js0";
+  bool joystick_asked_for = false;
   std::filesystem::path screenshot_folder = ".";  // for the screenshot key
   bool record_csv = false;
+  // The autopilot holds this height above the ground ahead (Flight::set_terrain_following).
+  std::optional<double> terrain_following_agl_m;
   // Called with one line per problem the flight meets (tiles that cannot be loaded).
   std::function<void(const std::string&)> warn;
 };
@@ -54,9 +60,15 @@ class FlightViewer {
   // Renders one more frame and writes what it shows (HUD included) as PNG.
   Status screenshot(const std::filesystem::path& path);
 
+  // The window's event queue: keys and mouse events put there are handled in the next frame,
+  // as if they came from the window (tests and remote control drive the viewer through it).
+  osgGA::EventQueue* event_queue() { return viewer_->getEventQueue(); }
+  bool hud_visible() const { return hud_visible_; }
+
   Flight& flight() { return *flight_; }
   const TerrainLayer& terrain() const { return *terrain_; }
   const FlightLog* recorder() const { return recorder_.get(); }
+  bool joystick_connected() const { return joystick_.has_value(); }
   double last_frame_ms() const { return frame_ms_; }
   std::uint64_t frame_count() const { return frames_; }
 

@@ -3,15 +3,19 @@
 #include <fcntl.h>
 #include <linux/joystick.h>
 #include <sys/ioctl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <utility>
 
 namespace fvss::app {
+
+static_assert(sizeof(js_event) == 8, "Joystick::partial_ holds one js_event");
 
 double joystick_axis_value(int raw) {
   constexpr double kDeadZone = 0.05;
@@ -20,19 +24,30 @@ double joystick_axis_value(int raw) {
   return std::copysign((std::abs(v) - kDeadZone) / (1 - kDeadZone), v);
 }
 
-std::optional<Joystick> Joystick::open(const std::string& device) {
+Result<Joystick> Joystick::open(const std::string& device) {
   const int fd = ::open(device.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) return std::nullopt;
+  if (fd < 0) return Error{"joystick " + device + ": " + std::strerror(errno)};
+  struct stat st {};
+  const bool recorded = fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
   char name[128] = "joystick";
   if (ioctl(fd, JSIOCGNAME(sizeof name), name) < 0) std::snprintf(name, sizeof name, "%s", device.c_str());
-  return Joystick(fd, name);
+  return Joystick(fd, device, name, recorded);
 }
 
-Joystick::Joystick(Joystick&& other) noexcept : fd_(other.fd_), name_(std::move(other.name_)) { other.fd_ = -1; }
+Joystick::Joystick(Joystick&& other) noexcept
+    : fd_(other.fd_), device_(std::move(other.device_)), name_(std::move(other.name_)), recorded_(other.recorded_),
+      partial_bytes_(other.partial_bytes_) {
+  std::memcpy(partial_, other.partial_, sizeof partial_);
+  other.fd_ = -1;
+}
 
 Joystick& Joystick::operator=(Joystick&& other) noexcept {
   std::swap(fd_, other.fd_);
+  std::swap(device_, other.device_);
   std::swap(name_, other.name_);
+  std::swap(recorded_, other.recorded_);
+  std::swap(partial_, other.partial_);
+  std::swap(partial_bytes_, other.partial_bytes_);
   return *this;
 }
 
@@ -51,21 +66,37 @@ void Joystick::axis(int number, int value, fdm::Controls& c) {
   }
 }
 
-bool Joystick::poll(fdm::Controls& c) {
+void Joystick::apply(const unsigned char* record, fdm::Controls& c) {
   js_event e;
+  std::memcpy(&e, record, sizeof e);
+  // Initial-state events (JS_EVENT_INIT) carry the current positions: apply them too.
+  const int type = e.type & ~JS_EVENT_INIT;
+  if (type == JS_EVENT_AXIS) axis(e.number, e.value, c);
+  if (type == JS_EVENT_BUTTON && e.number == 0) c.brake_left = c.brake_right = e.value ? 1.0 : 0.0;
+  if (type == JS_EVENT_BUTTON && e.number == 1 && e.value && !(e.type & JS_EVENT_INIT)) c.gear_down = !c.gear_down;
+}
+
+Status Joystick::poll(fdm::Controls& c) {
+  if (fd_ < 0) return Error{"joystick " + device_ + " is closed"};
+  unsigned char buffer[64 * sizeof(js_event)];
   for (;;) {
-    const ssize_t n = ::read(fd_, &e, sizeof e);
-    if (n == sizeof e) {
-      // Initial-state events (JS_EVENT_INIT) carry the current positions: apply them too.
-      const int type = e.type & ~JS_EVENT_INIT;
-      if (type == JS_EVENT_AXIS) axis(e.number, e.value, c);
-      if (type == JS_EVENT_BUTTON && e.number == 0) c.brake_left = c.brake_right = e.value ? 1.0 : 0.0;
-      if (type == JS_EVENT_BUTTON && e.number == 1 && e.value && !(e.type & JS_EVENT_INIT)) c.gear_down = !c.gear_down;
+    std::memcpy(buffer, partial_, partial_bytes_);
+    const ssize_t n = ::read(fd_, buffer + partial_bytes_, sizeof buffer - partial_bytes_);
+    if (n > 0) {
+      const std::size_t bytes = partial_bytes_ + static_cast<std::size_t>(n);
+      std::size_t at = 0;
+      for (; at + sizeof(js_event) <= bytes; at += sizeof(js_event)) apply(buffer + at, c);
+      partial_bytes_ = bytes - at;
+      std::memcpy(partial_, buffer + at, partial_bytes_);
       continue;
     }
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0 && errno == EAGAIN) return true;  // nothing more waiting
-    return n == 0;  // 0: the end of a recorded event file; otherwise unplugged or broken
+    if (n < 0 && errno == EAGAIN) return Ok{};  // nothing more waiting
+    if (n == 0 && recorded_) return Ok{};       // the end of a recorded event file
+    const std::string why = n == 0 ? "its writer closed it" : std::strerror(errno);
+    ::close(fd_);
+    fd_ = -1;
+    return Error{"joystick " + device_ + " is gone (" + why + ")"};
   }
 }
 

@@ -3,14 +3,17 @@
 //   fvss-fly CONFIG.json                                  fly in a window
 //   fvss-fly CONFIG.json --screenshot F --after S         fly S simulated seconds, write F, exit
 //   fvss-fly CONFIG.json --screenshot F --screenshot-views chase,cockpit [--csv FLIGHT.csv]
-//   fvss-fly CONFIG.json --benchmark-frames N --report-json R.json
+//   fvss-fly CONFIG.json --benchmark-frames N --report-json R.json [--frames-csv F.csv]
 //   fvss-fly CONFIG.json --headless --route R.json --report DIR   measure paging (headless_command.h)
+// --route R.json without --headless flies the route's start, autopilot and terrain following in
+// the viewer (any of the modes above).
 //   fvss-fly fdm ...                                     the flight model alone (fdm_command.h)
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -19,6 +22,7 @@
 #include "runtime/app/flight_viewer.h"
 #include "runtime/app/run_modes.h"
 #include "runtime/measure/headless_command.h"
+#include "runtime/measure/route_file.h"
 
 namespace {
 
@@ -30,7 +34,9 @@ struct FlyCli {
   std::string screenshot_views;
   std::string csv;
   std::string report_json;
+  std::string frames_csv;
   std::string joystick = "/dev/input/js0";
+  bool joystick_given = false;
   double after_s = -1;
   double frame_step_s = 1.0 / 30;
   int benchmark_frames = 0;
@@ -72,17 +78,29 @@ int run(const FlyCli& cli) {
     if (auto s = fvss::measure::run_headless_command(*config, measure); !s) return fail(s.error());
     return 0;
   }
-  if (!cli.measure.route.empty()) return fail("--route needs --headless");
+  std::optional<double> terrain_following_agl_m;
+  if (!cli.measure.route.empty()) {
+    auto route = fvss::measure::load_route(*config, cli.measure.route);
+    if (!route) return fail(route.error());
+    if (route->trajectory_csv) return fail(cli.measure.route + ": a recorded trajectory is replayed only with --headless");
+    const fvss::app::ViewMode view = config->view.initial;  // --view stays
+    config = std::move(route->config);
+    config->view.initial = view;
+    terrain_following_agl_m = route->height_agl_m;
+  }
   auto views = parse_views(cli.screenshot_views);
   if (!views) return fail(views.error());
   if (!views->empty() && cli.screenshot.empty()) return fail("--screenshot-views needs --screenshot FILE");
   const bool benchmark = cli.benchmark_frames > 0;
   if (benchmark && cli.report_json.empty()) return fail("--benchmark-frames needs --report-json FILE");
+  if (!benchmark && !cli.frames_csv.empty()) return fail("--frames-csv needs --benchmark-frames N");
   const bool scripted = !cli.screenshot.empty() || cli.after_s >= 0;
 
   fvss::app::ViewerOptions options;
   options.joystick_device = cli.joystick;
+  options.joystick_asked_for = cli.joystick_given;
   options.record_csv = !cli.csv.empty();
+  options.terrain_following_agl_m = terrain_following_agl_m;
   // The pager's lines already begin with "warning: ".
   options.warn = [](const std::string& line) {
     const bool labelled = line.rfind("warning: ", 0) == 0;
@@ -93,7 +111,9 @@ int run(const FlyCli& cli) {
 
   fvss::Status status = fvss::Ok{};
   if (benchmark) {
-    status = fvss::app::run_benchmark(**viewer, {cli.benchmark_frames, cli.report_json});
+    fvss::app::BenchmarkRun run{cli.benchmark_frames, cli.report_json, std::nullopt};
+    if (!cli.frames_csv.empty()) run.frames_csv = cli.frames_csv;
+    status = fvss::app::run_benchmark(**viewer, run);
   } else if (scripted) {
     fvss::app::ScriptedRun run;
     run.after_s = std::max(cli.after_s, 0.0);
@@ -130,10 +150,11 @@ int main(int argc, char** argv) {
   app.add_option("--benchmark-frames", cli.benchmark_frames, "Fly this many frames in real time and report")
       ->check(CLI::PositiveNumber);
   app.add_option("--report-json", cli.report_json, "Where --benchmark-frames writes its figures");
-  app.add_option("--joystick", cli.joystick, "Joystick device (default /dev/input/js0; absent is fine)");
+  app.add_option("--frames-csv", cli.frames_csv, "--benchmark-frames: one row per frame (times, paging activity)");
+  app.add_option("--joystick", cli.joystick, "Joystick device (default /dev/input/js0, quietly absent; a named one that cannot be opened is a warning)");
   app.add_flag("--headless", cli.headless, "Measure paging on a scripted route, without a display");
   fvss::measure::HeadlessCli& m = cli.measure;
-  app.add_option("--route", m.route, "Headless: the route to fly (data/routes/*.json)");
+  app.add_option("--route", m.route, "A route to fly (data/routes/*.json): measured with --headless, else in the viewer");
   app.add_option("--report", m.report, "Headless: write CSV, JSON summary and PNG plots into this folder");
   app.add_option("--pager", m.pager, "Headless: predictive or reactive (default: the configuration's)");
   app.add_option("--budget", m.budget, "Headless: memory budget in bytes, or with K, M, G (default: the configuration's)");
@@ -157,5 +178,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (fdm.selected()) return fdm.run();
+  cli.joystick_given = app.count("--joystick") > 0;
   return run(cli);
 }

@@ -32,6 +32,7 @@ Status run_scripted(FlightViewer& viewer, const ScriptedRun& run);
 struct BenchmarkRun {
   int frames = 600;
   std::filesystem::path report_json;
+  std::optional<std::filesystem::path> frames_csv;  // one row per frame: its times and paging
 };
 
 Status run_benchmark(FlightViewer& viewer, const BenchmarkRun& run);

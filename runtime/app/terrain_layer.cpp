@@ -70,6 +70,10 @@ TerrainStatus TerrainLayer::status() const {
   TerrainStatus t;
   t.tiles_resident = s.tiles_resident;
   t.tiles_loading = s.in_flight + s.tiles_compiling;
+  t.tiles_decoding = s.in_flight;
+  t.tiles_compiling = s.tiles_compiling;
+  t.tiles_admitted = scene_->last_update().admitted;
+  t.merged = scene_->last_update().merged;
   for (std::size_t q : s.queued) t.tiles_queued += q;
   t.tiles_drawn = s.tiles_drawn;
   t.resident_bytes = s.resident_bytes();

@@ -27,6 +27,12 @@ namespace fvss::app {
 
 struct TerrainStatus {
   std::size_t tiles_resident = 0, tiles_loading = 0, tiles_queued = 0, tiles_drawn = 0;
+  // tiles_loading's two stages: read and decoded on a worker, and resident waiting for their GL
+  // objects (compiled incrementally in the draw).
+  std::size_t tiles_decoding = 0, tiles_compiling = 0;
+  // The last update: loads taken in, and whether the drawn set changed (merged into the scene).
+  std::size_t tiles_admitted = 0;
+  bool merged = false;
   std::uint64_t resident_bytes = 0;
   std::uint64_t tiles_failed = 0;
   bool view_complete = false;  // every tile the view needs is drawn at its required error

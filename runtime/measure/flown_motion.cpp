@@ -13,15 +13,10 @@ paging::Vec3 db_from_ned(const Eigen::Vector3d& ned) { return {ned.y(), ned.x(),
 
 class FlownMotion final : public AircraftMotion {
  public:
-  FlownMotion(std::unique_ptr<app::Flight> flight, std::shared_ptr<const paging::TerrainHeightQuery> heights,
-              std::optional<double> height_agl_m, bool until_route_complete)
-      : flight_(std::move(flight)), heights_(std::move(heights)), height_agl_m_(height_agl_m),
-        until_route_complete_(until_route_complete) {}
+  FlownMotion(std::unique_ptr<app::Flight> flight, bool until_route_complete)
+      : flight_(std::move(flight)), until_route_complete_(until_route_complete) {}
 
-  void advance(double dt_s) override {
-    if (height_agl_m_) follow_terrain();
-    flight_->advance(dt_s);
-  }
+  void advance(double dt_s) override { flight_->advance(dt_s); }
 
   AircraftState state() override {
     const fdm::Outputs& o = flight_->outputs();
@@ -50,22 +45,7 @@ class FlownMotion final : public AircraftMotion {
   }
 
  private:
-  // The highest ground known along the next kTerrainLookahead_s of the track, plus the height:
-  // the autopilot climbs before a ridge instead of at it.
-  void follow_terrain() {
-    const AircraftState s = state();
-    const paging::Vec3 v{s.velocity_db.x, s.velocity_db.y, 0};
-    std::optional<double> highest;
-    for (double t = 0; t <= kTerrainLookahead_s; t += 1) {
-      const paging::Vec3 p = s.position_db + v * t;
-      if (const auto h = heights_->height_at(p.x, p.y)) highest = std::max(highest.value_or(h->ground.height_m), h->ground.height_m);
-    }
-    if (highest) flight_->simulation().autopilot().hold_altitude(*highest + *height_agl_m_);
-  }
-
   std::unique_ptr<app::Flight> flight_;
-  std::shared_ptr<const paging::TerrainHeightQuery> heights_;
-  std::optional<double> height_agl_m_;
   bool until_route_complete_;
 };
 
@@ -85,9 +65,9 @@ Result<std::unique_ptr<AircraftMotion>> make_flown_motion(const HeadlessRoute& r
   };
   auto flight = app::Flight::create(*vehicle, std::move(*setup), std::move(terrain));
   if (!flight) return flight.take_error();
+  (*flight)->set_terrain_following(route.height_agl_m);
   const bool until_complete = !route.duration_s && !config.autopilot.route.empty();
-  return std::unique_ptr<AircraftMotion>(
-      new FlownMotion(std::move(*flight), std::move(heights), route.height_agl_m, until_complete));
+  return std::unique_ptr<AircraftMotion>(new FlownMotion(std::move(*flight), until_complete));
 }
 
 }  // namespace fvss::measure

@@ -1,10 +1,11 @@
-// A measurement route (format "fvss-route-1", data/routes/README.md): what a headless run flies
-// over the config's database. Its "initial" and "autopilot" sections are the config's own
+// A measurement route (format "fvss-route-1", data/routes/README.md): what a headless run (or
+// the viewer, given --route) flies over the config's database. Its "initial" and "autopilot" sections are the config's own
 // (app_config.h), parsed by the config's parser, and replace the config's; the route adds:
 //   "duration_s"          simulated seconds to fly (default: until the autopilot's route is
 //                         complete, at most kMaxRouteDuration_s)
 //   "terrain_following"   {"height_agl_m": 300}: the autopilot's altitude target becomes the
-//                         highest known ground along the next kTerrainLookahead_s plus this height
+//                         highest known ground along the next 20 s of track plus this height
+//                         (app::Flight::set_terrain_following)
 //   "trajectory_csv"      a recorded flight (the CSV of fvss-fly --csv) replayed instead of flown
 // A bad route is one error naming the route file and the field.
 #pragma once
@@ -20,7 +21,6 @@ namespace fvss::measure {
 
 inline constexpr const char* kRouteFormat = "fvss-route-1";
 inline constexpr double kMaxRouteDuration_s = 3600;
-inline constexpr double kTerrainLookahead_s = 20;
 
 struct HeadlessRoute {
   std::string name;

@@ -104,6 +104,7 @@ void TerrainScene::set_incremental_compile(osgUtil::IncrementalCompileOperation*
 
 void TerrainScene::update(const paging::PagingFrame& frame) {
   pager_->update(frame);
+  last_update_ = {pager_->admitted().size(), false};
   start_compiling(pager_->admitted());
   merge(pager_->drawn());
 }
@@ -130,6 +131,7 @@ void TerrainScene::merge(const std::vector<formats::TileKey>& drawn) {
   root_->removeChildren(0, root_->getNumChildren());
   for (const formats::TileKey& key : drawn) root_->addChild(payload_of(*pager_, key)->node());
   attached_ = drawn;
+  last_update_.merged = true;
 }
 
 }  // namespace fvss::terrain

@@ -45,6 +45,14 @@ class TerrainScene {
   // Pages and merges; the only call that changes root()'s children.
   void update(const paging::PagingFrame& frame);
 
+  // What the last update() did to the scene: the loads it took in (decoded on a worker, now
+  // resident and handed to the GL compilation) and whether root()'s children changed.
+  struct UpdateActivity {
+    std::size_t admitted = 0;
+    bool merged = false;
+  };
+  const UpdateActivity& last_update() const { return last_update_; }
+
   const formats::Manifest& manifest() const { return manifest_; }
   const paging::PagerStats& stats() const { return pager_->stats(); }
   const paging::Pager& pager() const { return *pager_; }
@@ -63,6 +71,7 @@ class TerrainScene {
   osg::ref_ptr<osg::StateSet> surface_;  // every tile's surface shading (terrain_shading.h)
   osg::ref_ptr<osgUtil::IncrementalCompileOperation> compile_;
   std::vector<formats::TileKey> attached_;  // root_'s children, in order
+  UpdateActivity last_update_;
 };
 
 }  // namespace fvss::terrain

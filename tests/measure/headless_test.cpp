@@ -218,7 +218,7 @@ TEST(Headless, BadInvocationsAreOneClearError) {
   std::ofstream(stale / "summary.json") << "{}";
   const std::pair<std::vector<std::string>, std::string> cases[] = {
       {{config.string(), "--headless"}, "--headless needs --route"},
-      {{config.string(), "--route", hills.route_file.string()}, "--route needs --headless"},
+      {{config.string(), "--route", bad_route.string()}, "bad.json: duration_s"},  // in the viewer
       {{config.string(), "--headless", "--route", bad_route.string(), "--report", stale.string()}, "bad.json: duration_s"},
       {{config.string(), "--headless", "--route", (hills.dir / "absent.json").string()}, "absent.json"},
       {{config.string(), "--headless", "--route", hills.route_file.string(), "--pager", "lazy"}, "--pager: 'lazy'"},
