@@ -16,7 +16,6 @@
 
 #include "formats/database.h"
 #include "formats/tile_key.h"
-#include "tests/app/hills_database.h"
 #include "tests/app/image_regions.h"
 #include "tests/support/hills_grid.h"
 #include "tests/support/process.h"
@@ -27,7 +26,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path& database() { return hills_database(); }
+// The hills grid at 3 arc-second posts, 16.6 x 16.7 km.
+fs::path write_hills(const fs::path& dir) { return write_hills_grid(dir, {241, 181, 123.3, 41.75}); }
+
+// Each test builds its own (ctest runs every test in its own process, in parallel): 1 s.
+const fs::path& database() {
+  static const fs::path db = [] {
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const fs::path dir = scratch_dir("fly_database_" + test);
+    const auto r = run_process(FVSS_DB_EXE, {"build", write_hills(dir).string(), "--source-crs", "EPSG:4326",
+                                             "--spacing", "40", "-o", (dir / "hills").string(), "-q"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return dir / "hills";
+  }();
+  return db;
+}
 
 std::string vehicle() { return std::string(FVSS_SOURCE_DIR) + "/data/aircraft/kitty_hawk_500.json"; }
 

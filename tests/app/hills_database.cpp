@@ -17,7 +17,7 @@ const fs::path& hills_database() {
     const fs::path dir = scratch_dir("fly_database_" + test);
     const fs::path grid = write_hills_grid(dir, {241, 181, 123.3, 41.75});
     const auto r = run_process(FVSS_DB_EXE, {"build", grid.string(), "--source-crs", "EPSG:4326", "--spacing", "40",
-                                             "-o", (dir / "hills").string(), "-q"});
+                                             "--no-culture", "-o", (dir / "hills").string(), "-q"});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return dir / "hills";
   }();

@@ -1,5 +1,7 @@
-// The small database the viewer's tests fly over: fvss-db's build of the hills grid
-// (tests/support/hills_grid.h) at 3 arc-second posts, 16.6 x 16.7 km, 40 m spacing.
+// The small database the viewer's input tests fly over: fvss-db's build of the hills grid
+// (tests/support/hills_grid.h) at 3 arc-second posts, 16.6 x 16.7 km, 40 m spacing, without
+// culture: the keys need terrain under the aircraft, not trees, whose billboards' overdraw
+// costs llvmpipe seconds in some frames.
 #pragma once
 
 #include <filesystem>

@@ -218,19 +218,19 @@ TEST(ViewerInput, PauseFreezesTheSimulatedTime) {
   auto v = open_viewer(kLevelStart);
   ASSERT_TRUE(v);
   FlightViewer& f = *v->viewer;
-  frames(f, 10);
+  frames(f, 3);
   tap(f, 'p');
   ASSERT_TRUE(f.flight().paused());
   const double t = f.flight().time();
   const Eigen::Vector3d position = f.flight().outputs().position_ned;
-  frames(f, 30);
+  frames(f, 5);
   EXPECT_EQ(f.flight().time(), t);
   EXPECT_EQ(f.flight().outputs().position_ned, position);
   tap(f, 'P');
   EXPECT_FALSE(f.flight().paused());
-  frames(f, 30);
+  frames(f, 5);
   // The unpausing tap flies both its frames.
-  EXPECT_NEAR(f.flight().time(), t + 32 * kFrame_s, 2 * f.flight().step_size());
+  EXPECT_NEAR(f.flight().time(), t + 7 * kFrame_s, 2 * f.flight().step_size());
 }
 
 TEST(ViewerInput, ResetRestoresTheInitialState) {
