@@ -86,14 +86,14 @@ std::vector<double> flying_ms(const std::vector<FrameSample>& frames, Keep keep)
 Status write_frames_csv(const std::vector<FrameSample>& frames, const std::filesystem::path& path) {
   report::CsvTable t({"frame", "flying", "frame_ms", "frame_cpu_ms", "flight_time_s", "height_agl_m", "paging",
                       "tiles_decoding", "tiles_admitted", "tiles_compiling", "merged", "tiles_drawn", "tiles_resident",
-                      "tiles_queued"});
+                      "tiles_queued", "pager_update_ms"});
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const FrameSample& f = frames[i];
     const TerrainStatus& s = f.terrain;
     const double row[] = {double(i), double(f.flying), f.ms, f.cpu_ms, f.flight_time_s, f.height_agl_m,
                           double(f.paging()), double(s.tiles_decoding), double(s.tiles_admitted),
                           double(s.tiles_compiling), double(s.merged), double(s.tiles_drawn),
-                          double(s.tiles_resident), double(s.tiles_queued)};
+                          double(s.tiles_resident), double(s.tiles_queued), s.pager_update_ms};
     t.add_row(row);
   }
   return t.write(path);

@@ -74,6 +74,7 @@ TerrainStatus TerrainLayer::status() const {
   t.tiles_compiling = s.tiles_compiling;
   t.tiles_admitted = scene_->last_update().admitted;
   t.merged = scene_->last_update().merged;
+  t.pager_update_ms = s.update_time_s * 1000;
   for (std::size_t q : s.queued) t.tiles_queued += q;
   t.tiles_drawn = s.tiles_drawn;
   t.resident_bytes = s.resident_bytes();

@@ -33,6 +33,7 @@ struct TerrainStatus {
   // The last update: loads taken in, and whether the drawn set changed (merged into the scene).
   std::size_t tiles_admitted = 0;
   bool merged = false;
+  double pager_update_ms = 0;  // the last update's own wall time (selection, admissions, queue)
   std::uint64_t resident_bytes = 0;
   std::uint64_t tiles_failed = 0;
   bool view_complete = false;  // every tile the view needs is drawn at its required error

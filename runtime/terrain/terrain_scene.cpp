@@ -1,6 +1,7 @@
 #include "runtime/terrain/terrain_scene.h"
 
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 
 #include "runtime/scene/tile_visuals.h"
@@ -19,6 +20,9 @@ class RenderPayload final : public paging::TilePayload {
   void mark_compiled() { compiled_.store(true, std::memory_order_release); }
   osg::MatrixTransform* node() const { return node_.get(); }
   bool textured() const { return textured_; }
+  // Shaded and handed to the compile operation (update thread only): a key queued twice (evicted
+  // and admitted again while it waited) is prepared once.
+  bool prepared = false;
 
  private:
   osg::ref_ptr<osg::MatrixTransform> node_;
@@ -105,14 +109,31 @@ void TerrainScene::set_incremental_compile(osgUtil::IncrementalCompileOperation*
 void TerrainScene::update(const paging::PagingFrame& frame) {
   pager_->update(frame);
   last_update_ = {pager_->admitted().size(), false};
-  start_compiling(pager_->admitted());
+  const std::vector<formats::TileKey>& admitted = pager_->admitted();
+  to_compile_.insert(to_compile_.end(), admitted.begin(), admitted.end());
+  start_compiling();
   merge(pager_->drawn());
 }
 
-void TerrainScene::start_compiling(const std::vector<formats::TileKey>& admitted) {
-  for (const formats::TileKey& key : admitted) {
+// Preparing a tile for the GL (its shading state, and the compile operation's walk of its
+// subgraph, culture included) takes milliseconds on the update thread: a burst of admissions
+// prepared in one frame makes that frame twice as long as its neighbours. So one tile a frame,
+// more while under kCompileStartBudget_s; the rest wait (still resident, not yet drawn).
+void TerrainScene::start_compiling() {
+  constexpr double kCompileStartBudget_s = 0.003;
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t started = 0;
+  while (!to_compile_.empty()) {
+    if (started > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > kCompileStartBudget_s)
+      break;
+    const formats::TileKey key = to_compile_.front();
+    to_compile_.pop_front();
     const paging::LoadedTile* loaded = pager_->tile(key);
+    if (!loaded) continue;  // evicted while it waited
     auto payload = std::static_pointer_cast<RenderPayload>(loaded->payload);
+    if (payload->prepared) continue;
+    payload->prepared = true;
+    ++started;
     // Here, on the update thread: the shared surface state's parent list is not thread-safe.
     shade_tile(*payload->node(), *loaded->tile, payload->textured(), surface_.get());
     if (!compile_ || !compile_->isActive()) {

@@ -12,6 +12,7 @@
 #include <osg/ref_ptr>
 #include <osgUtil/IncrementalCompileOperation>
 
+#include <deque>
 #include <filesystem>
 #include <memory>
 
@@ -61,7 +62,7 @@ class TerrainScene {
 
  private:
   class RenderingLoader;
-  void start_compiling(const std::vector<formats::TileKey>& admitted);
+  void start_compiling();
   void merge(const std::vector<formats::TileKey>& drawn);
 
   formats::Manifest manifest_;
@@ -71,6 +72,7 @@ class TerrainScene {
   osg::ref_ptr<osg::StateSet> surface_;  // every tile's surface shading (terrain_shading.h)
   osg::ref_ptr<osgUtil::IncrementalCompileOperation> compile_;
   std::vector<formats::TileKey> attached_;  // root_'s children, in order
+  std::deque<formats::TileKey> to_compile_;  // admitted, not yet handed to the GL
   UpdateActivity last_update_;
 };
 
