@@ -14,7 +14,7 @@ namespace {
 using Rgb = std::array<float, 3>;
 
 // Crop albedos as the pattern stores them (display 0..1, before the sun's light): young and
-// mature crops, maize, ripening wheat, ploughed soil, stubble, fresh rice; with their shares.
+// mature crops, maize, ripening wheat, ploughed soil, harvested stalks, fresh rice; with their shares.
 struct Crop {
   Rgb colour;
   float share;
