@@ -2,6 +2,7 @@
 # exporters, the validator, and the fvss-db tool.
 add_library(fvss_pipeline
   ingest/atomic_output.cpp
+  ingest/crs_transforms.cpp
   ingest/dem_convert.cpp
   ingest/dted_cells.cpp
   ingest/fractal_detail.cpp

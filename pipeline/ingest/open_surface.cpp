@@ -42,20 +42,20 @@ struct Prepared {
 };
 
 Result<Prepared> prepare_sources(const std::vector<SourceGeoref>& georefs, const Region& region,
-                                 const DetailOptions& detail) {
+                                 const DetailOptions& detail, CrsTransforms& transforms) {
   Prepared p;
   for (std::size_t i = 0; i < georefs.size(); ++i) {
-    auto plan = plan_source(georefs[i], region, static_cast<int>(i), detail);
+    auto plan = plan_source(georefs[i], region, static_cast<int>(i), detail, transforms);
     if (!plan) return plan.take_error();
     if (!plan->has_value()) continue;
-    auto sampler = SourceSampler::open(std::move(plan->value()), region.frame_srs);
+    auto sampler = SourceSampler::open(std::move(plan->value()), region.frame_srs, transforms);
     if (!sampler) return sampler.take_error();
     const SourcePlan& sp = (*sampler)->plan();
     if (sp.stats.valid == 0) {
       ++p.empty_sources;
       continue;
     }
-    auto foot = footprint_in_frame(sp, sp.inner, region.frame_srs);
+    auto foot = footprint_in_frame(sp, sp.inner, region.frame_srs, transforms);
     if (!foot) return foot.take_error();
     const FrameBox covered = intersect(*foot, region.box);
     if (covered.empty()) continue;
@@ -126,9 +126,10 @@ Result<std::unique_ptr<ElevationSurface>> open_surface(const SurfaceOptions& opt
   if (!files) return files.take_error();
   auto georefs = describe_all(*files, options.source_crs);
   if (!georefs) return georefs.take_error();
-  auto region = choose_region(options, *georefs);
+  CrsTransforms transforms;
+  auto region = choose_region(options, *georefs, transforms);
   if (!region) return region.take_error();
-  auto prepared = prepare_sources(*georefs, *region, options.detail);
+  auto prepared = prepare_sources(*georefs, *region, options.detail, transforms);
   if (!prepared) return prepared.take_error();
   auto info = describe_surface(*region, *prepared);
   if (!info) return info.take_error();

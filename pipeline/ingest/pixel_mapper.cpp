@@ -10,14 +10,16 @@
 namespace fvss::pipeline {
 
 Result<PixelMapper> PixelMapper::create(const SourceGeoref& source, const OGRSpatialReference& frame,
-                                        double reference_lon_deg, double crop_col, double crop_row) {
+                                        CrsTransforms& transforms, double reference_lon_deg, double crop_col,
+                                        double crop_row) {
   OGRSpatialReference src;
   if (src.importFromWkt(source.crs_wkt.c_str()) != OGRERR_NONE)
     return Error{source.path + ": its coordinate system cannot be read back"};
   src.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   PixelMapper m;
-  m.to_source_.reset(OGRCreateCoordinateTransformation(&frame, &src));
-  if (!m.to_source_) return Error{source.path + ": no transformation from the frame to its coordinate system"};
+  auto to_source = transforms.between(frame, src);
+  if (!to_source) return Error{source.path + ": no transformation from the frame to its coordinate system"};
+  m.to_source_ = std::move(to_source.value());
   double inv[6];
   if (!GDALInvGeoTransform(const_cast<double*>(source.geotransform.data()), inv))
     return Error{source.path + ": its geotransform cannot be inverted"};
@@ -26,6 +28,18 @@ Result<PixelMapper> PixelMapper::create(const SourceGeoref& source, const OGRSpa
   m.reference_lon_deg_ = reference_lon_deg;
   m.crop_col_ = crop_col;
   m.crop_row_ = crop_row;
+  return m;
+}
+
+Result<PixelMapper> PixelMapper::clone() const {
+  PixelMapper m;
+  m.to_source_.reset(to_source_->Clone());
+  if (!m.to_source_) return Error{"the frame-to-source transformation could not be copied"};
+  m.inverse_gt_ = inverse_gt_;
+  m.geographic_ = geographic_;
+  m.reference_lon_deg_ = reference_lon_deg_;
+  m.crop_col_ = crop_col_;
+  m.crop_row_ = crop_row_;
   return m;
 }
 

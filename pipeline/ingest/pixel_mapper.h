@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "formats/result.h"
+#include "pipeline/ingest/crs_transforms.h"
 #include "pipeline/ingest/source_georef.h"
 
 class OGRSpatialReference;
@@ -37,7 +38,10 @@ class PixelMapper {
  public:
   // `reference_lon_deg`: geographic sources bring every longitude to within 180 degrees of it.
   static Result<PixelMapper> create(const SourceGeoref& source, const OGRSpatialReference& frame,
-                                    double reference_lon_deg, double crop_col, double crop_row);
+                                    CrsTransforms& transforms, double reference_lon_deg, double crop_col,
+                                    double crop_row);
+  // The same mapping with a transformation of its own (for another thread).
+  Result<PixelMapper> clone() const;
   PixelMapper(PixelMapper&&) noexcept;
   PixelMapper& operator=(PixelMapper&&) noexcept;
   ~PixelMapper();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include "pipeline/ingest/local_frame.h"
 
@@ -27,14 +28,45 @@ Result<OGRSpatialReference> srs_of(const SourceGeoref& g) {
   return s;
 }
 
-Result<FrameBox> transform_box(const OGRSpatialReference& from, const OGRSpatialReference& to, const FrameBox& b,
-                               const std::string& what) {
-  std::unique_ptr<OGRCoordinateTransformation> ct(OGRCreateCoordinateTransformation(&from, &to));
-  FrameBox out;
-  if (!ct || !ct->TransformBounds(b.min_x, b.min_y, b.max_x, b.max_y, &out.min_x, &out.min_y, &out.max_x, &out.max_y,
-                                  kDensify) ||
-      !std::isfinite(out.min_x) || !std::isfinite(out.max_y))
-    return Error{what + " cannot be placed in the target coordinate system"};
+// The box around a box's image: its edges densified (a straight edge of one CRS is a curve in
+// another). A longitude target keeps the image's longitudes within 180 degrees of its centre's,
+// so a box across the antimeridian stays one box, and takes in a pole that lies inside the box.
+// (OGR's TransformBounds does the same but searches PROJ's database for two more
+// transformations on every call, a tenth of a second before any tile can start.)
+Result<FrameBox> transform_box(CrsTransforms& transforms, const OGRSpatialReference& from, const OGRSpatialReference& to,
+                               const FrameBox& b, const std::string& what) {
+  const Error unplaceable{what + " cannot be placed in the target coordinate system"};
+  auto ct = transforms.between(from, to);
+  if (!ct) return unplaceable;
+  std::vector<double> xs{0.5 * (b.min_x + b.max_x)}, ys{0.5 * (b.min_y + b.max_y)};
+  for (int side = 0; side < 4; ++side)
+    for (int i = 0; i < kDensify; ++i) {
+      const double t = static_cast<double>(i) / kDensify;
+      const double x = side == 0 ? b.min_x + t * (b.max_x - b.min_x) : side == 1 ? b.max_x
+                       : side == 2 ? b.max_x - t * (b.max_x - b.min_x) : b.min_x;
+      const double y = side == 0 ? b.min_y : side == 1 ? b.min_y + t * (b.max_y - b.min_y)
+                       : side == 2 ? b.max_y : b.max_y - t * (b.max_y - b.min_y);
+      xs.push_back(x);
+      ys.push_back(y);
+    }
+  std::vector<int> ok(xs.size(), 0);
+  (*ct)->Transform(static_cast<int>(xs.size()), xs.data(), ys.data(), nullptr, ok.data());
+  if (!ok[0] || !std::isfinite(xs[0]) || !std::isfinite(ys[0])) return unplaceable;
+  const bool longitudes = to.IsGeographic();
+  FrameBox out{INFINITY, INFINITY, -INFINITY, -INFINITY};
+  for (std::size_t k = 1; k < xs.size(); ++k) {
+    if (!ok[k] || !std::isfinite(xs[k]) || !std::isfinite(ys[k])) return unplaceable;
+    const double x = longitudes ? xs[k] - 360.0 * std::round((xs[k] - xs[0]) / 360.0) : xs[k];
+    out = {std::min(out.min_x, x), std::min(out.min_y, ys[k]), std::max(out.max_x, x), std::max(out.max_y, ys[k])};
+  }
+  if (longitudes) {
+    std::unique_ptr<OGRCoordinateTransformation> back((*ct)->GetInverse());
+    for (double pole_lat : {90.0, -90.0}) {
+      double x = xs[0], y = pole_lat;
+      if (back && back->Transform(1, &x, &y) && x > b.min_x && x < b.max_x && y > b.min_y && y < b.max_y)
+        out = {xs[0] - 180.0, std::min(out.min_y, pole_lat), xs[0] + 180.0, std::max(out.max_y, pole_lat)};
+    }
+  }
   return out;
 }
 
@@ -56,7 +88,7 @@ FrameBox unite(const FrameBox& a, const FrameBox& b) {
   return {std::min(a.min_x, b.min_x), std::min(a.min_y, b.min_y), std::max(a.max_x, b.max_x), std::max(a.max_y, b.max_y)};
 }
 
-Result<FrameBox> sources_geographic_extent(const std::vector<SourceGeoref>& sources) {
+Result<FrameBox> sources_geographic_extent(const std::vector<SourceGeoref>& sources, CrsTransforms& transforms) {
   const OGRSpatialReference geo = wgs84();
   FrameBox all;
   for (const SourceGeoref& g : sources) {
@@ -64,7 +96,7 @@ Result<FrameBox> sources_geographic_extent(const std::vector<SourceGeoref>& sour
       return Error{g.path + " covers the whole globe: give the region with --bounds W,S,E,N"};
     auto srs = srs_of(g);
     if (!srs) return srs.take_error();
-    auto box = transform_box(*srs, geo, raster_box(g), g.path);
+    auto box = transform_box(transforms, *srs, geo, raster_box(g), g.path);
     if (!box) return box.take_error();
     all = unite(all, *box);
   }
@@ -79,19 +111,19 @@ Result<formats::Frame> frame_for(const SurfaceOptions& options, double lat, doub
   return local_tmerc_frame(lat, lon);
 }
 
-Status finish_region(Region& r) {
+Status finish_region(Region& r, CrsTransforms& transforms) {
   if (r.box.empty() || !std::isfinite(r.box.min_x) || !std::isfinite(r.box.max_y))
     return Error{"the region is empty in the frame"};
   const OGRSpatialReference geo = wgs84();
-  std::unique_ptr<OGRCoordinateTransformation> ct(OGRCreateCoordinateTransformation(&r.frame_srs, &geo));
+  auto ct = transforms.between(r.frame_srs, geo);
   double x = 0.5 * (r.box.min_x + r.box.max_x), y = 0.5 * (r.box.min_y + r.box.max_y);
-  if (!ct || !ct->Transform(1, &x, &y)) return Error{"the region's centre has no geographic position"};
+  if (!ct || !(*ct)->Transform(1, &x, &y)) return Error{"the region's centre has no geographic position"};
   r.centre_lon_deg = x;
   r.centre_lat_deg = y;
   return Ok{};
 }
 
-Result<Region> region_from_bounds(const SurfaceOptions& options, const RegionBounds& b) {
+Result<Region> region_from_bounds(const SurfaceOptions& options, const RegionBounds& b, CrsTransforms& transforms) {
   Region r;
   const FrameBox given{b.min_x, b.min_y, b.max_x, b.max_y};
   if (b.crs == "frame") {
@@ -105,7 +137,7 @@ Result<Region> region_from_bounds(const SurfaceOptions& options, const RegionBou
     if (!bsrs) return bsrs.take_error();
     FrameBox geo_box = given;
     if (!bsrs->IsGeographic()) {
-      auto t = transform_box(*bsrs, wgs84(), given, "--bounds");
+      auto t = transform_box(transforms, *bsrs, wgs84(), given, "--bounds");
       if (!t) return t.take_error();
       geo_box = *t;
     }
@@ -114,22 +146,23 @@ Result<Region> region_from_bounds(const SurfaceOptions& options, const RegionBou
     r.frame = *f;
     auto fs = frame_srs(r.frame);
     if (!fs) return fs.take_error();
-    auto box = transform_box(*bsrs, *fs, given, "--bounds");
+    auto box = transform_box(transforms, *bsrs, *fs, given, "--bounds");
     if (!box) return box.take_error();
     r.box = *box;
   }
   auto fs = frame_srs(r.frame);
   if (!fs) return fs.take_error();
   r.frame_srs = *fs;
-  if (Status st = finish_region(r); !st) return st.take_error();
+  if (Status st = finish_region(r, transforms); !st) return st.take_error();
   return r;
 }
 
 }  // namespace
 
-Result<Region> choose_region(const SurfaceOptions& options, const std::vector<SourceGeoref>& sources) {
-  if (options.bounds) return region_from_bounds(options, *options.bounds);
-  auto extent = sources_geographic_extent(sources);
+Result<Region> choose_region(const SurfaceOptions& options, const std::vector<SourceGeoref>& sources,
+                             CrsTransforms& transforms) {
+  if (options.bounds) return region_from_bounds(options, *options.bounds, transforms);
+  auto extent = sources_geographic_extent(sources, transforms);
   if (!extent) return extent.take_error();
   Region r;
   auto f = frame_for(options, 0.5 * (extent->min_y + extent->max_y), 0.5 * (extent->min_x + extent->max_x));
@@ -141,11 +174,11 @@ Result<Region> choose_region(const SurfaceOptions& options, const std::vector<So
   for (const SourceGeoref& g : sources) {
     auto srs = srs_of(g);
     if (!srs) return srs.take_error();
-    auto box = transform_box(*srs, r.frame_srs, raster_box(g), g.path);
+    auto box = transform_box(transforms, *srs, r.frame_srs, raster_box(g), g.path);
     if (!box) return box.take_error();
     r.box = unite(r.box, *box);
   }
-  if (Status st = finish_region(r); !st) return st.take_error();
+  if (Status st = finish_region(r, transforms); !st) return st.take_error();
   return r;
 }
 
@@ -177,14 +210,14 @@ double pixel_size_m(const PixelMapper& m, double x, double y) {
 }  // namespace
 
 Result<std::optional<SourcePlan>> plan_source(const SourceGeoref& g, const Region& region, int order,
-                                              const DetailOptions& detail) {
+                                              const DetailOptions& detail, CrsTransforms& transforms) {
   double ref_lon = 0;
   if (g.geographic) {
     const auto& gt = g.geotransform;
     ref_lon = g.wraps_longitude ? region.centre_lon_deg
                                 : gt[0] + 0.5 * g.width_px * gt[1] + 0.5 * g.height_px * gt[2];
   }
-  auto probe = PixelMapper::create(g, region.frame_srs, ref_lon, 0, 0);
+  auto probe = PixelMapper::create(g, region.frame_srs, transforms, ref_lon, 0, 0);
   if (!probe) return probe.take_error();
   std::vector<double> xs, ys;
   for (int j = 0; j < kProbeGrid; ++j)
@@ -214,7 +247,7 @@ Result<std::optional<SourcePlan>> plan_source(const SourceGeoref& g, const Regio
   plan.crop = {crop_cols.lo, crop_rows.lo, crop_cols.hi - crop_cols.lo, crop_rows.hi - crop_rows.lo};
   plan.inner = clamp_rect({cols.lo - crop_cols.lo, rows.lo - crop_rows.lo, cols.hi - crop_cols.lo, rows.hi - crop_rows.lo},
                           plan.crop.width, plan.crop.height);
-  auto mapper = PixelMapper::create(g, region.frame_srs, ref_lon, static_cast<double>(plan.crop.col0),
+  auto mapper = PixelMapper::create(g, region.frame_srs, transforms, ref_lon, static_cast<double>(plan.crop.col0),
                                     static_cast<double>(plan.crop.row0));
   if (!mapper) return mapper.take_error();
   plan.lattice_step_m = choose_lattice_step(*mapper, region.box);
@@ -229,10 +262,11 @@ Result<std::optional<SourcePlan>> plan_source(const SourceGeoref& g, const Regio
   return std::optional<SourcePlan>(std::move(plan));
 }
 
-Result<FrameBox> footprint_in_frame(const SourcePlan& plan, const PixelRect& rect, const OGRSpatialReference& frame) {
+Result<FrameBox> footprint_in_frame(const SourcePlan& plan, const PixelRect& rect, const OGRSpatialReference& frame,
+                                    CrsTransforms& transforms) {
   auto srs = srs_of(plan.georef);
   if (!srs) return srs.take_error();
-  std::unique_ptr<OGRCoordinateTransformation> ct(OGRCreateCoordinateTransformation(&srs.value(), &frame));
+  auto ct = transforms.between(srs.value(), frame);
   if (!ct) return Error{plan.georef.path + ": no transformation to the frame"};
   const auto& gt = plan.georef.geotransform;
   std::vector<double> xs, ys;
@@ -247,7 +281,7 @@ Result<FrameBox> footprint_in_frame(const SourcePlan& plan, const PixelRect& rec
       ys.push_back(gt[3] + col * gt[4] + row * gt[5]);
     }
   std::vector<int> ok(xs.size());
-  ct->Transform(static_cast<int>(xs.size()), xs.data(), ys.data(), nullptr, ok.data());
+  (*ct)->Transform(static_cast<int>(xs.size()), xs.data(), ys.data(), nullptr, ok.data());
   FrameBox box{INFINITY, INFINITY, -INFINITY, -INFINITY};
   for (std::size_t k = 0; k < xs.size(); ++k)
     if (ok[k]) box = {std::min(box.min_x, xs[k]), std::min(box.min_y, ys[k]), std::max(box.max_x, xs[k]), std::max(box.max_y, ys[k])};

@@ -28,13 +28,15 @@ struct Region {
   double centre_lat_deg = 0;
 };
 
-Result<Region> choose_region(const SurfaceOptions& options, const std::vector<SourceGeoref>& sources);
+Result<Region> choose_region(const SurfaceOptions& options, const std::vector<SourceGeoref>& sources,
+                             CrsTransforms& transforms);
 
 // The plan of one source for the region, or nullopt when the source does not reach it.
 Result<std::optional<SourcePlan>> plan_source(const SourceGeoref& source, const Region& region, int order,
-                                              const DetailOptions& detail);
+                                              const DetailOptions& detail, CrsTransforms& transforms);
 
 // The frame box of a source's pixels `rect` (crop coordinates of `plan`).
-Result<FrameBox> footprint_in_frame(const SourcePlan& plan, const PixelRect& rect, const OGRSpatialReference& frame);
+Result<FrameBox> footprint_in_frame(const SourcePlan& plan, const PixelRect& rect, const OGRSpatialReference& frame,
+                                    CrsTransforms& transforms);
 
 }  // namespace fvss::pipeline

@@ -15,11 +15,9 @@ constexpr std::size_t kMaxHandles = 16;
 
 }  // namespace
 
-ReaderPool::ReaderPool(SourceGeoref georef, const OGRSpatialReference& frame, double reference_lon_deg,
-                       CropPlacement crop)
+ReaderPool::ReaderPool(SourceGeoref georef, PixelMapper mapper, CropPlacement crop)
     : georef_(std::move(georef)),
-      frame_(frame),
-      reference_lon_deg_(reference_lon_deg),
+      mapper_(std::move(mapper)),
       crop_(crop),
       max_handles_(georef_.block_bytes > kSharedHandleBlockBytes ? 1 : kMaxHandles) {}
 
@@ -33,8 +31,7 @@ ReaderPool::Lease::~Lease() {
 Result<std::unique_ptr<SourceHandle>> ReaderPool::open_handle() const {
   auto ds = open_raster(georef_.path);
   if (!ds) return ds.take_error();
-  auto mapper = PixelMapper::create(georef_, frame_, reference_lon_deg_, static_cast<double>(crop_.col0),
-                                    static_cast<double>(crop_.row0));
+  auto mapper = mapper_.clone();  // under the pool's lock: clones are never made concurrently
   if (!mapper) return mapper.take_error();
   auto h = std::make_unique<SourceHandle>(SourceHandle{std::move(ds.value()), nullptr, std::move(mapper.value())});
   h->band = h->dataset->GetRasterBand(1);

@@ -36,7 +36,8 @@ struct SourceHandle {
 
 class ReaderPool {
  public:
-  ReaderPool(SourceGeoref georef, const OGRSpatialReference& frame, double reference_lon_deg, CropPlacement crop);
+  // Every handle maps posts with a clone of `mapper`.
+  ReaderPool(SourceGeoref georef, PixelMapper mapper, CropPlacement crop);
 
   class Lease {
    public:
@@ -64,8 +65,7 @@ class ReaderPool {
   Result<std::unique_ptr<SourceHandle>> open_handle() const;
 
   SourceGeoref georef_;
-  OGRSpatialReference frame_;
-  double reference_lon_deg_;
+  PixelMapper mapper_;
   CropPlacement crop_;
   std::size_t max_handles_;
   mutable std::mutex mutex_;

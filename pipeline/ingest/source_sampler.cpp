@@ -50,15 +50,19 @@ double outside_px(double col, double row, long long w, long long h) {
 
 }  // namespace
 
-SourceSampler::SourceSampler(SourcePlan plan, const OGRSpatialReference& frame)
-    : plan_(std::move(plan)), pool_(plan_.georef, frame, plan_.reference_lon_deg, plan_.crop) {
+SourceSampler::SourceSampler(SourcePlan plan, PixelMapper mapper)
+    : plan_(std::move(plan)), pool_(plan_.georef, std::move(mapper), plan_.crop) {
   if (plan_.detail.levels > 0)
     detail_.emplace(plan_.detail, DetailPlacement{plan_.crop.width, plan_.crop.height, plan_.crop.col0, plan_.crop.row0,
                                                   plan_.georef.wraps_longitude ? plan_.georef.width_px : 0});
 }
 
-Result<std::unique_ptr<SourceSampler>> SourceSampler::open(SourcePlan plan, const OGRSpatialReference& frame) {
-  std::unique_ptr<SourceSampler> s(new SourceSampler(std::move(plan), frame));
+Result<std::unique_ptr<SourceSampler>> SourceSampler::open(SourcePlan plan, const OGRSpatialReference& frame,
+                                                           CrsTransforms& transforms) {
+  auto mapper = PixelMapper::create(plan.georef, frame, transforms, plan.reference_lon_deg,
+                                    static_cast<double>(plan.crop.col0), static_cast<double>(plan.crop.row0));
+  if (!mapper) return mapper.take_error();
+  std::unique_ptr<SourceSampler> s(new SourceSampler(std::move(plan), std::move(mapper.value())));
   auto lease = s->pool_.acquire();
   if (!lease) return lease.take_error();
   auto fill = VoidFill::scan(s->reader(**lease), s->plan_.crop.width, s->plan_.crop.height, s->plan_.inner,

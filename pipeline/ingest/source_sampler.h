@@ -54,13 +54,14 @@ struct SourcePlan {
 class SourceSampler {
  public:
   // Reads the crop once (statistics, void-fill pyramid).
-  static Result<std::unique_ptr<SourceSampler>> open(SourcePlan plan, const OGRSpatialReference& frame);
+  static Result<std::unique_ptr<SourceSampler>> open(SourcePlan plan, const OGRSpatialReference& frame,
+                                                     CrsTransforms& transforms);
 
   const SourcePlan& plan() const { return plan_; }
   Status sample(const GridWindow& window, const PostsOut& out) const;
 
  private:
-  SourceSampler(SourcePlan plan, const OGRSpatialReference& frame);
+  SourceSampler(SourcePlan plan, PixelMapper mapper);
   Status sample_group(SourceHandle& h, int stride, const PostPixels& px, const PostsOut& out) const;
   Status sample_group_detail(SourceHandle& h, int stride, const PostPixels& px, const PostsOut& out) const;
   void classify(int stride, const PostPixels& px, std::size_t k, bool touches_void, const PostsOut& out) const;

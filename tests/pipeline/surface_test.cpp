@@ -138,6 +138,47 @@ TEST(Surface, AutomaticFrameIsATransverseMercatorCentredOnTheRegion) {
   EXPECT_EQ(info.sources[0].sha256.size(), 64u);
 }
 
+// A UTM zone 1 source 150-190 km east: the antimeridian (3 degrees west of the zone's central
+// meridian, 167 km east at 1 N) runs through it. The automatic frame must sit on the data (at
+// longitude +-180), not halfway round the world at the mean of -179.8 and +179.8.
+TEST(Surface, ASourceAcrossTheAntimeridianGetsAFrameOnIt) {
+  const auto dir = fvss::test::scratch_dir("surface_antimeridian");
+  fvss::test::RasterSpec spec;
+  spec.crs = "EPSG:32601";
+  spec.width = spec.height = 40;
+  spec.geotransform = {150000.0, 1000.0, 0.0, 140000.0, 0.0, -1000.0};
+  const std::string path = (dir / "across_180.tif").string();
+  fvss::test::write_raster(path, spec, [](int c, int r) { return 100.0 + c + r; });
+  SurfaceOptions o;
+  o.inputs = {path};
+  auto s = open_or_fail(o);
+  ASSERT_TRUE(s);
+  const auto& info = s->info();
+  EXPECT_NEAR(std::abs(info.frame.origin_longitude_deg), 180.0, 0.2) << info.frame.proj_definition;
+  EXPECT_NEAR(info.frame.origin_latitude_deg, 1.08, 0.2);
+  // 40 km of data each way; the grid's slight turn against the frame widens the box by < 3%.
+  EXPECT_NEAR(info.data_max_x_m - info.data_min_x_m, 40000, 1200);
+  EXPECT_NEAR(info.data_max_y_m - info.data_min_y_m, 40000, 1200);
+}
+
+// A polar stereographic source around the North Pole spans every longitude: one clear error,
+// not a frame built from the longitudes of its edges alone.
+TEST(SurfaceErrors, ASourceAroundAPoleNeedsBounds) {
+  const auto dir = fvss::test::scratch_dir("surface_pole");
+  fvss::test::RasterSpec spec;
+  spec.crs = "EPSG:3413";  // WGS 84 / NSIDC Sea Ice Polar Stereographic North
+  spec.width = spec.height = 40;
+  spec.geotransform = {-200000.0, 10000.0, 0.0, 200000.0, 0.0, -10000.0};
+  const std::string path = (dir / "north_pole.tif").string();
+  fvss::test::write_raster(path, spec, [](int, int) { return 0.0; });
+  SurfaceOptions o;
+  o.inputs = {path};
+  auto s = open_surface(o);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().find("--bounds"), std::string::npos) << s.error();
+  EXPECT_EQ(s.error().find('\n'), std::string::npos);
+}
+
 TEST(SurfaceErrors, SourceWithoutCrsNeedsTheOption) {
   SurfaceOptions o;
   o.inputs = {fvss::test::etopo5_path().string()};
