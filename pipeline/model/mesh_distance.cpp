@@ -204,10 +204,18 @@ double directed_distance_bound(std::span<const float> from_positions, std::span<
   std::vector<Piece> pieces;
   double found = floor_m;
   std::uint32_t near = 0;  // queries follow the mesh: the last nearest triangle starts the next
+  // A vertex is a corner of about six triangles: its distance is asked for once (NaN: not yet).
+  std::vector<double> vertex_distance(from_positions.size() / 3, std::numeric_limits<double>::quiet_NaN());
+  const auto corner_distance = [&](std::uint32_t index) {
+    double& d = vertex_distance[index];
+    if (std::isnan(d)) d = to.distance(corner(from_positions, index), near);
+    return d;
+  };
   for (std::size_t t = 0; t + 2 < from_indices.size(); t += 3) {
     Piece p{corner(from_positions, from_indices[t]), corner(from_positions, from_indices[t + 1]),
             corner(from_positions, from_indices[t + 2]), 0, 0, 0};
-    p.da = to.distance(p.a, near), p.db = to.distance(p.b, near), p.dc = to.distance(p.c, near);
+    p.da = corner_distance(from_indices[t]), p.db = corner_distance(from_indices[t + 1]),
+    p.dc = corner_distance(from_indices[t + 2]);
     found = std::max({found, p.da, p.db, p.dc});
     pieces.push_back(p);
   }
