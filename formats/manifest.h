@@ -10,7 +10,10 @@
 
 namespace fvss::formats {
 
-inline constexpr int kManifestFormatVersion = 1;
+// Version 2 added finest_tile_runs; version 1 manifests (every tile the data box reaches) are
+// still read.
+inline constexpr int kManifestFormatVersion = 2;
+inline constexpr int kOldestManifestFormatVersion = 1;
 
 // The local projected frame of the region: a transverse Mercator on WGS-84 centred on the
 // region (scale 1, no false origin), the seed's flat-earth assumption. Every position in the
@@ -32,6 +35,12 @@ struct LevelInfo {
   double max_measured_error_m = 0;
 };
 
+// Finest-level tiles x0 <= x < x1 of tile row y.
+struct TileRun {
+  std::uint32_t y = 0, x0 = 0, x1 = 0;
+  bool operator==(const TileRun&) const = default;
+};
+
 struct SourceInfo {
   std::string path;     // as given to the build
   std::string sha256;   // of the file's bytes
@@ -51,6 +60,10 @@ struct Manifest {
   double data_min_x_m = 0, data_min_y_m = 0, data_max_x_m = 0, data_max_y_m = 0;
   double min_height_m = 0, max_height_m = 0;
   std::vector<LevelInfo> levels;  // index = level
+  // The finest tiles that exist (those some source covers), as runs along tile rows, sorted by
+  // row then column; a coarser tile exists when one of its finest descendants does. Empty in a
+  // version 1 manifest: then every tile the data box reaches exists.
+  std::vector<TileRun> finest_tile_runs;
   std::uint64_t tile_count = 0;
   std::string root_tile;          // path of the root tile file, relative to the database
   std::vector<SourceInfo> sources;

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -24,6 +25,14 @@ Json level_json(const LevelInfo& level) {
               {"triangle_count", level.triangle_count},
               {"bytes", level.bytes},
               {"max_measured_error_m", level.max_measured_error_m}};
+}
+
+// A run as "row:first-last" (columns inclusive): one line of the manifest per run.
+Json runs_json(const std::vector<TileRun>& runs) {
+  Json out = Json::array();
+  for (const TileRun& r : runs)
+    out.push_back(std::to_string(r.y) + ":" + std::to_string(r.x0) + "-" + std::to_string(r.x1 - 1));
+  return out;
 }
 
 Json source_json(const SourceInfo& source) {
@@ -53,6 +62,7 @@ std::string write_manifest_json(const Manifest& m) {
                   {"min_height_m", m.min_height_m},
                   {"max_height_m", m.max_height_m},
                   {"levels", levels},
+                  {"finest_tile_runs", runs_json(m.finest_tile_runs)},
                   {"tile_count", m.tile_count},
                   {"root_tile", m.root_tile},
                   {"sources", sources},
@@ -173,6 +183,46 @@ void read_levels(FieldReader& top, Manifest& m, std::optional<Error>& error) {
   }
 }
 
+// Reads "row:first-last" (decimal, columns inclusive) strictly: nothing before, between or after.
+std::optional<TileRun> parse_run(const std::string& text) {
+  std::uint32_t y = 0, first = 0, last = 0;
+  const char* p = text.data();
+  const char* end = text.data() + text.size();
+  const auto number = [&](std::uint32_t& out) {
+    if (p == end || *p < '0' || *p > '9') return false;
+    const auto [next, ec] = std::from_chars(p, end, out);
+    p = next;
+    return ec == std::errc();
+  };
+  const auto literal = [&](char c) { return p != end && *p++ == c; };
+  if (!number(y) || !literal(':') || !number(first) || !literal('-') || !number(last) || p != end) return std::nullopt;
+  if (last == std::numeric_limits<std::uint32_t>::max()) return std::nullopt;
+  return TileRun{y, first, last + 1};
+}
+
+// Runs in increasing (row, first column) order, first <= last, not overlapping: a fuzzed
+// manifest cannot describe a tile twice.
+void read_tile_runs(FieldReader& top, Manifest& m, std::optional<Error>& error) {
+  const Value* runs = top.array("finest_tile_runs");
+  if (!runs) return;
+  for (std::size_t i = 0; i < runs->size() && !error; ++i) {
+    const Value& r = (*runs)[i];
+    const std::string path = "finest_tile_runs[" + std::to_string(i) + "]";
+    const std::optional<TileRun> run = r.is_string() ? parse_run(r.get<std::string>()) : std::nullopt;
+    if (!run) {
+      error = Error{"manifest field " + path + " is not a run \"row:first-last\" of tile indices"};
+      return;
+    }
+    const bool ordered = m.finest_tile_runs.empty() || run->y > m.finest_tile_runs.back().y ||
+                         (run->y == m.finest_tile_runs.back().y && run->x0 > m.finest_tile_runs.back().x1);
+    if (run->x0 >= run->x1 || !ordered) {
+      error = Error{"manifest field " + path + " is empty, overlaps or is out of order"};
+      return;
+    }
+    m.finest_tile_runs.push_back(*run);
+  }
+}
+
 void read_sources(FieldReader& top, Manifest& m, std::optional<Error>& error) {
   const Value* sources = top.array("sources");
   if (!sources) return;
@@ -223,9 +273,9 @@ Result<Manifest> parse_manifest_json(std::string_view text) {
   FieldReader in(json, "", error);
   Manifest m;
   in.integer("format_version", m.format_version);
-  if (!error && m.format_version != kManifestFormatVersion)
-    return Error{"unsupported manifest format version " + std::to_string(m.format_version) +
-                 " (this build reads version " + std::to_string(kManifestFormatVersion) + ")"};
+  if (!error && (m.format_version < kOldestManifestFormatVersion || m.format_version > kManifestFormatVersion))
+    return Error{"unsupported manifest format version " + std::to_string(m.format_version) + " (this build reads versions " +
+                 std::to_string(kOldestManifestFormatVersion) + " to " + std::to_string(kManifestFormatVersion) + ")"};
   in.text("name", m.name);
   read_frame(in, m, error);
   in.number("root_origin_x_m", m.root_origin_x_m);
@@ -239,6 +289,7 @@ Result<Manifest> parse_manifest_json(std::string_view text) {
   in.number("min_height_m", m.min_height_m);
   in.number("max_height_m", m.max_height_m);
   read_levels(in, m, error);
+  if (m.format_version >= 2) read_tile_runs(in, m, error);
   in.count("tile_count", m.tile_count);
   in.text("root_tile", m.root_tile);
   read_sources(in, m, error);

@@ -24,6 +24,7 @@ add_library(fvss_pipeline
   ingest/vertical_units.cpp
   ingest/void_fill.cpp
   plan/quadtree_plan.cpp
+  plan/tile_coverage.cpp
   plan/sample_grid.cpp
   mesh/delaunay_tin.cpp
   mesh/greedy_mesher.cpp

@@ -111,6 +111,12 @@ formats::Manifest make_manifest(const QuadtreePlan& plan, const std::vector<Leve
     l.bytes += outcomes[k].bytes;
     l.max_measured_error_m = std::max(l.max_measured_error_m, outcomes[k].measured_error_m);
   }
+  for (const Job& job : jobs) {  // the finest level's keys come row by row, west to east
+    if (job.key.level != plan.finest_level) continue;
+    auto& runs = m.finest_tile_runs;
+    if (!runs.empty() && runs.back().y == job.key.y && runs.back().x1 == job.key.x) ++runs.back().x1;
+    else runs.push_back({job.key.y, job.key.x, job.key.x + 1});
+  }
   m.tile_count = jobs.size();
   m.root_tile = formats::tile_path({0, 0, 0});
   m.sources = plan.surface.sources;
@@ -141,6 +147,9 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
                                    [&](std::int64_t rows) { resampling.update(rows); });
   if (!cache) return cache.take_error();
   resampling.finish();
+  if (cache->coverage()->finest_count() == 0)
+    return Error{"no source covers the inside of any tile: the data is only a line of posts along tile edges"};
+  plan->coverage = cache->coverage();
   std::vector<LevelParams> levels;
   for (int level = 0; level <= plan->finest_level; ++level) {
     auto p = level_params(*plan, level, std::min(surface.info().min_height_m, cache->height_range().min_m),

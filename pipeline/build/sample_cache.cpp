@@ -44,6 +44,12 @@ Status read_all(int fd, void* data, std::size_t bytes, std::int64_t offset) {
   return Ok{};
 }
 
+// The finest tile columns whose interior holds a covered post of one grid row.
+void mark_row(const std::uint8_t* covered, std::int64_t columns, std::vector<std::uint8_t>& tiles) {
+  for (std::int64_t c = 1; c < columns; ++c)
+    if (covered[c] && c % kTileIntervals != 0) tiles[static_cast<std::size_t>(c / kTileIntervals)] = 1;
+}
+
 }  // namespace
 
 Result<SampleCache> SampleCache::create(const ElevationSurface& surface, const QuadtreePlan& plan,
@@ -54,6 +60,9 @@ Result<SampleCache> SampleCache::create(const ElevationSurface& surface, const Q
   SampleCache cache(fd, plan.grid_columns, plan.grid_rows);
   const std::int64_t strips = (plan.grid_rows + kStripRows - 1) / kStripRows;
   std::vector<HeightRange> ranges(static_cast<std::size_t>(strips));
+  // A strip lies within one row of finest tiles (kTileIntervals is a multiple of kStripRows).
+  static_assert(kTileIntervals % kStripRows == 0);
+  std::vector<std::vector<std::uint8_t>> strip_tiles(static_cast<std::size_t>(strips));
   std::mutex progress_mutex;
   std::int64_t rows_done = 0;
   Status status = pool.run(strips, [&](std::int64_t strip) -> Status {
@@ -61,8 +70,16 @@ Result<SampleCache> SampleCache::create(const ElevationSurface& surface, const Q
     const int rows = static_cast<int>(std::min(kStripRows, plan.grid_rows - row0));
     GridWindow window{plan.origin_x_m, plan.origin_y_m + static_cast<double>(row0) * plan.spacing_m,
                       plan.spacing_m, static_cast<int>(plan.grid_columns), rows};
-    auto grid = surface.sample(window);
+    std::vector<std::uint8_t> covered;
+    auto grid = surface.sample_covered(window, covered);
     if (!grid) return grid.take_error();
+    if (covered.size() != static_cast<std::size_t>(window.columns) * static_cast<std::size_t>(rows))
+      return Error{"the elevation surface returned a coverage of the wrong size"};
+    std::vector<std::uint8_t>& tiles = strip_tiles[static_cast<std::size_t>(strip)];
+    tiles.assign(plan.finest_tile_columns(), 0);
+    for (int r = 0; r < rows; ++r)
+      if ((row0 + r) % kTileIntervals != 0)
+        mark_row(covered.data() + static_cast<std::size_t>(r) * static_cast<std::size_t>(window.columns), window.columns, tiles);
     if (grid->heights_m.size() != static_cast<std::size_t>(window.columns) * static_cast<std::size_t>(rows))
       return Error{"the elevation surface returned a grid of the wrong size"};
     HeightRange range{grid->heights_m[0], grid->heights_m[0]};
@@ -81,6 +98,14 @@ Result<SampleCache> SampleCache::create(const ElevationSurface& surface, const Q
     return Ok{};
   });
   if (!status) return status.take_error();
+  auto coverage = std::make_shared<TileCoverage>(plan.finest_level, plan.finest_tile_columns(), plan.finest_tile_rows());
+  for (std::int64_t strip = 0; strip < strips; ++strip) {
+    const auto y = static_cast<std::uint32_t>(strip * kStripRows / kTileIntervals);
+    const std::vector<std::uint8_t>& tiles = strip_tiles[static_cast<std::size_t>(strip)];
+    for (std::uint32_t x = 0; x < tiles.size(); ++x)
+      if (tiles[x] && y < plan.finest_tile_rows()) coverage->cover(x, y);
+  }
+  cache.coverage_ = std::move(coverage);
   cache.range_ = ranges.front();
   for (const HeightRange& r : ranges) {
     cache.range_.min_m = std::min(cache.range_.min_m, r.min_m);
@@ -90,7 +115,8 @@ Result<SampleCache> SampleCache::create(const ElevationSurface& surface, const Q
 }
 
 SampleCache::SampleCache(SampleCache&& other) noexcept
-    : fd_(other.fd_), columns_(other.columns_), rows_(other.rows_), range_(other.range_) {
+    : fd_(other.fd_), columns_(other.columns_), rows_(other.rows_), range_(other.range_),
+      coverage_(std::move(other.coverage_)) {
   other.fd_ = -1;
 }
 

@@ -9,12 +9,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "pipeline/plan/sample_grid.h"
 #include "pipeline/build/worker_pool.h"
 #include "pipeline/ingest/elevation_surface.h"
 #include "pipeline/plan/quadtree_plan.h"
+#include "pipeline/plan/tile_coverage.h"
 
 namespace fvss::pipeline {
 
@@ -26,7 +28,9 @@ struct HeightRange {
 class SampleCache final : public SampleGrid {
  public:
   // Resamples `surface` on the plan's grid into a new file at `path` (replacing any), using the
-  // pool's workers; `on_rows` reports progress in rows done.
+  // pool's workers; `on_rows` reports progress in rows done. Notes on the way which finest tiles
+  // a source covers: those with a covered post strictly inside them (a tile touched only along
+  // its edge has no data area).
   static Result<SampleCache> create(const ElevationSurface& surface, const QuadtreePlan& plan,
                                     const std::string& path, WorkerPool& pool,
                                     const std::function<void(std::int64_t rows_done)>& on_rows);
@@ -36,6 +40,7 @@ class SampleCache final : public SampleGrid {
 
   Status read(SampleBlock& block) const override;
   const HeightRange& height_range() const { return range_; }
+  const std::shared_ptr<const TileCoverage>& coverage() const { return coverage_; }
 
  private:
   SampleCache(int fd, std::int64_t columns, std::int64_t rows) : fd_(fd), columns_(columns), rows_(rows) {}
@@ -43,6 +48,7 @@ class SampleCache final : public SampleGrid {
   std::int64_t columns_ = 0;
   std::int64_t rows_ = 0;
   HeightRange range_;
+  std::shared_ptr<const TileCoverage> coverage_;
 };
 
 }  // namespace fvss::pipeline

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,13 @@ class ElevationSurface {
   virtual ~ElevationSurface() = default;
   virtual const SurfaceInfo& info() const = 0;
   virtual Result<HeightGrid> sample(const GridWindow& window) const = 0;
+  // As sample(), and per post (the grid's order) whether a source's raster covers it (1) or its
+  // value is held from the nearest source's edge (0): where tiles are worth building. A surface
+  // without edges (an analytic one) covers every post.
+  virtual Result<HeightGrid> sample_covered(const GridWindow& window, std::vector<std::uint8_t>& covered) const {
+    covered.assign(static_cast<std::size_t>(window.columns) * static_cast<std::size_t>(window.rows), 1);
+    return sample(window);
+  }
 };
 
 }  // namespace fvss::pipeline

@@ -25,12 +25,28 @@ Result<HeightGrid> finished(HeightGrid grid) {
 
 }  // namespace
 
-Result<HeightGrid> MosaicSurface::sample(const GridWindow& window) const {
+Result<HeightGrid> MosaicSurface::sample(const GridWindow& window) const { return combine(window, nullptr); }
+
+Result<HeightGrid> MosaicSurface::sample_covered(const GridWindow& window, std::vector<std::uint8_t>& covered) const {
+  return combine(window, &covered);
+}
+
+Result<HeightGrid> MosaicSurface::combine(const GridWindow& window, std::vector<std::uint8_t>* covered) const {
   if (Status st = check_window(window); !st) return st.take_error();
   const std::size_t posts = static_cast<std::size_t>(window.columns) * window.rows;
   HeightGrid grid{window, std::vector<float>(posts)};
+  const auto mark_covered = [&](const std::vector<PostState>& state) {
+    covered->resize(posts);
+    for (std::size_t k = 0; k < posts; ++k) (*covered)[k] = state[k] != PostState::kOutside;
+  };
   if (sources_.size() == 1) {  // one source: every post is its, whatever its state
-    if (Status st = sources_.front()->sample(window, {grid.heights_m.data()}); !st) return st.take_error();
+    std::vector<PostState> state(covered ? posts : 0);
+    std::vector<float> outside(covered ? posts : 0);
+    if (Status st = sources_.front()->sample(window, {grid.heights_m.data(), covered ? state.data() : nullptr,
+                                                      covered ? outside.data() : nullptr});
+        !st)
+      return st.take_error();
+    if (covered) mark_covered(state);
     return finished(std::move(grid));
   }
   // Per post: the best source so far (a valid one ends the search; then a filled one; then the
@@ -54,6 +70,7 @@ Result<HeightGrid> MosaicSurface::sample(const GridWindow& window) const {
     }
     if (unresolved == 0) break;
   }
+  if (covered) mark_covered(best_state);
   return finished(std::move(grid));
 }
 

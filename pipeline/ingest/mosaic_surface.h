@@ -19,8 +19,11 @@ class MosaicSurface final : public ElevationSurface {
       : info_(std::move(info)), sources_(std::move(by_priority)) {}
   const SurfaceInfo& info() const override { return info_; }
   Result<HeightGrid> sample(const GridWindow& window) const override;
+  Result<HeightGrid> sample_covered(const GridWindow& window, std::vector<std::uint8_t>& covered) const override;
 
  private:
+  Result<HeightGrid> combine(const GridWindow& window, std::vector<std::uint8_t>* covered) const;
+
   SurfaceInfo info_;
   std::vector<std::unique_ptr<SourceSampler>> sources_;
 };

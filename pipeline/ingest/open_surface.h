@@ -6,7 +6,8 @@
 // Mosaic rule: at every post the source with the finest native spacing that has real data
 // there wins (spacings within 2^(1/40), about 1.7%, count as equal, and then the order given
 // wins); where no source has real data the finest source covering the post gives its void-filled
-// value; beyond every source the nearest one's edge is held.
+// value; beyond every source the nearest one's edge is held (so tile borders stay continuous),
+// but no tile is built wholly beyond every source (pipeline/plan/tile_coverage.h).
 #pragma once
 
 #include <cstdint>

@@ -67,7 +67,7 @@ bool QuadtreePlan::has_data(const formats::TileKey& key) const {
   if (key.level < 0 || key.level > finest_level) return false;
   const std::int64_t side = std::int64_t{1} << key.level;
   if (key.x >= side || key.y >= side) return false;
-  return first_column(key) < last_data_column && first_row(key) < last_data_row;
+  return first_column(key) < last_data_column && first_row(key) < last_data_row && (!coverage || coverage->covers(key));
 }
 
 std::vector<formats::TileKey> QuadtreePlan::tiles_of_level(int level) const {
@@ -77,8 +77,10 @@ std::vector<formats::TileKey> QuadtreePlan::tiles_of_level(int level) const {
   const std::int64_t rows = (last_data_row + step - 1) / step;
   keys.reserve(static_cast<std::size_t>(columns * rows));
   for (std::int64_t y = 0; y < rows; ++y)
-    for (std::int64_t x = 0; x < columns; ++x)
-      keys.push_back({level, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y)});
+    for (std::int64_t x = 0; x < columns; ++x) {
+      const formats::TileKey key{level, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y)};
+      if (!coverage || coverage->covers(key)) keys.push_back(key);
+    }
   return keys;
 }
 
@@ -147,6 +149,13 @@ Result<QuadtreePlan> plan_from_manifest(const formats::Manifest& m) {
   if (plan->level_count() != static_cast<int>(m.levels.size()) || plan->origin_x_m != m.root_origin_x_m ||
       plan->origin_y_m != m.root_origin_y_m)
     return Error{"the manifest's levels or root origin do not match its data extent and spacing"};
+  if (m.format_version >= 2) {
+    if (m.finest_tile_runs.empty()) return Error{"the manifest's finest_tile_runs list no tile"};
+    auto coverage = TileCoverage::from_runs(plan->finest_level, plan->finest_tile_columns(), plan->finest_tile_rows(),
+                                            m.finest_tile_runs);
+    if (!coverage) return Error{"the manifest's " + coverage.error()};
+    plan->coverage = std::make_shared<const TileCoverage>(std::move(coverage.value()));
+  }
   return plan;
 }
 

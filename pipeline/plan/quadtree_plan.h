@@ -10,12 +10,14 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "formats/result.h"
 #include "formats/tile_key.h"
 #include "pipeline/ingest/elevation_surface.h"
+#include "pipeline/plan/tile_coverage.h"
 
 namespace fvss::pipeline {
 
@@ -65,6 +67,9 @@ struct QuadtreePlan {
   std::int64_t grid_columns = 0;
   std::int64_t grid_rows = 0;
   SurfaceInfo surface;
+  // The finest tiles some source covers, once the sources have been resampled (the build) or
+  // read from the manifest (check); null: every tile the data box reaches.
+  std::shared_ptr<const TileCoverage> coverage;
 
   int level_count() const { return finest_level + 1; }
   std::int64_t post_step(int level) const { return std::int64_t{1} << (finest_level - level); }
@@ -79,7 +84,10 @@ struct QuadtreePlan {
   std::int64_t first_row(const formats::TileKey& key) const { return key.y * tile_samples(key.level); }
   double tile_origin_x_m(const formats::TileKey& key) const;
   double tile_origin_y_m(const formats::TileKey& key) const;
-  // A tile exists when it overlaps real data with a positive area.
+  // Finest tiles per side of the data box (the coverage's grid).
+  std::uint32_t finest_tile_columns() const { return static_cast<std::uint32_t>((grid_columns - 1) / kTileIntervals); }
+  std::uint32_t finest_tile_rows() const { return static_cast<std::uint32_t>((grid_rows - 1) / kTileIntervals); }
+  // A tile exists when it overlaps the data box with a positive area and the coverage has it.
   bool has_data(const formats::TileKey& key) const;
   std::vector<formats::TileKey> tiles_of_level(int level) const;
   // Existing children, in TileKey::children() order.

@@ -30,6 +30,8 @@ formats::Manifest sample_manifest() {
     info.max_measured_error_m = info.error_budget_m * 0.97;
     m.levels.push_back(info);
   }
+  // Level 2's 4 x 4 tiles with the north-east corner missing (16 - 1 = 15 finest tiles).
+  m.finest_tile_runs = {{0, 0, 4}, {1, 0, 4}, {2, 0, 4}, {3, 0, 3}};
   m.tile_count = 21;
   m.root_tile = "tiles/0/0/0.fvt";
   m.sources = {{"/data/dem/shenyang.img", std::string(64, 'a'), "HFA"},

@@ -48,6 +48,7 @@ TEST(ManifestIo, RoundTripsExactly) {
   EXPECT_EQ(parsed->levels.size(), manifest.levels.size());
   EXPECT_EQ(parsed->levels[2].tile_count, manifest.levels[2].tile_count);
   EXPECT_EQ(parsed->sources[0].sha256, manifest.sources[0].sha256);
+  EXPECT_EQ(parsed->finest_tile_runs, manifest.finest_tile_runs);
   EXPECT_EQ(parsed->name, manifest.name);
   EXPECT_TRUE(same(*parsed, manifest));
   EXPECT_EQ(write_manifest_json(*parsed), text);
@@ -57,7 +58,7 @@ TEST(ManifestIo, WritingIsDeterministicAndPretty) {
   const std::string text = write_manifest_json(sample_manifest());
   EXPECT_EQ(write_manifest_json(sample_manifest()), text);
   EXPECT_EQ(text.back(), '\n');
-  EXPECT_EQ(text.rfind("{\n  \"format_version\": 1,\n  \"name\": ", 0), 0u) << text.substr(0, 80);
+  EXPECT_EQ(text.rfind("{\n  \"format_version\": 2,\n  \"name\": ", 0), 0u) << text.substr(0, 80);
   // The struct's order, not alphabetical: a reader sees the frame right after the name.
   EXPECT_LT(text.find("\"frame\""), text.find("\"root_origin_x_m\""));
   EXPECT_LT(text.find("\"levels\""), text.find("\"created_by\""));
@@ -83,7 +84,8 @@ TEST(ManifestIo, UnknownFieldsAreIgnored) {
 
 TEST(ManifestIo, MissingFieldsAreNamed) {
   for (const char* pointer : {"/name", "/frame/origin_latitude_deg", "/frame", "/levels", "/levels/1/bytes",
-                              "/sources/0/sha256", "/root_tile", "/created_by", "/synthetic_detail"}) {
+                              "/sources/0/sha256", "/root_tile", "/created_by", "/synthetic_detail",
+                              "/finest_tile_runs"}) {
     std::string name = std::string(pointer + 1);
     for (auto& c : name) c = c == '/' ? '.' : c;
     // "levels/1/bytes" is reported as "levels[1].bytes".
@@ -106,7 +108,8 @@ TEST(ManifestIo, MistypedFieldsAreNamed) {
 }
 
 TEST(ManifestIo, BadValuesAreNamed) {
-  EXPECT_EQ(error_of(edited("/format_version", 2)), "unsupported manifest format version 2 (this build reads version 1)");
+  EXPECT_EQ(error_of(edited("/format_version", 3)), "unsupported manifest format version 3 (this build reads versions 1 to 2)");
+  EXPECT_EQ(error_of(edited("/format_version", 0)), "unsupported manifest format version 0 (this build reads versions 1 to 2)");
   EXPECT_EQ(error_of(edited("/frame/origin_latitude_deg", 91)), "manifest field frame.origin_latitude_deg is outside -90..90");
   EXPECT_EQ(error_of(edited("/posts_per_side", 1)), "manifest field posts_per_side is below 2");
   EXPECT_EQ(error_of(edited("/root_size_m", 0)), "manifest field root_size_m is not positive");
@@ -115,6 +118,32 @@ TEST(ManifestIo, BadValuesAreNamed) {
   EXPECT_EQ(error_of(edited("/max_height_m", -1000)), "manifest field max_height_m is below min_height_m");
   EXPECT_NE(error_of(edited("/root_tile", "../../etc/passwd")).find("manifest field root_tile is unsafe"), std::string::npos);
   EXPECT_NE(error_of(edited("/root_tile", "/etc/passwd")).find("is absolute"), std::string::npos);
+}
+
+TEST(ManifestIo, TileRunsAreCheckedOneByOne) {
+  EXPECT_NE(write_manifest_json(sample_manifest()).find("\"3:0-2\""), std::string::npos) << "row 3, columns 0 to 2";
+  const std::string shape = "is not a run \"row:first-last\" of tile indices";
+  for (const char* bad : {"1:2", "1:-2-3", " 1:0-3", "1:0-3 ", "1:0-3x", "a:0-3", "1:0-4294967296", "1:0-4294967295", ""})
+    EXPECT_EQ(error_of(edited("/finest_tile_runs/1", bad)), "manifest field finest_tile_runs[1] " + shape) << bad;
+  EXPECT_EQ(error_of(edited("/finest_tile_runs/1", 104)), "manifest field finest_tile_runs[1] " + shape);
+  const std::string order = "is empty, overlaps or is out of order";
+  EXPECT_EQ(error_of(edited("/finest_tile_runs/2", "2:3-2")), "manifest field finest_tile_runs[2] " + order);
+  EXPECT_EQ(error_of(edited("/finest_tile_runs/2", "0:5-6")), "manifest field finest_tile_runs[2] " + order);
+  EXPECT_EQ(error_of(edited("/finest_tile_runs/1", "0:3-6")), "manifest field finest_tile_runs[1] " + order);
+  EXPECT_EQ(error_of(edited("/finest_tile_runs/1", "0:4-6")), "manifest field finest_tile_runs[1] " + order)
+      << "runs that touch are one run";
+  EXPECT_EQ(error_of(edited("/finest_tile_runs", {{"x", 1}})), "manifest field finest_tile_runs is not an array");
+}
+
+// A version 1 database (before tile runs) still opens: no runs, every tile of the data box.
+TEST(ManifestIo, VersionOneHasNoTileRuns) {
+  nlohmann::json json = nlohmann::json::parse(write_manifest_json(sample_manifest()));
+  json["format_version"] = 1;
+  json.erase("finest_tile_runs");
+  const auto parsed = parse_manifest_json(json.dump());
+  ASSERT_TRUE(parsed.ok()) << parsed.error();
+  EXPECT_EQ(parsed->format_version, 1);
+  EXPECT_TRUE(parsed->finest_tile_runs.empty());
 }
 
 TEST(ManifestIo, NotJsonIsOneLine) {

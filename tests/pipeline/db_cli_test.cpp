@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -111,6 +112,36 @@ TEST(DbCli, Etopo5WithDetailDefaultsToTheDetailSpacing) {
   EXPECT_TRUE(m.synthetic_detail);
   ASSERT_FALSE(m.levels.empty());
   EXPECT_NEAR(m.levels.back().post_spacing_m, 30.0, 30.0 * 0.0175) << "within the plan's fitting tolerance";
+}
+
+// Two 9 km sources at opposite corners of a 27 km box (UTM 51N, 30 m): the box's other two
+// corners hold no data, and no tile is built there (their heights would only be the sources'
+// edges held outwards). The finest level is 4 x 4 tiles of 7.68 km: the north-western source
+// covers columns 0-1 of rows 2-3, the south-eastern one columns 2-3 of rows 0-1; check accepts
+// the database with its missing corners, every remaining tile re-measured against the sources.
+TEST(DbCli, NoTileWhereNoSourceReaches) {
+  const fs::path dir = fvss::test::scratch_dir("cli_disjoint_sources");
+  fvss::test::RasterSpec spec;
+  spec.width = spec.height = 300;
+  const auto hills = [](int c, int r) { return 200.0 + 40.0 * std::sin(c * 0.05) * std::cos(r * 0.04); };
+  spec.geotransform = {500000.0, 30.0, 0.0, 4600000.0, 0.0, -30.0};
+  fvss::test::write_raster((dir / "north_west.tif").string(), spec, hills);
+  spec.geotransform = {518000.0, 30.0, 0.0, 4582000.0, 0.0, -30.0};
+  fvss::test::write_raster((dir / "south_east.tif").string(), spec, hills);
+  fvss::formats::Manifest m;
+  build_and_check("disjoint", {(dir / "north_west.tif").string(), (dir / "south_east.tif").string()},
+                  {"--max-error", "2"}, &m);
+  ASSERT_EQ(m.levels.size(), 3u);
+  const std::vector<fvss::formats::TileRun> expected{{0, 2, 4}, {1, 2, 4}, {2, 0, 2}, {3, 0, 2}};
+  EXPECT_EQ(m.finest_tile_runs, expected);
+  EXPECT_EQ(m.levels[2].tile_count, 8u);
+  EXPECT_EQ(m.levels[1].tile_count, 2u) << "the empty quadrants' parents are not built either";
+  EXPECT_EQ(m.tile_count, 1u + 2u + 8u);
+  const fs::path db = fs::path(FVSS_TEST_SCRATCH_DIR) / "cli_disjoint" / "db";  // build_and_check's
+  EXPECT_FALSE(fs::exists(db / "tiles/2/0/0.fvt")) << "south-west corner: no source";
+  EXPECT_FALSE(fs::exists(db / "tiles/2/3/3.fvt")) << "north-east corner: no source";
+  EXPECT_TRUE(fs::exists(db / "tiles/2/0/3.fvt"));
+  EXPECT_TRUE(fs::exists(db / "tiles/2/3/0.fvt"));
 }
 
 TEST(DbCli, SameInputAndOptionsGiveByteIdenticalDatabases) {
