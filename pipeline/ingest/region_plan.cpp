@@ -28,6 +28,21 @@ Result<OGRSpatialReference> srs_of(const SourceGeoref& g) {
   return s;
 }
 
+// The box's centre, then kDensify points along each side, anticlockwise from the south-west.
+void centre_and_edges(const FrameBox& b, std::vector<double>& xs, std::vector<double>& ys) {
+  xs = {0.5 * (b.min_x + b.max_x)};
+  ys = {0.5 * (b.min_y + b.max_y)};
+  const double w = b.max_x - b.min_x, h = b.max_y - b.min_y;
+  for (int side = 0; side < 4; ++side)
+    for (int i = 0; i < kDensify; ++i) {
+      const double t = static_cast<double>(i) / kDensify;
+      const double x[4] = {b.min_x + t * w, b.max_x, b.max_x - t * w, b.min_x};
+      const double y[4] = {b.min_y, b.min_y + t * h, b.max_y, b.max_y - t * h};
+      xs.push_back(x[side]);
+      ys.push_back(y[side]);
+    }
+}
+
 // The box around a box's image: its edges densified (a straight edge of one CRS is a curve in
 // another). A longitude target keeps the image's longitudes within 180 degrees of its centre's,
 // so a box across the antimeridian stays one box, and takes in a pole that lies inside the box.
@@ -38,33 +53,31 @@ Result<FrameBox> transform_box(CrsTransforms& transforms, const OGRSpatialRefere
   const Error unplaceable{what + " cannot be placed in the target coordinate system"};
   auto ct = transforms.between(from, to);
   if (!ct) return unplaceable;
-  std::vector<double> xs{0.5 * (b.min_x + b.max_x)}, ys{0.5 * (b.min_y + b.max_y)};
-  for (int side = 0; side < 4; ++side)
-    for (int i = 0; i < kDensify; ++i) {
-      const double t = static_cast<double>(i) / kDensify;
-      const double x = side == 0 ? b.min_x + t * (b.max_x - b.min_x) : side == 1 ? b.max_x
-                       : side == 2 ? b.max_x - t * (b.max_x - b.min_x) : b.min_x;
-      const double y = side == 0 ? b.min_y : side == 1 ? b.min_y + t * (b.max_y - b.min_y)
-                       : side == 2 ? b.max_y : b.max_y - t * (b.max_y - b.min_y);
-      xs.push_back(x);
-      ys.push_back(y);
-    }
+  std::vector<double> xs, ys;
+  centre_and_edges(b, xs, ys);
   std::vector<int> ok(xs.size(), 0);
   (*ct)->Transform(static_cast<int>(xs.size()), xs.data(), ys.data(), nullptr, ok.data());
-  if (!ok[0] || !std::isfinite(xs[0]) || !std::isfinite(ys[0])) return unplaceable;
+  // Points PROJ cannot place (beyond a projection's domain) are left out, as TransformBounds
+  // does; the reference longitude is the centre's, or the first placed point's.
+  const auto placed = [&](std::size_t k) { return ok[k] && std::isfinite(xs[k]) && std::isfinite(ys[k]); };
+  std::size_t reference = 0;
+  while (reference < xs.size() && !placed(reference)) ++reference;
+  if (reference == xs.size()) return unplaceable;
+  const double ref_x = xs[reference];
   const bool longitudes = to.IsGeographic();
   FrameBox out{INFINITY, INFINITY, -INFINITY, -INFINITY};
   for (std::size_t k = 1; k < xs.size(); ++k) {
-    if (!ok[k] || !std::isfinite(xs[k]) || !std::isfinite(ys[k])) return unplaceable;
-    const double x = longitudes ? xs[k] - 360.0 * std::round((xs[k] - xs[0]) / 360.0) : xs[k];
+    if (!placed(k)) continue;
+    const double x = longitudes ? xs[k] - 360.0 * std::round((xs[k] - ref_x) / 360.0) : xs[k];
     out = {std::min(out.min_x, x), std::min(out.min_y, ys[k]), std::max(out.max_x, x), std::max(out.max_y, ys[k])};
   }
+  if (!(out.min_x <= out.max_x)) return unplaceable;  // no edge point placed
   if (longitudes) {
     std::unique_ptr<OGRCoordinateTransformation> back((*ct)->GetInverse());
     for (double pole_lat : {90.0, -90.0}) {
-      double x = xs[0], y = pole_lat;
+      double x = ref_x, y = pole_lat;
       if (back && back->Transform(1, &x, &y) && x > b.min_x && x < b.max_x && y > b.min_y && y < b.max_y)
-        out = {xs[0] - 180.0, std::min(out.min_y, pole_lat), xs[0] + 180.0, std::max(out.max_y, pole_lat)};
+        out = {ref_x - 180.0, std::min(out.min_y, pole_lat), ref_x + 180.0, std::max(out.max_y, pole_lat)};
     }
   }
   return out;
