@@ -28,6 +28,14 @@ Result<std::unique_ptr<OGRCoordinateTransformation>> CrsTransforms::between(cons
   }
   auto it = found_.find(key);
   if (it == found_.end()) {
+    // The reverse of a pair already found is that operation run backwards (no second search).
+    const auto reverse = found_.find({key.second, key.first});
+    if (reverse != found_.end()) {
+      std::unique_ptr<OGRCoordinateTransformation> inverse(reverse->second->GetInverse());
+      if (inverse) it = found_.emplace(key, std::move(inverse)).first;
+    }
+  }
+  if (it == found_.end()) {
     std::unique_ptr<OGRCoordinateTransformation> made(OGRCreateCoordinateTransformation(&from, &to));
     if (!made) return Error{"no transformation between the coordinate systems"};
     it = found_.emplace(std::move(key), std::move(made)).first;

@@ -4,7 +4,9 @@
 // the two CRSs: 15-60 ms a pair on this machine (NAD27 sources, which have datum shift
 // candidates, are the slow end), and a build used to do it a dozen times before any tile could
 // start. A clone of a found transformation costs under a millisecond and is the very same
-// operation, so every user gets a clone of the first one made for its pair.
+// operation, so every user gets a clone of the first one made for its pair; the reverse pair is
+// that operation inverted (the same databases came out byte for byte either way: St Helens in
+// NAD27, Olinda in UTM 25S, an SRTM tile, Luxembourg, the Shenyang crop).
 #pragma once
 
 #include <map>
