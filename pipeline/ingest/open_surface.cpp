@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <future>
+#include <map>
 
 #include "pipeline/ingest/gdal_session.h"
 #include "pipeline/ingest/mosaic_surface.h"
@@ -37,6 +39,9 @@ FrameBox intersect(const FrameBox& a, const FrameBox& b) {
 
 struct Prepared {
   std::vector<std::unique_ptr<SourceSampler>> samplers;
+  // Each used source's checksum, worked out on a thread of its own while the next steps read
+  // the sources (hashing a file is as long as scanning it once, and needs nothing else).
+  std::map<std::string, std::shared_future<Result<std::string>>> checksums;
   FrameBox data;
   int empty_sources = 0;  // sources that reach the region with nothing but no-data there
 };
@@ -48,6 +53,9 @@ Result<Prepared> prepare_sources(const std::vector<SourceGeoref>& georefs, const
     auto plan = plan_source(georefs[i], region, static_cast<int>(i), detail, transforms);
     if (!plan) return plan.take_error();
     if (!plan->has_value()) continue;
+    const std::string path = plan->value().georef.path;
+    if (!p.checksums.count(path))
+      p.checksums.emplace(path, std::async(std::launch::async, file_sha256, path).share());
     auto sampler = SourceSampler::open(std::move(plan->value()), region.frame_srs, transforms);
     if (!sampler) return sampler.take_error();
     const SourcePlan& sp = (*sampler)->plan();
@@ -95,8 +103,8 @@ Result<SurfaceInfo> describe_surface(const Region& region, const Prepared& p) {
       const double cell = std::ldexp(sp.pixel_size_m, -sp.detail.levels);
       info.detail_spacing_m = info.detail_spacing_m > 0 ? std::min(info.detail_spacing_m, cell) : cell;
     }
-    auto sha = file_sha256(sp.georef.path);
-    if (!sha) return sha.take_error();
+    const Result<std::string>& sha = p.checksums.at(sp.georef.path).get();
+    if (!sha) return Error{sha.error()};
     info.sources.push_back({sp.georef.path, *sha, sp.georef.driver});
   }
   return info;
