@@ -4,6 +4,11 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "formats/bc1.h"
 
@@ -18,6 +23,8 @@ struct Block {
   // The same texels as integers: palette colours are integers too (565 expanded, and the
   // thirds floored), so squared distances are exact in either form and assign() works on these.
   std::array<std::int32_t, 16> r, g, b;
+  // For the vector assign(): red and green interleaved, and blue with a zero after each.
+  alignas(16) std::array<std::int16_t, 32> rg, bz;
 };
 
 std::uint16_t to_565(const Vec3& c) {
@@ -40,30 +47,75 @@ struct Encoded {
   std::int32_t error = 0;  // sum of squared distances (at most 16 * 3 * 255^2)
 };
 
-// Nearest of the four-colour palette for every texel (as formats::decode_bc1_block builds it,
-// integer-exact, so the error measured here is the decoded one); ties go to the lower index.
-Encoded assign(const Block& block, std::uint16_t c0, std::uint16_t c1) {
-  Encoded e{c0, c1, {}, 0};
+struct Palette {
+  std::array<std::int32_t, 4> r, g, b;
+};
+
+// As formats::decode_bc1_block builds it, integer-exact, so the error measured here is the
+// decoded one: index 0 is end a, 1 end b, 2 two thirds a, 3 two thirds b (thirds floored).
+Palette palette(std::uint16_t c0, std::uint16_t c1) {
   const auto a = from_565(c0), b = from_565(c1);
-  std::array<std::int32_t, 4> pr{}, pg{}, pb{};
+  Palette p;
   for (int k = 0; k < 4; ++k) {
     const std::int32_t wa = k == 0 ? 3 : k == 1 ? 0 : k == 2 ? 2 : 1;  // thirds of end a
-    pr[k] = (wa * a[0] + (3 - wa) * b[0]) / 3;
-    pg[k] = (wa * a[1] + (3 - wa) * b[1]) / 3;
-    pb[k] = (wa * a[2] + (3 - wa) * b[2]) / 3;
+    p.r[k] = (wa * a[0] + (3 - wa) * b[0]) / 3;
+    p.g[k] = (wa * a[1] + (3 - wa) * b[1]) / 3;
+    p.b[k] = (wa * a[2] + (3 - wa) * b[2]) / 3;
   }
+  return p;
+}
+
+#if defined(__SSE2__)
+// Four texels at a time: differences fit 16 bits and madd sums red^2 + green^2 (and blue^2 + 0)
+// exactly in 32; a palette entry replaces the best only when strictly nearer, as below.
+std::int32_t assign_texels(const Block& block, const Palette& p, std::array<std::uint8_t, 16>& index) {
+  __m128i total = _mm_setzero_si128();
+  for (int group = 0; group < 4; ++group) {
+    const __m128i rg = _mm_load_si128(reinterpret_cast<const __m128i*>(&block.rg[8 * group]));
+    const __m128i bz = _mm_load_si128(reinterpret_cast<const __m128i*>(&block.bz[8 * group]));
+    __m128i best = _mm_setzero_si128(), best_index = _mm_setzero_si128();
+    for (int k = 0; k < 4; ++k) {
+      const __m128i drg = _mm_sub_epi16(rg, _mm_set1_epi32(p.g[k] << 16 | p.r[k]));
+      const __m128i db = _mm_sub_epi16(bz, _mm_set1_epi32(p.b[k]));
+      const __m128i d = _mm_add_epi32(_mm_madd_epi16(drg, drg), _mm_madd_epi16(db, db));
+      if (k == 0) {
+        best = d;
+        continue;
+      }
+      const __m128i nearer = _mm_cmplt_epi32(d, best);
+      best = _mm_or_si128(_mm_and_si128(nearer, d), _mm_andnot_si128(nearer, best));
+      best_index = _mm_or_si128(_mm_and_si128(nearer, _mm_set1_epi32(k)), _mm_andnot_si128(nearer, best_index));
+    }
+    total = _mm_add_epi32(total, best);
+    alignas(16) std::int32_t chosen[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(chosen), best_index);
+    for (int t = 0; t < 4; ++t) index[4 * group + t] = static_cast<std::uint8_t>(chosen[t]);
+  }
+  alignas(16) std::int32_t sums[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(sums), total);
+  return sums[0] + sums[1] + sums[2] + sums[3];
+}
+#else
+std::int32_t assign_texels(const Block& block, const Palette& p, std::array<std::uint8_t, 16>& index) {
   std::int32_t total = 0;
   for (int i = 0; i < 16; ++i) {
     std::int32_t best = 0, best_index = 0;
     for (std::int32_t k = 0; k < 4; ++k) {
-      const std::int32_t dr = block.r[i] - pr[k], dg = block.g[i] - pg[k], db = block.b[i] - pb[k];
+      const std::int32_t dr = block.r[i] - p.r[k], dg = block.g[i] - p.g[k], db = block.b[i] - p.b[k];
       const std::int32_t d = dr * dr + dg * dg + db * db;
       if (k == 0 || d < best) best = d, best_index = k;
     }
-    e.index[i] = static_cast<std::uint8_t>(best_index);
+    index[i] = static_cast<std::uint8_t>(best_index);
     total += best;
   }
-  e.error = total;
+  return total;
+}
+#endif
+
+// Nearest of the four-colour palette for every texel; ties go to the lower index.
+Encoded assign(const Block& block, std::uint16_t c0, std::uint16_t c1) {
+  Encoded e{c0, c1, {}, 0};
+  e.error = assign_texels(block, palette(c0, c1), e.index);
   return e;
 }
 
@@ -161,7 +213,9 @@ std::vector<std::uint8_t> encode_bc1(std::span<const std::uint8_t> rgba, std::ui
           const std::uint32_t sx = std::min(4 * bx + x, width - 1), sy = std::min(4 * by + y, height - 1);
           const std::uint8_t* t = &rgba[4 * (std::size_t{sy} * width + sx)];
           block.texels[4 * y + x] = {static_cast<float>(t[0]), static_cast<float>(t[1]), static_cast<float>(t[2])};
-          block.r[4 * y + x] = t[0], block.g[4 * y + x] = t[1], block.b[4 * y + x] = t[2];
+          const std::uint32_t i = 4 * y + x;
+          block.r[i] = t[0], block.g[i] = t[1], block.b[i] = t[2];
+          block.rg[2 * i] = t[0], block.rg[2 * i + 1] = t[1], block.bz[2 * i] = t[2], block.bz[2 * i + 1] = 0;
         }
       const Encoded e = encode_block(block);
       std::uint8_t* o = &out[(std::size_t{by} * blocks_x + bx) * formats::kBc1BlockBytes];
