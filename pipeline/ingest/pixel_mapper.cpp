@@ -23,11 +23,11 @@ Result<PixelMapper> PixelMapper::create(const SourceGeoref& source, const OGRSpa
   double inv[6];
   if (!GDALInvGeoTransform(const_cast<double*>(source.geotransform.data()), inv))
     return Error{source.path + ": its geotransform cannot be inverted"};
-  std::copy(inv, inv + 6, m.inverse_gt_.begin());
-  m.geographic_ = source.geographic;
-  m.reference_lon_deg_ = reference_lon_deg;
-  m.crop_col_ = crop_col;
-  m.crop_row_ = crop_row;
+  std::copy(inv, inv + 6, m.to_pixels_.inverse_gt.begin());
+  m.to_pixels_.geographic = source.geographic;
+  m.to_pixels_.reference_lon_deg = reference_lon_deg;
+  m.to_pixels_.crop_col = crop_col;
+  m.to_pixels_.crop_row = crop_row;
   return m;
 }
 
@@ -35,11 +35,7 @@ Result<PixelMapper> PixelMapper::clone() const {
   PixelMapper m;
   m.to_source_.reset(to_source_->Clone());
   if (!m.to_source_) return Error{"the frame-to-source transformation could not be copied"};
-  m.inverse_gt_ = inverse_gt_;
-  m.geographic_ = geographic_;
-  m.reference_lon_deg_ = reference_lon_deg_;
-  m.crop_col_ = crop_col_;
-  m.crop_row_ = crop_row_;
+  m.to_pixels_ = to_pixels_;
   return m;
 }
 
@@ -51,16 +47,17 @@ void PixelMapper::map_points(std::size_t n, const double* x, const double* y, do
   std::vector<double> sx(x, x + n), sy(y, y + n);
   std::vector<int> ok(n, 0);
   to_source_->Transform(static_cast<int>(n), sx.data(), sy.data(), nullptr, ok.data());
-  const auto& g = inverse_gt_;
+  const ToPixels& t = to_pixels_;
+  const auto& g = t.inverse_gt;
   for (std::size_t i = 0; i < n; ++i) {
     if (!ok[i] || !std::isfinite(sx[i]) || !std::isfinite(sy[i])) {
       col[i] = row[i] = std::numeric_limits<double>::quiet_NaN();
       continue;
     }
     double lon = sx[i];
-    if (geographic_) lon -= 360.0 * std::round((lon - reference_lon_deg_) / 360.0);
-    col[i] = g[0] + g[1] * lon + g[2] * sy[i] - 0.5 - crop_col_;
-    row[i] = g[3] + g[4] * lon + g[5] * sy[i] - 0.5 - crop_row_;
+    if (t.geographic) lon -= 360.0 * std::round((lon - t.reference_lon_deg) / 360.0);
+    col[i] = g[0] + g[1] * lon + g[2] * sy[i] - 0.5 - t.crop_col;
+    row[i] = g[3] + g[4] * lon + g[5] * sy[i] - 0.5 - t.crop_row;
   }
 }
 

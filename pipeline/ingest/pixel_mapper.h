@@ -52,10 +52,13 @@ class PixelMapper {
  private:
   PixelMapper() = default;
   std::unique_ptr<OGRCoordinateTransformation> to_source_;
-  std::array<double, 6> inverse_gt_{};
-  bool geographic_ = false;
-  double reference_lon_deg_ = 0;
-  double crop_col_ = 0, crop_row_ = 0;
+  // From the source's own coordinates to crop pixels.
+  struct ToPixels {
+    std::array<double, 6> inverse_gt{};
+    bool geographic = false;
+    double reference_lon_deg = 0;
+    double crop_col = 0, crop_row = 0;
+  } to_pixels_;
 };
 
 // Pixel coordinates of posts [i0, i1) x [j0, j1) of a grid (post (i, j) at min + (i, j) * spacing,
