@@ -40,13 +40,11 @@ Result<HeightGrid> MosaicSurface::combine(const GridWindow& window, std::vector<
     for (std::size_t k = 0; k < posts; ++k) (*covered)[k] = state[k] != PostState::kOutside;
   };
   if (sources_.size() == 1) {  // one source: every post is its, whatever its state
-    std::vector<PostState> state(covered ? posts : 0);
-    std::vector<float> outside(covered ? posts : 0);
-    if (Status st = sources_.front()->sample(window, {grid.heights_m.data(), covered ? state.data() : nullptr,
-                                                      covered ? outside.data() : nullptr});
+    if (covered) covered->resize(posts);
+    if (Status st = sources_.front()->sample(window, {grid.heights_m.data(), nullptr, nullptr,
+                                                      covered ? covered->data() : nullptr});
         !st)
       return st.take_error();
-    if (covered) mark_covered(state);
     return finished(std::move(grid));
   }
   // Per post: the best source so far (a valid one ends the search; then a filled one; then the

@@ -42,6 +42,10 @@ bool touches_void(const RectGrid<unsigned char>& was_void, const Footprint& f) {
          (x1 && y1 && was_void.at(f.c1, f.r1));
 }
 
+bool within_crop(double col, double row, long long w, long long h) {
+  return col >= -0.5 && row >= -0.5 && col <= static_cast<double>(w) - 0.5 && row <= static_cast<double>(h) - 0.5;
+}
+
 double outside_px(double col, double row, long long w, long long h) {
   const double dx = std::max({0.0, -0.5 - col, col - (static_cast<double>(w) - 0.5)});
   const double dy = std::max({0.0, -0.5 - row, row - (static_cast<double>(h) - 0.5)});
@@ -132,6 +136,7 @@ bool unplaced(const PostPixels& px, std::size_t k) { return std::isnan(px.col[k]
 void mark_unplaced(const PostPixels& px, int stride, std::size_t k, const PostsOut& out) {
   const std::size_t at = window_index(px, stride, k);
   out.height_m[at] = NAN;
+  if (out.covered) out.covered[at] = 0;
   if (out.state) {
     out.state[at] = PostState::kOutside;
     out.outside_m[at] = INFINITY;
@@ -159,7 +164,9 @@ Status SourceSampler::sample_group(SourceHandle& h, int stride, const PostPixels
       mark_unplaced(px, stride, k, out);
       continue;
     }
-    out.height_m[window_index(px, stride, k)] = static_cast<float>(bilinear(heights, taps[k]));
+    const std::size_t at = window_index(px, stride, k);
+    out.height_m[at] = static_cast<float>(bilinear(heights, taps[k]));
+    if (out.covered) out.covered[at] = within_crop(px.col[k], px.row[k], w, ht);
     if (out.state) classify(stride, px, k, touches_void(was_void, taps[k]), out);
   }
   return Ok{};
@@ -190,7 +197,9 @@ Status SourceSampler::sample_group_detail(SourceHandle& h, int stride, const Pos
       mark_unplaced(px, stride, k, out);
       continue;
     }
-    out.height_m[window_index(px, stride, k)] = static_cast<float>(bilinear(detailed, taps[k]));
+    const std::size_t at = window_index(px, stride, k);
+    out.height_m[at] = static_cast<float>(bilinear(detailed, taps[k]));
+    if (out.covered) out.covered[at] = within_crop(px.col[k], px.row[k], w, ht);
     if (out.state) classify(stride, px, k, touches_void(was_void, footprint(px.col[k], px.row[k], w, ht)), out);
   }
   return Ok{};

@@ -31,11 +31,13 @@ enum class PostState : std::uint8_t {
 };
 
 // Where a window's results go, row-major from the south row (as GridWindow): heights always;
-// the state and the distance beyond the crop's edge (0 inside) only when the mosaic needs them.
+// the state and the distance beyond the crop's edge (0 inside) only when the mosaic needs them;
+// coverage alone (cheaper than the state) when asked.
 struct PostsOut {
   float* height_m = nullptr;
   PostState* state = nullptr;
   float* outside_m = nullptr;
+  std::uint8_t* covered = nullptr;  // 1 where the post is not beyond the crop (state != kOutside)
 };
 
 // Everything decided about a source when the surface is opened.

@@ -144,6 +144,29 @@ TEST(DbCli, NoTileWhereNoSourceReaches) {
   EXPECT_TRUE(fs::exists(db / "tiles/2/3/0.fvt"));
 }
 
+// One source turned 45 degrees (a rotated geotransform): its footprint is a diamond in its
+// 12.7 km box. At 10 m posts the finest level is 5 x 5 tiles of 2.56 km; the four corner tiles
+// lie wholly outside the diamond (the diamond's edges run 6364 m from the box's corners along
+// both axes, and a corner tile reaches 2 x 2560 = 5120 m) and are not built.
+TEST(DbCli, NoTileOutsideATurnedSource) {
+  const fs::path dir = fvss::test::scratch_dir("cli_turned_source");
+  fvss::test::RasterSpec spec;
+  spec.width = spec.height = 300;
+  const double step = 30.0 / std::sqrt(2.0);
+  spec.geotransform = {500000.0, step, step, 4600000.0, step, -step};
+  fvss::test::write_raster((dir / "turned.tif").string(), spec,
+                           [](int c, int r) { return 300.0 + 25.0 * std::sin(c * 0.07) + 15.0 * std::cos(r * 0.05); });
+  fvss::formats::Manifest m;
+  build_and_check("turned", {(dir / "turned.tif").string()}, {"--max-error", "2", "--spacing", "10"}, &m);
+  ASSERT_EQ(m.levels.size(), 4u);
+  EXPECT_EQ(m.levels[3].tile_count, 25u - 4u);
+  const fs::path db = fs::path(FVSS_TEST_SCRATCH_DIR) / "cli_turned" / "db";
+  for (const char* corner : {"tiles/3/0/0.fvt", "tiles/3/4/0.fvt", "tiles/3/0/4.fvt", "tiles/3/4/4.fvt"})
+    EXPECT_FALSE(fs::exists(db / corner)) << corner;
+  for (const char* inside : {"tiles/3/1/0.fvt", "tiles/3/2/2.fvt", "tiles/3/4/2.fvt"})
+    EXPECT_TRUE(fs::exists(db / inside)) << inside;
+}
+
 TEST(DbCli, SameInputAndOptionsGiveByteIdenticalDatabases) {
   FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
   const fs::path base = fvss::test::scratch_dir("cli_determinism");
