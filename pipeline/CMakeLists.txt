@@ -97,6 +97,22 @@ target_sources(fvss_pipeline PRIVATE
   visual/tile_visuals.cpp
 )
 target_sources(fvss-db PRIVATE tool/export_command.cpp tool/model_command.cpp)
+
+# The default aircraft is optimised once, when fvss-db is compiled, and embedded: its
+# level-of-detail error bounds cost every build half a second of CPU otherwise.
+add_executable(fvss_bake_default_aircraft model/bake_default_aircraft.cpp)
+target_link_libraries(fvss_bake_default_aircraft PRIVATE fvss_pipeline fvss_warnings)
+set(aircraft_fvm ${CMAKE_CURRENT_BINARY_DIR}/default_aircraft/kitty_hawk_500.fvm)
+set(aircraft_cpp ${CMAKE_CURRENT_BINARY_DIR}/default_aircraft/default_aircraft_bytes.cpp)
+add_custom_command(OUTPUT ${aircraft_cpp}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/default_aircraft
+  COMMAND fvss_bake_default_aircraft ${aircraft_fvm}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${aircraft_fvm} -DOUTPUT=${aircraft_cpp}
+          -DHEADER=pipeline/tool/default_aircraft_bytes.h -DSYMBOL=kDefaultAircraftFvm
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/model/embed_bytes.cmake
+  DEPENDS fvss_bake_default_aircraft model/embed_bytes.cmake
+  COMMENT "Optimising the default aircraft for fvss-db")
+target_sources(fvss-db PRIVATE ${aircraft_cpp})
 # The exporters write OpenSceneGraph and OpenFlight files through OSG (the pipeline may; the
 # runtime never links GDAL or assimp).
 target_link_libraries(fvss_pipeline PRIVATE fvss_osg)

@@ -11,7 +11,10 @@
 namespace fvss::pipeline {
 
 Status write_model_file(const std::string& path, const formats::Model& model) {
-  const std::vector<std::uint8_t> bytes = formats::encode_model(model);
+  return write_model_bytes(path, formats::encode_model(model));
+}
+
+Status write_model_bytes(const std::string& path, std::span<const std::uint8_t> bytes) {
   const std::string temporary = path + ".tmp";
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);

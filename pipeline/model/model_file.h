@@ -2,6 +2,8 @@
 // "<path>.tmp", then renamed), so an interrupted write never leaves a file that looks complete.
 #pragma once
 
+#include <cstdint>
+#include <span>
 #include <string>
 
 #include "formats/model.h"
@@ -10,6 +12,8 @@
 namespace fvss::pipeline {
 
 Status write_model_file(const std::string& path, const formats::Model& model);
+// The same, for a model already encoded.
+Status write_model_bytes(const std::string& path, std::span<const std::uint8_t> bytes);
 Result<formats::Model> read_model_file(const std::string& path);
 
 }  // namespace fvss::pipeline

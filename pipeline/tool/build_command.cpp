@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <span>
 #include <sstream>
 #include <string>
 
@@ -10,6 +11,7 @@
 #include "pipeline/texture/tile_texturer.h"
 #include "pipeline/ingest/open_surface.h"
 #include "pipeline/tool/commands.h"
+#include "pipeline/tool/default_aircraft_bytes.h"
 #include "pipeline/tool/surface_cli.h"
 
 namespace fvss::pipeline::tool {
@@ -96,7 +98,8 @@ int run_build(const BuildCli& cli) {
   auto visuals = make_visuals(cli, (*surface)->info());
   if (!visuals) return fail(visuals.error());
   BuildOptions options;
-  options.visuals = {visuals->texturer.get(), visuals->culturist.get()};
+  options.visuals = {visuals->texturer.get(), visuals->culturist.get(),
+                     std::span<const std::uint8_t>(kDefaultAircraftFvm, kDefaultAircraftFvmBytes)};
   options.output_dir = cli.output;
   if (cli.max_error_m > 0) options.plan.max_error_m = cli.max_error_m;
   if (cli.spacing_m > 0) options.plan.spacing_m = cli.spacing_m;

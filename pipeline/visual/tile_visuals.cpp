@@ -43,11 +43,13 @@ Status write_shared_models(const std::string& database_dir, const TileVisuals& v
     for (const auto& [path, model] : *shared)
       if (Status s = write_model_file((std::filesystem::path(database_dir) / path).string(), model); !s) return s;
   }
+  const std::string aircraft_path = (std::filesystem::path(database_dir) / kDefaultAircraftModel).string();
+  if (!visuals.default_aircraft_fvm.empty()) return write_model_bytes(aircraft_path, visuals.default_aircraft_fvm);
   OptimiseOptions options;
   options.measure_steps = false;  // no report is printed; the model is the same
   auto aircraft = optimise_model(make_kitty_hawk(), options);
   if (!aircraft) return aircraft.take_error();
-  return write_model_file((std::filesystem::path(database_dir) / kDefaultAircraftModel).string(), aircraft->model);
+  return write_model_file(aircraft_path, aircraft->model);
 }
 
 std::string describe_visuals(const TileVisuals& visuals, const std::string& imagery, const CultureOptions& culture) {

@@ -4,6 +4,8 @@
 // Kitty Hawk 500 (models/kitty_hawk_500.fvm) for the viewer.
 #pragma once
 
+#include <cstdint>
+#include <span>
 #include <string>
 
 #include "formats/result.h"
@@ -17,6 +19,9 @@ namespace fvss::pipeline {
 struct TileVisuals {
   const TileTexturer* texturer = nullptr;    // null: no textures
   const TileCulturist* culturist = nullptr;  // null: no culture
+  // The default aircraft's file as optimised when fvss-db was compiled (its level-of-detail
+  // error bounds are half a second of work); empty: optimise it during the build.
+  std::span<const std::uint8_t> default_aircraft_fvm;
 };
 
 inline constexpr const char* kDefaultAircraftModel = "models/kitty_hawk_500.fvm";

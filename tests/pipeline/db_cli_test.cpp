@@ -167,6 +167,24 @@ TEST(DbCli, NoTileOutsideATurnedSource) {
     EXPECT_TRUE(fs::exists(db / inside)) << inside;
 }
 
+// fvss-db carries the default aircraft as optimised when it was compiled; what a build writes
+// must be exactly what optimising it now gives (`fvss-db model --default-aircraft`).
+TEST(DbCli, TheDatabaseAircraftIsTheDefaultAircraftOptimisedNow) {
+  const fs::path dir = fvss::test::scratch_dir("cli_aircraft");
+  fvss::test::write_raster((dir / "small.tif").string(), {}, [](int c, int r) { return 100.0 + c - r; });
+  const auto built = run_process(kDb, {"build", (dir / "small.tif").string(), "-o", (dir / "db").string(), "-q"});
+  ASSERT_EQ(built.exit_code, 0) << built.err;
+  const auto made = run_process(kDb, {"model", "--default-aircraft", (dir / "now.fvm").string(), "--quiet"});
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const auto file = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string in_database = file(dir / "db/models/kitty_hawk_500.fvm");
+  EXPECT_GT(in_database.size(), 10000u);
+  EXPECT_TRUE(in_database == file(dir / "now.fvm")) << "the embedded aircraft is stale";
+}
+
 TEST(DbCli, SameInputAndOptionsGiveByteIdenticalDatabases) {
   FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
   const fs::path base = fvss::test::scratch_dir("cli_determinism");
