@@ -208,6 +208,45 @@ TexelAxis texel_axis(const std::vector<double>& coords_m, double min_m, double s
   return axis;
 }
 
+// grid_height() in two steps: along x on a grid row (the texel columns' lerps of that row, kept
+// for the few texel rows that read it), then along y. The very operations of grid_height() in
+// its order, so heights are bit for bit the same; a texel row reads four grid rows, and each
+// grid row's lerps are worked out once instead of for every lookup of every texel.
+class GridRowLerps {
+ public:
+  GridRowLerps(const HeightGrid& grid, const std::vector<PostLerp>& columns) : grid_(grid), columns_(columns) {
+    for (Slot& slot : slots_) slot.values.resize(columns.size());
+  }
+  // The x-lerps of grid row `row` at every texel column.
+  const double* row(int row) {
+    Slot& slot = slots_[static_cast<std::size_t>(row) % kSlots];
+    if (slot.row != row) {
+      for (std::size_t i = 0; i < columns_.size(); ++i) {
+        const PostLerp c = columns_[i];
+        slot.values[i] = grid_.at(c.post, row) + c.fraction * (grid_.at(c.post + 1, row) - grid_.at(c.post, row));
+      }
+      slot.row = row;
+    }
+    return slot.values.data();
+  }
+  // grid_height(grid, columns[i], r) for every texel column i.
+  void heights(PostLerp r, double* out) {
+    const double* south = row(r.post);
+    const double* north = row(r.post + 1);
+    for (std::size_t i = 0; i < columns_.size(); ++i) out[i] = south[i] + r.fraction * (north[i] - south[i]);
+  }
+
+ private:
+  static constexpr std::size_t kSlots = 8;  // a texel row's four grid rows and the next row's
+  struct Slot {
+    int row = -1;
+    std::vector<double> values;
+  };
+  const HeightGrid& grid_;
+  const std::vector<PostLerp>& columns_;
+  std::array<Slot, kSlots> slots_;
+};
+
 }  // namespace
 
 Result<RgbaImage> bake_terrain_colours(const HeightGrid& heights, const TileFootprint& tile,
@@ -239,15 +278,20 @@ Result<RgbaImage> bake_terrain_colours(const HeightGrid& heights, const TileFoot
   std::optional<DensityLattice> density;
   if (options.built_up_per_km2) density.emplace(options.built_up_per_km2, tile, n, spacing);
   RgbaImage image(n, n);
+  GridRowLerps at(heights, columns.at), west(heights, columns.before), east(heights, columns.after);
+  std::vector<double> z_at(n), z_west(n), z_east(n), z_south(n), z_north(n);
   for (std::uint32_t j = 0; j < n; ++j) {
     fields.start_row(ys[j]);
     woods.start_row(ys[j]);
-    const PostLerp south = rows.before[j], row = rows.at[j], north = rows.after[j];
+    at.heights(rows.at[j], z_at.data());
+    west.heights(rows.at[j], z_west.data());
+    east.heights(rows.at[j], z_east.data());
+    at.heights(rows.before[j], z_south.data());
+    at.heights(rows.after[j], z_north.data());
     for (std::uint32_t i = 0; i < n; ++i) {
-      const PostLerp column = columns.at[i];
-      const double z = grid_height(heights, column, row);
-      const double dzdx = (grid_height(heights, columns.after[i], row) - grid_height(heights, columns.before[i], row)) * inv_2h;
-      const double dzdy = (grid_height(heights, column, north) - grid_height(heights, column, south)) * inv_2h;
+      const double z = z_at[i];
+      const double dzdx = (z_east[i] - z_west[i]) * inv_2h;
+      const double dzdy = (z_north[i] - z_south[i]) * inv_2h;
       const double inv_norm = 1 / std::sqrt(dzdx * dzdx + dzdy * dzdy + 1);
       const std::array<double, 3> normal{-dzdx * inv_norm, -dzdy * inv_norm, inv_norm};
       Rgb colour;
