@@ -103,13 +103,15 @@ GreedyMesher::Worst GreedyMesher::scan(int t) const {
   const std::int32_t cells = cells_per_side(c_);
   const std::int32_t cu0 = std::min({a.u, b.u, c.u}) / s, cu1 = std::min(std::max({a.u, b.u, c.u}) / s, cells - 1);
   const std::int32_t cv0 = std::min({a.v, b.v, c.v}) / s, cv1 = std::min(std::max({a.v, b.v, c.v}) / s, cells - 1);
-  for (std::int32_t cv = cv0; cv <= cv1; ++cv)
-    for (std::int32_t k = cv * cells + cu0; k <= cv * cells + cu1; ++k)
-      for (std::uint32_t x = cell_start_[k]; x < cell_start_[k + 1]; ++x) {
-        const Sample& e = extras_[x];
-        const TinPoint p{e.u, e.v, 0};
-        if (orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0) consider(e.u, e.v, e.z);
-      }
+  // Extras are sorted by cell, row-major: those of cells cu0..cu1 of a row are one run.
+  for (std::int32_t cv = cv0; cv <= cv1; ++cv) {
+    const std::uint32_t end = cell_start_[static_cast<std::size_t>(cv) * cells + cu1 + 1];
+    for (std::uint32_t x = cell_start_[static_cast<std::size_t>(cv) * cells + cu0]; x < end; ++x) {
+      const Sample& e = extras_[x];
+      const TinPoint p{e.u, e.v, 0};
+      if (orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0) consider(e.u, e.v, e.z);
+    }
+  }
   return worst;
 }
 
