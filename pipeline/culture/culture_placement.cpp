@@ -48,10 +48,15 @@ double city_density(const CultureRules& rules, double x, double y) {
   return rules.city_buildings_per_km2 * std::exp(-r * r);
 }
 
+// Villages: the top 12% of a 1.5 km value noise, up to twice the rules' village density.
 double village_density(const CultureRules& rules, double x, double y) {
-  // Villages: the top 12% of a 1.5 km value noise.
   const double n = value_noise(x, y, 1500, kVillageSalt);
   return n > 0.88 ? rules.village_buildings_per_km2 * (n - 0.88) / 0.12 * 2 : 0;
+}
+
+// At least city_density + village_density anywhere (the noise is below 1; a rounding's margin).
+double max_building_density(const CultureRules& rules) {
+  return ((rules.city ? rules.city_buildings_per_km2 : 0) + rules.village_buildings_per_km2 * 2) * (1 + 1e-9);
 }
 
 CultureModelId building_type(const CultureRules& rules, double x, double y, double pick) {
@@ -123,8 +128,12 @@ std::vector<PlacedInstance> place_procedural_culture(const HeightGrid& heights, 
     const double x = (i + 0.15 + 0.7 * cell_random(i, j, kBuildingSalt, 1)) * kBuildingCell_m;
     const double y = (j + 0.15 + 0.7 * cell_random(i, j, kBuildingSalt, 2)) * kBuildingCell_m;
     if (!inside(tile, x, y)) return;
+    // Most cells hold nothing: a draw above the densest the rules allow ends the cell before
+    // any noise is evaluated (the same outcome as the test below).
+    const double draw = cell_random(i, j, kBuildingSalt, 3);
+    if (draw >= max_building_density(rules) * 1e-6 * kBuildingCell_m * kBuildingCell_m) return;
     const double density = city_density(rules, x, y) + village_density(rules, x, y);
-    if (cell_random(i, j, kBuildingSalt, 3) >= density * 1e-6 * kBuildingCell_m * kBuildingCell_m) return;
+    if (draw >= density * 1e-6 * kBuildingCell_m * kBuildingCell_m) return;
     const double h = grid_height(heights, x, y);
     if (h <= 0.5 || h > 3000 || slope_deg(heights, x, y) > rules.max_building_slope_deg) return;
     const CultureModelId model = building_type(rules, x, y, cell_random(i, j, kBuildingSalt, 4));
@@ -148,12 +157,15 @@ std::vector<PlacedInstance> place_procedural_culture(const HeightGrid& heights, 
     const double x = (i + cell_random(i, j, kTreeSalt, 1)) * kTreeCell_m;
     const double y = (j + cell_random(i, j, kTreeSalt, 2)) * kTreeCell_m;
     if (!inside(tile, x, y)) return;
+    const double draw = cell_random(i, j, kTreeSalt, 3);
+    const double densest = std::max(rules.forest_trees_per_km2, rules.scattered_trees_per_km2);
+    if (draw >= densest * 1e-6 * kTreeCell_m * kTreeCell_m) return;  // as for buildings
     const double forest = value_noise(x, y, 900, kForestSalt) + 0.3 * value_noise(x, y, 200, kForestSalt + 1);
     double density = forest > 0.85 ? rules.forest_trees_per_km2 : rules.scattered_trees_per_km2;
     // Thinned where buildings stand dense (parks and street trees remain): a sixth at a
     // 500-per-km2 city centre.
     density /= 1 + (city_density(rules, x, y) + village_density(rules, x, y)) / 100;
-    if (cell_random(i, j, kTreeSalt, 3) >= density * 1e-6 * kTreeCell_m * kTreeCell_m) return;
+    if (draw >= density * 1e-6 * kTreeCell_m * kTreeCell_m) return;
     const double h = grid_height(heights, x, y);
     if (h <= 0.5 || h > rules.tree_line_m || slope_deg(heights, x, y) > rules.max_tree_slope_deg) return;
     const auto bi = static_cast<std::int64_t>(std::floor(x / kBuildingCell_m));
