@@ -28,17 +28,34 @@ double cell_random(std::int64_t i, std::int64_t j, std::uint64_t salt, int k) {
   return static_cast<double>(h >> 11) / 9007199254740992.0;
 }
 
-double value_noise(double x_m, double y_m, double cell_m, std::uint64_t salt) {
-  const double u = x_m / cell_m, v = y_m / cell_m;
-  const double fu = std::floor(u), fv = std::floor(v);
-  const auto i = static_cast<std::int64_t>(fu), j = static_cast<std::int64_t>(fv);
-  auto smooth = [](double t) { return t * t * (3 - 2 * t); };
-  const double su = smooth(u - fu), sv = smooth(v - fv);
-  const double a = cell_random(i, j, salt, 0), b = cell_random(i + 1, j, salt, 0);
-  const double c = cell_random(i, j + 1, salt, 0), d = cell_random(i + 1, j + 1, salt, 0);
-  const double south = a + (b - a) * su, north = c + (d - c) * su;
-  return south + (north - south) * sv;
-}
+// Value noise in [0, 1) on a lattice of cell_m metres. Points come in runs along a row of
+// culture cells, many in one lattice cell: its four corner values are kept from the last point
+// (the same numbers as hashing them again).
+class ValueNoise {
+ public:
+  ValueNoise(double cell_m, std::uint64_t salt) : cell_m_(cell_m), salt_(salt) {}
+  double operator()(double x_m, double y_m) {
+    const double u = x_m / cell_m_, v = y_m / cell_m_;
+    const double fu = std::floor(u), fv = std::floor(v);
+    const auto i = static_cast<std::int64_t>(fu), j = static_cast<std::int64_t>(fv);
+    if (!known_ || i != i_ || j != j_) {
+      a_ = cell_random(i, j, salt_, 0), b_ = cell_random(i + 1, j, salt_, 0);
+      c_ = cell_random(i, j + 1, salt_, 0), d_ = cell_random(i + 1, j + 1, salt_, 0);
+      i_ = i, j_ = j, known_ = true;
+    }
+    auto smooth = [](double t) { return t * t * (3 - 2 * t); };
+    const double su = smooth(u - fu), sv = smooth(v - fv);
+    const double south = a_ + (b_ - a_) * su, north = c_ + (d_ - c_) * su;
+    return south + (north - south) * sv;
+  }
+
+ private:
+  double cell_m_;
+  std::uint64_t salt_;
+  bool known_ = false;
+  std::int64_t i_ = 0, j_ = 0;
+  double a_ = 0, b_ = 0, c_ = 0, d_ = 0;
+};
 
 constexpr std::uint64_t kBuildingSalt = 0xb17d, kTreeSalt = 0x7ee5, kVillageSalt = 0x1a6e, kForestSalt = 0xf0e5;
 
@@ -49,8 +66,10 @@ double city_density(const CultureRules& rules, double x, double y) {
 }
 
 // Villages: the top 12% of a 1.5 km value noise, up to twice the rules' village density.
-double village_density(const CultureRules& rules, double x, double y) {
-  const double n = value_noise(x, y, 1500, kVillageSalt);
+ValueNoise village_noise() { return ValueNoise(1500, kVillageSalt); }
+
+double village_density(const CultureRules& rules, ValueNoise& noise, double x, double y) {
+  const double n = noise(x, y);
   return n > 0.88 ? rules.village_buildings_per_km2 * (n - 0.88) / 0.12 * 2 : 0;
 }
 
@@ -100,7 +119,8 @@ double slope_deg(const HeightGrid& grid, double x_m, double y_m) {
 }
 
 double building_density_per_km2(const CultureRules& rules, double x_m, double y_m) {
-  return city_density(rules, x_m, y_m) + village_density(rules, x_m, y_m);
+  ValueNoise villages = village_noise();
+  return city_density(rules, x_m, y_m) + village_density(rules, villages, x_m, y_m);
 }
 
 float culture_visibility_m(CultureModelId id) {
@@ -124,6 +144,7 @@ std::vector<PlacedInstance> place_procedural_culture(const HeightGrid& heights, 
   auto cell_key = [](std::int64_t i, std::int64_t j) {
     return static_cast<std::uint64_t>(i) * 0x100000001b3ull ^ static_cast<std::uint64_t>(j);
   };
+  ValueNoise villages = village_noise(), forest_patches(900, kForestSalt), forest_detail(200, kForestSalt + 1);
   for_cells(tile, kBuildingCell_m, [&](std::int64_t i, std::int64_t j) {
     const double x = (i + 0.15 + 0.7 * cell_random(i, j, kBuildingSalt, 1)) * kBuildingCell_m;
     const double y = (j + 0.15 + 0.7 * cell_random(i, j, kBuildingSalt, 2)) * kBuildingCell_m;
@@ -132,13 +153,14 @@ std::vector<PlacedInstance> place_procedural_culture(const HeightGrid& heights, 
     // any noise is evaluated (the same outcome as the test below).
     const double draw = cell_random(i, j, kBuildingSalt, 3);
     if (draw >= max_building_density(rules) * 1e-6 * kBuildingCell_m * kBuildingCell_m) return;
-    const double density = city_density(rules, x, y) + village_density(rules, x, y);
+    const double village = village_density(rules, villages, x, y);
+    const double density = city_density(rules, x, y) + village;
     if (draw >= density * 1e-6 * kBuildingCell_m * kBuildingCell_m) return;
     const double h = grid_height(heights, x, y);
     if (h <= 0.5 || h > 3000 || slope_deg(heights, x, y) > rules.max_building_slope_deg) return;
     const CultureModelId model = building_type(rules, x, y, cell_random(i, j, kBuildingSalt, 4));
     const CultureModelInfo& info = culture_model_info(model);
-    const bool in_city = city_density(rules, x, y) > village_density(rules, x, y);
+    const bool in_city = city_density(rules, x, y) > village;
     const float heading = in_city ? static_cast<float>(cell_random(i, j, kBuildingSalt, 5) < 0.5 ? 0 : kPi / 2)
                                   : static_cast<float>(2 * kPi * cell_random(i, j, kBuildingSalt, 5));
     const float spread = static_cast<float>(cell_random(i, j, kBuildingSalt, 6));
@@ -160,11 +182,11 @@ std::vector<PlacedInstance> place_procedural_culture(const HeightGrid& heights, 
     const double draw = cell_random(i, j, kTreeSalt, 3);
     const double densest = std::max(rules.forest_trees_per_km2, rules.scattered_trees_per_km2);
     if (draw >= densest * 1e-6 * kTreeCell_m * kTreeCell_m) return;  // as for buildings
-    const double forest = value_noise(x, y, 900, kForestSalt) + 0.3 * value_noise(x, y, 200, kForestSalt + 1);
+    const double forest = forest_patches(x, y) + 0.3 * forest_detail(x, y);
     double density = forest > 0.85 ? rules.forest_trees_per_km2 : rules.scattered_trees_per_km2;
     // Thinned where buildings stand dense (parks and street trees remain): a sixth at a
     // 500-per-km2 city centre.
-    density /= 1 + (city_density(rules, x, y) + village_density(rules, x, y)) / 100;
+    density /= 1 + (city_density(rules, x, y) + village_density(rules, villages, x, y)) / 100;
     if (draw >= density * 1e-6 * kTreeCell_m * kTreeCell_m) return;
     const double h = grid_height(heights, x, y);
     if (h <= 0.5 || h > rules.tree_line_m || slope_deg(heights, x, y) > rules.max_tree_slope_deg) return;
