@@ -44,10 +44,29 @@ Status read_all(int fd, void* data, std::size_t bytes, std::int64_t offset) {
   return Ok{};
 }
 
-// The finest tile columns whose interior holds a covered post of one grid row.
-void mark_row(const std::uint8_t* covered, std::int64_t columns, std::vector<std::uint8_t>& tiles) {
-  for (std::int64_t c = 1; c < columns; ++c)
-    if (covered[c] && c % kTileIntervals != 0) tiles[static_cast<std::size_t>(c / kTileIntervals)] = 1;
+// The finest tile columns whose interior holds a covered post of a strip (rows from row0, all
+// in one row of tiles); posts on tile edges count for no tile.
+std::vector<std::uint8_t> covered_tiles(const std::vector<std::uint8_t>& covered, std::int64_t row0, int rows,
+                                        std::int64_t columns, std::uint32_t tile_columns) {
+  std::vector<std::uint8_t> tiles(tile_columns, 0);
+  for (int r = 0; r < rows; ++r) {
+    if ((row0 + r) % kTileIntervals == 0) continue;
+    const std::uint8_t* row = covered.data() + static_cast<std::size_t>(r) * static_cast<std::size_t>(columns);
+    for (std::int64_t c = 1; c < columns; ++c)
+      if (row[c] && c % kTileIntervals != 0) tiles[static_cast<std::size_t>(c / kTileIntervals)] = 1;
+  }
+  return tiles;
+}
+
+std::shared_ptr<const TileCoverage> merge_strips(const QuadtreePlan& plan, std::int64_t strip_rows,
+                                                 const std::vector<std::vector<std::uint8_t>>& strip_tiles) {
+  auto coverage = std::make_shared<TileCoverage>(plan.finest_level, plan.finest_tile_columns(), plan.finest_tile_rows());
+  for (std::size_t strip = 0; strip < strip_tiles.size(); ++strip) {
+    const auto y = static_cast<std::uint32_t>(static_cast<std::int64_t>(strip) * strip_rows / kTileIntervals);
+    for (std::uint32_t x = 0; x < strip_tiles[strip].size(); ++x)
+      if (strip_tiles[strip][x] && y < plan.finest_tile_rows()) coverage->cover(x, y);
+  }
+  return coverage;
 }
 
 }  // namespace
@@ -75,11 +94,7 @@ Result<SampleCache> SampleCache::create(const ElevationSurface& surface, const Q
     if (!grid) return grid.take_error();
     if (covered.size() != static_cast<std::size_t>(window.columns) * static_cast<std::size_t>(rows))
       return Error{"the elevation surface returned a coverage of the wrong size"};
-    std::vector<std::uint8_t>& tiles = strip_tiles[static_cast<std::size_t>(strip)];
-    tiles.assign(plan.finest_tile_columns(), 0);
-    for (int r = 0; r < rows; ++r)
-      if ((row0 + r) % kTileIntervals != 0)
-        mark_row(covered.data() + static_cast<std::size_t>(r) * static_cast<std::size_t>(window.columns), window.columns, tiles);
+    strip_tiles[static_cast<std::size_t>(strip)] = covered_tiles(covered, row0, rows, window.columns, plan.finest_tile_columns());
     if (grid->heights_m.size() != static_cast<std::size_t>(window.columns) * static_cast<std::size_t>(rows))
       return Error{"the elevation surface returned a grid of the wrong size"};
     HeightRange range{grid->heights_m[0], grid->heights_m[0]};
@@ -98,14 +113,7 @@ Result<SampleCache> SampleCache::create(const ElevationSurface& surface, const Q
     return Ok{};
   });
   if (!status) return status.take_error();
-  auto coverage = std::make_shared<TileCoverage>(plan.finest_level, plan.finest_tile_columns(), plan.finest_tile_rows());
-  for (std::int64_t strip = 0; strip < strips; ++strip) {
-    const auto y = static_cast<std::uint32_t>(strip * kStripRows / kTileIntervals);
-    const std::vector<std::uint8_t>& tiles = strip_tiles[static_cast<std::size_t>(strip)];
-    for (std::uint32_t x = 0; x < tiles.size(); ++x)
-      if (tiles[x] && y < plan.finest_tile_rows()) coverage->cover(x, y);
-  }
-  cache.coverage_ = std::move(coverage);
+  cache.coverage_ = merge_strips(plan, kStripRows, strip_tiles);
   cache.range_ = ranges.front();
   for (const HeightRange& r : ranges) {
     cache.range_.min_m = std::min(cache.range_.min_m, r.min_m);

@@ -35,10 +35,6 @@ Result<HeightGrid> MosaicSurface::combine(const GridWindow& window, std::vector<
   if (Status st = check_window(window); !st) return st.take_error();
   const std::size_t posts = static_cast<std::size_t>(window.columns) * window.rows;
   HeightGrid grid{window, std::vector<float>(posts)};
-  const auto mark_covered = [&](const std::vector<PostState>& state) {
-    covered->resize(posts);
-    for (std::size_t k = 0; k < posts; ++k) (*covered)[k] = state[k] != PostState::kOutside;
-  };
   if (sources_.size() == 1) {  // one source: every post is its, whatever its state
     if (covered) covered->resize(posts);
     if (Status st = sources_.front()->sample(window, {grid.heights_m.data(), nullptr, nullptr,
@@ -68,7 +64,10 @@ Result<HeightGrid> MosaicSurface::combine(const GridWindow& window, std::vector<
     }
     if (unresolved == 0) break;
   }
-  if (covered) mark_covered(best_state);
+  if (covered) {
+    covered->resize(posts);
+    for (std::size_t k = 0; k < posts; ++k) (*covered)[k] = best_state[k] != PostState::kOutside;
+  }
   return finished(std::move(grid));
 }
 
