@@ -5,6 +5,7 @@
 
 #include "pipeline/build/atomic_file.h"
 #include "pipeline/build/build_driver.h"
+#include "pipeline/plan/quadtree_plan.h"
 #include "formats/manifest_io.h"
 #include "pipeline/tool/commands.h"
 
@@ -42,6 +43,11 @@ int run_info(const std::string& dir) {
   }
   std::printf("%5s %7llu %11llu %12llu\n", "all", static_cast<unsigned long long>(tiles),
               static_cast<unsigned long long>(triangles), static_cast<unsigned long long>(bytes));
+  auto plan = plan_from_manifest(*m);
+  if (plan && plan->coverage)
+    std::printf("coverage: %llu of the data box's %u x %u finest tiles (none where no source reaches)\n",
+                static_cast<unsigned long long>(plan->coverage->finest_count()), plan->finest_tile_columns(),
+                plan->finest_tile_rows());
   return 0;
 }
 

@@ -142,6 +142,8 @@ TEST(DbCli, NoTileWhereNoSourceReaches) {
   EXPECT_FALSE(fs::exists(db / "tiles/2/3/3.fvt")) << "north-east corner: no source";
   EXPECT_TRUE(fs::exists(db / "tiles/2/0/3.fvt"));
   EXPECT_TRUE(fs::exists(db / "tiles/2/3/0.fvt"));
+  const auto info = run_process(kDb, {"info", db.string()});
+  EXPECT_NE(info.out.find("coverage: 8 of the data box's 4 x 4 finest tiles"), std::string::npos) << info.out;
 }
 
 // One source turned 45 degrees (a rotated geotransform): its footprint is a diamond in its
