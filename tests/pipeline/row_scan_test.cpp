@@ -13,7 +13,11 @@ TEST(RowScan, LargestErrorIsTheScalarDefinitionsBitForBit) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> height(600, 2600);
   std::uniform_real_distribution<double> slope(-3, 3);
-  for (std::int64_t count = 0; count <= 41; ++count)
+  // Lengths around the vector widths, and whole rows of a finest tile.
+  std::vector<std::int64_t> counts;
+  for (std::int64_t count = 0; count <= 41; ++count) counts.push_back(count);
+  for (std::int64_t count : {47, 48, 49, 63, 64, 65, 100, 257}) counts.push_back(count);
+  for (std::int64_t count : counts)
     for (std::int64_t stride : {1, 2, 8})
       for (int trial = 0; trial < 20; ++trial) {
         std::vector<float> z(static_cast<std::size_t>(count) + 1);
