@@ -85,9 +85,11 @@ void Hud::update(int width, int height, const FlightInformation& f, const System
   instruments(width, panel, f, cockpit);
   text_blocks(width, height, f, s);
   if (!message.empty()) {
-    const float size = h * 0.04f, half = 0.29f * size * static_cast<float>(message.size()) + size;
-    frame_.fill_rect(w / 2 - half, h * 0.62f - size, w / 2 + half, h * 0.62f + size, kPanel);
-    words_.add(osg::Vec2(w / 2, h * 0.62f), message, size, kAlert, osgText::Text::CENTER_CENTER);
+    // Mid-screen: below the readout blocks at the top corners (they reach about 0.4 h down),
+    // clear of the instrument panel.
+    const float size = h * 0.04f, half = 0.29f * size * static_cast<float>(message.size()) + size, y = h * 0.5f;
+    frame_.fill_rect(w / 2 - half, y - size, w / 2 + half, y + size, kPanel);
+    words_.add(osg::Vec2(w / 2, y), message, size, kAlert, osgText::Text::CENTER_CENTER);
   }
   frame_.commit();
   instruments_.commit();

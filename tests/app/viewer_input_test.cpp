@@ -332,12 +332,16 @@ TEST(ViewerInput, TheScreenshotKeyWritesThePictureAsPng) {
 }
 
 // The HUD's alert text (runtime/scene/hud.cpp kAlert) in the band where messages are drawn.
-int alert_pixels(FlightViewer& f, const std::string& name) {
+// Alert-coloured pixels in the banner's band across mid-screen; and, when `above` is given, in
+// the band of the readout blocks above it, which the banner must leave readable.
+int alert_pixels(FlightViewer& f, const std::string& name, int* above = nullptr) {
   const fs::path path = test_dir() / name;
   EXPECT_TRUE(f.screenshot(path).ok());
   const auto image = read_png(path.string());
   if (!image) return -1;
-  return count_pixels(*image, Region{0.1, 0.30, 0.9, 0.46}, near_color(osg::Vec3(1.0f, 0.25f, 0.15f), 0.12f));
+  const auto alert = near_color(osg::Vec3(1.0f, 0.25f, 0.15f), 0.12f);
+  if (above) *above = count_pixels(*image, Region{0.0, 0.0, 1.0, 0.42}, alert);
+  return count_pixels(*image, Region{0.1, 0.42, 0.9, 0.58}, alert);
 }
 
 TEST(ViewerInput, ACrashIntoTheGroundIsShownAndTheResetKeyClearsIt) {
@@ -364,7 +368,9 @@ TEST(ViewerInput, ACrashIntoTheGroundIsShownAndTheResetKeyClearsIt) {
   const Eigen::Vector3d wreck = f.flight().outputs().position_ned;
   frames(f, 10);
   EXPECT_EQ(f.flight().outputs().position_ned, wreck);  // the wreck stays put
-  EXPECT_GT(alert_pixels(f, "crashed.png"), 150);       // "CRASH: ... press R to reset"
+  int over_readouts = -1;
+  EXPECT_GT(alert_pixels(f, "crashed.png", &over_readouts), 150);  // "CRASH: ... press R to reset"
+  EXPECT_EQ(over_readouts, 0) << "the banner covers the readouts at the top";
 
   tap(f, 'r');
   EXPECT_FALSE(f.flight().crashed());
