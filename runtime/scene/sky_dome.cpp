@@ -11,11 +11,25 @@ namespace fvss::scene {
 namespace {
 
 constexpr int kSegments = 72;   // around the horizon
-constexpr int kRings = 28;      // from below the horizon to the zenith
-constexpr float kLowest = -0.35f;  // rad: the dome dips below the horizon (20 deg)
+constexpr int kRings = 28;      // from the horizon to the zenith
+constexpr int kBelowRings = 6;  // from the nadir up to the horizon
 constexpr float kSunRadius = 0.014f;  // rad: larger than the real 0.0047 so it reads on screen
 
+// Below the horizon the dome is what the ground looks like through haze: the fog colour on the
+// horizon ring, darkening and tinting towards soil and crops as the view looks down (a quarter
+// of the way at 5 degrees, 75 % from 20 degrees on). Only a hole in the terrain (the database's
+// edge, or where no source reached) shows it: distant ground, not sky.
+osg::Vec3 ground_haze(const SkyColors& c, float down) {
+  const osg::Vec3 ground(c.horizon.x() * 0.50f, c.horizon.y() * 0.55f, c.horizon.z() * 0.36f);
+  const float w = 0.75f * std::min(down * 2.9f, 1.0f);
+  return c.horizon * (1 - w) + ground * w;
+}
+
 osg::Vec4 sky_color(const SkyColors& c, const osg::Vec3& dir, const osg::Vec3& sun) {
+  if (dir.z() < 0) {
+    const osg::Vec3 g = ground_haze(c, -dir.z());
+    return osg::Vec4(g, 1.0f);
+  }
   const float up = std::max(dir.z(), 0.0f);
   // Saturation increases quickly above the horizon, as in a real sky (an exponent below 1).
   const float t = std::pow(up, 0.45f);
@@ -29,9 +43,13 @@ osg::Vec4 sky_color(const SkyColors& c, const osg::Vec3& dir, const osg::Vec3& s
 osg::ref_ptr<osg::Geometry> dome(const SkyColors& colors, const osg::Vec3& sun, float radius) {
   osg::ref_ptr<osg::Vec3Array> vertices = new osg::Vec3Array;
   osg::ref_ptr<osg::Vec4Array> rgba = new osg::Vec4Array;
-  for (int r = 0; r <= kRings; ++r) {
-    // Rings bunch up near the horizon, where the colour changes fastest; ring 1 is the horizon.
-    const float elevation = r == 0 ? kLowest : std::numbers::pi_v<float> / 2 * std::pow((r - 1) / float(kRings - 1), 1.6f);
+  const int rings = kBelowRings + kRings;
+  for (int r = 0; r <= rings; ++r) {
+    // Rings bunch up near the horizon, where the colour changes fastest; ring kBelowRings is the
+    // horizon, ring 0 the nadir.
+    const float from_horizon = r < kBelowRings ? -std::pow((kBelowRings - r) / float(kBelowRings), 1.6f)
+                                               : std::pow((r - kBelowRings) / float(kRings), 1.6f);
+    const float elevation = std::numbers::pi_v<float> / 2 * from_horizon;
     for (int s = 0; s <= kSegments; ++s) {
       const float azimuth = 2 * std::numbers::pi_v<float> * s / kSegments;
       const osg::Vec3 dir(std::cos(elevation) * std::sin(azimuth), std::cos(elevation) * std::cos(azimuth),
@@ -41,7 +59,7 @@ osg::ref_ptr<osg::Geometry> dome(const SkyColors& colors, const osg::Vec3& sun, 
     }
   }
   osg::ref_ptr<osg::DrawElementsUShort> triangles = new osg::DrawElementsUShort(GL_TRIANGLES);
-  for (int r = 0; r < kRings; ++r)
+  for (int r = 0; r < rings; ++r)
     for (int s = 0; s < kSegments; ++s) {
       const int a = r * (kSegments + 1) + s, b = a + kSegments + 1;
       for (int i : {a, a + 1, b + 0, b + 0, a + 1, b + 1}) triangles->push_back(static_cast<unsigned short>(i));

@@ -122,6 +122,32 @@ TEST(SkyDome, HorizonRingHasExactlyTheFogColour) {
   EXPECT_GT(on_horizon, 60);  // a whole ring
 }
 
+// Looking down through a hole in the terrain (the database's edge) shows hazy ground, not sky:
+// below the horizon the dome darkens and loses its blue, more the steeper the view.
+TEST(SkyDome, BelowTheHorizonItIsHazyGround) {
+  const SkyColors colors = sky_colors(30 * kDeg, 20000);
+  osg::ref_ptr<osg::MatrixTransform> dome = make_sky_dome(colors, osg::Vec3(0.0f, 0.8f, 0.6f), 40000);
+  auto* geometry = dome->getChild(0)->asGeometry();
+  ASSERT_NE(geometry, nullptr);
+  const auto* vertices = static_cast<const osg::Vec3Array*>(geometry->getVertexArray());
+  const auto* rgba = static_cast<const osg::Vec4Array*>(geometry->getColorArray());
+  int below = 0, nadir = 0;
+  for (std::size_t i = 0; i < vertices->size(); ++i) {
+    const float down = -(*vertices)[i].z() / 40000;
+    if (down < 0.05f) continue;
+    ++below;
+    const osg::Vec4& c = (*rgba)[i];
+    EXPECT_LT(c.r(), colors.horizon.x());
+    EXPECT_LT(c.b() / c.g(), colors.horizon.z() / colors.horizon.y()) << "less blue than the haze";
+    if (down > 0.999f) {
+      ++nadir;
+      EXPECT_NEAR(c.g(), 0.25f * colors.horizon.y() + 0.75f * 0.55f * colors.horizon.y(), 1e-5f);
+    }
+  }
+  EXPECT_GT(below, 4 * 60);  // whole rings down to the nadir
+  EXPECT_GT(nadir, 0);
+}
+
 TEST(SkyColors, DayIsBrightAndBlueNightIsDark) {
   const SkyColors day = sky_colors(50 * kDeg, 40000), night = sky_colors(-30 * kDeg, 40000);
   EXPECT_GT(day.zenith.z(), day.zenith.x() + 0.2f);  // blue overhead
