@@ -57,13 +57,19 @@ class EdgeBound {
   }
 
  private:
-  // n = q d + r with 0 <= r < d.
+  // n = q d + r with 0 <= r < d. The quotient comes from a double division (a 64-bit integer
+  // division costs several times as long, and a scan makes six): tile coordinates stay below
+  // 2^26 (kMaxPlanLevel), so |n| < 2^53 is exact as a double, the double quotient is within one
+  // of floor(n / d), and the remainder puts it right exactly.
   void split(std::int64_t n, std::int64_t& q, std::int64_t& r) const {
-    q = n / d_;
-    r = n % d_;
+    q = static_cast<std::int64_t>(std::floor(static_cast<double>(n) / static_cast<double>(d_)));
+    r = n - q * d_;
     if (r < 0) {
       r += d_;
       --q;
+    } else if (r >= d_) {
+      r -= d_;
+      ++q;
     }
   }
   bool upper_ = false;

@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "pipeline/mesh/plane.h"
 #include "pipeline/mesh/row_scan.h"
 
 using namespace fvss::pipeline::mesh;
@@ -67,4 +68,31 @@ TEST(RowScan, ExtremesAboveAndBelowALineAreTheScalarDefinitionsBitForBit) {
         ASSERT_EQ(e.above_at, above_at);
         ASSERT_EQ(e.below_at, below_at);
       }
+}
+
+// An edge's bound on u, row after row, is floor (going north) or ceil (going south) of the
+// edge's exact crossing u = s.u + dx (v - s.v) / dy, for coordinates up to a level-0 tile of the
+// deepest plan (2^26): integer arithmetic here, the definition.
+std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a / b - (a % b != 0 && a < 0 ? 1 : 0); }  // b > 0
+
+TEST(EdgeBound, IsTheExactFloorOrCeilingOnEveryRowUpToTheLargestTiles) {
+  std::mt19937_64 rng(11);
+  for (std::int32_t span : {300, 1 << 16, 1 << 26}) {
+    std::uniform_int_distribution<std::int32_t> coord(0, span);
+    for (int trial = 0; trial < 400; ++trial) {
+      const TinPoint s{coord(rng), coord(rng), 0}, e{coord(rng), coord(rng), 0};
+      if (s.v == e.v) continue;
+      const std::int64_t step = std::int64_t{1} << (trial % 4);
+      const std::int64_t v0 = std::min(s.v, e.v);
+      EdgeBound edge(s, e, v0, step);
+      const std::int64_t dx = e.u - s.u, dy = e.v - s.v, d = dy > 0 ? dy : -dy;
+      for (std::int64_t v = v0, rows = 0; v <= std::max(s.v, e.v) && rows < 50; v += step, ++rows) {
+        const std::int64_t n = std::int64_t{s.u} * dy + dx * (v - s.v);  // u = n / dy
+        const std::int64_t expected = dy > 0 ? floor_div(n, d) : -floor_div(n, d);  // ceil(-n / d) for dy < 0
+        ASSERT_EQ(edge.upper(), dy > 0);
+        ASSERT_EQ(edge.bound(), expected) << "span " << span << " trial " << trial << " row " << v;
+        edge.step();
+      }
+    }
+  }
 }
