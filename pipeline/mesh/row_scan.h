@@ -63,9 +63,17 @@ inline double row_max_error(const float* z, std::int64_t count, std::int64_t i0,
     largest = detail::larger_lane(_mm_max_pd(m0, m1));
   }
 #endif
-  for (; k < count; ++k)
-    largest = std::max(largest, std::abs(static_cast<double>(z[k]) - (base + dz_du * static_cast<double>((i0 + k) * stride))));
-  return largest;
+  // At most three samples are left (a short row, or the vectors' tail): their errors are
+  // independent, and the largest of them is taken at the end rather than one after another.
+  const auto error = [&](std::int64_t j) {
+    return std::abs(static_cast<double>(z[j]) - (base + dz_du * static_cast<double>((i0 + j) * stride)));
+  };
+  switch (count - k) {
+    case 3: return std::max(largest, std::max(std::max(error(k), error(k + 1)), error(k + 2)));
+    case 2: return std::max(largest, std::max(error(k), error(k + 1)));
+    case 1: return std::max(largest, error(k));
+    default: return largest;
+  }
 }
 
 // The first k whose e_k (as above) is `error`. Precondition: one is.
