@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <unordered_map>
 
 namespace fvss::pipeline {
 
@@ -94,15 +93,52 @@ double footprint_base(const GroundHeight& ground, double x, double y, double hea
   return base;
 }
 
+// The lattice cells a tile's culture visits: those of the tile and one more on every side.
+struct CellRange {
+  std::int64_t i0, j0, i1, j1;  // inclusive
+};
+
+CellRange cell_range(const TileFootprint& tile, double cell) {
+  return {static_cast<std::int64_t>(std::floor(tile.origin_x_m / cell)) - 1,
+          static_cast<std::int64_t>(std::floor(tile.origin_y_m / cell)) - 1,
+          static_cast<std::int64_t>(std::floor((tile.origin_x_m + tile.size_m) / cell)) + 1,
+          static_cast<std::int64_t>(std::floor((tile.origin_y_m + tile.size_m) / cell)) + 1};
+}
+
 template <class Visit>
 void for_cells(const TileFootprint& tile, double cell, Visit visit) {
-  const auto i0 = static_cast<std::int64_t>(std::floor(tile.origin_x_m / cell)) - 1;
-  const auto j0 = static_cast<std::int64_t>(std::floor(tile.origin_y_m / cell)) - 1;
-  const auto i1 = static_cast<std::int64_t>(std::floor((tile.origin_x_m + tile.size_m) / cell)) + 1;
-  const auto j1 = static_cast<std::int64_t>(std::floor((tile.origin_y_m + tile.size_m) / cell)) + 1;
-  for (std::int64_t j = j0; j <= j1; ++j)
-    for (std::int64_t i = i0; i <= i1; ++i) visit(i, j);
+  const CellRange r = cell_range(tile, cell);
+  for (std::int64_t j = r.j0; j <= r.j1; ++j)
+    for (std::int64_t i = r.i0; i <= r.i1; ++i) visit(i, j);
 }
+
+// The building sites of a tile by their lattice cell (a dense index over the cells it visits),
+// so a tree looks at the 3 x 3 cells around it in a few loads.
+class BuildingSites {
+ public:
+  explicit BuildingSites(const TileFootprint& tile)
+      : range_(cell_range(tile, kBuildingCell_m)), columns_(range_.i1 - range_.i0 + 1),
+        index_(static_cast<std::size_t>(columns_ * (range_.j1 - range_.j0 + 1)), 0) {}
+  void add(std::int64_t i, std::int64_t j, double x, double y) {
+    sites_.push_back({x, y});
+    index_[slot(i, j)] = static_cast<std::uint32_t>(sites_.size());
+  }
+  // The site in cell (i, j), or null (none, or a cell beyond the tile's range).
+  const std::pair<double, double>* find(std::int64_t i, std::int64_t j) const {
+    if (i < range_.i0 || i > range_.i1 || j < range_.j0 || j > range_.j1) return nullptr;
+    const std::uint32_t k = index_[slot(i, j)];
+    return k == 0 ? nullptr : &sites_[k - 1];
+  }
+
+ private:
+  std::size_t slot(std::int64_t i, std::int64_t j) const {
+    return static_cast<std::size_t>((j - range_.j0) * columns_ + (i - range_.i0));
+  }
+  CellRange range_;
+  std::int64_t columns_;
+  std::vector<std::uint32_t> index_;  // 1 + the site's place in sites_, 0: none
+  std::vector<std::pair<double, double>> sites_;
+};
 
 bool inside(const TileFootprint& tile, double x, double y) {
   return x >= tile.origin_x_m && x < tile.origin_x_m + tile.size_m && y >= tile.origin_y_m &&
@@ -139,11 +175,7 @@ float culture_visibility_m(CultureModelId id) {
 std::vector<PlacedInstance> place_procedural_culture(const HeightGrid& heights, const TileFootprint& tile,
                                                      const CultureRules& rules, const GroundHeight& ground) {
   std::vector<PlacedInstance> placed;
-  // Building sites by their lattice cell, so a tree looks at the 3 x 3 cells around it only.
-  std::unordered_map<std::uint64_t, std::pair<double, double>> building_sites;
-  auto cell_key = [](std::int64_t i, std::int64_t j) {
-    return static_cast<std::uint64_t>(i) * 0x100000001b3ull ^ static_cast<std::uint64_t>(j);
-  };
+  BuildingSites building_sites(tile);
   ValueNoise villages = village_noise(), forest_patches(900, kForestSalt), forest_detail(200, kForestSalt + 1);
   for_cells(tile, kBuildingCell_m, [&](std::int64_t i, std::int64_t j) {
     const double x = (i + 0.15 + 0.7 * cell_random(i, j, kBuildingSalt, 1)) * kBuildingCell_m;
@@ -173,7 +205,7 @@ std::vector<PlacedInstance> place_procedural_culture(const HeightGrid& heights, 
     const std::array<float, 3> fitted{scale[0] * fit, scale[1] * fit, scale[2]};
     const double z = footprint_base(ground, x, y, heading, info.length_m * fitted[0] / 2, info.width_m * fitted[1] / 2);
     placed.push_back({model, x, y, z, heading, fitted});
-    building_sites[cell_key(i, j)] = {x, y};
+    building_sites.add(i, j, x, y);
   });
   for_cells(tile, kTreeCell_m, [&](std::int64_t i, std::int64_t j) {
     const double x = (i + cell_random(i, j, kTreeSalt, 1)) * kTreeCell_m;
@@ -194,9 +226,8 @@ std::vector<PlacedInstance> place_procedural_culture(const HeightGrid& heights, 
     const auto bj = static_cast<std::int64_t>(std::floor(y / kBuildingCell_m));
     for (std::int64_t dj = -1; dj <= 1; ++dj)
       for (std::int64_t di = -1; di <= 1; ++di) {
-        const auto site = building_sites.find(cell_key(bi + di, bj + dj));
-        if (site != building_sites.end() && std::abs(site->second.first - x) < 20 && std::abs(site->second.second - y) < 20)
-          return;
+        const auto* site = building_sites.find(bi + di, bj + dj);
+        if (site && std::abs(site->first - x) < 20 && std::abs(site->second - y) < 20) return;
       }
     const CultureModelId model = h > 1200 ? CultureModelId::kConiferTree : CultureModelId::kBroadleafTree;
     const float s = 0.7f + 0.6f * static_cast<float>(cell_random(i, j, kTreeSalt, 4));

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "formats/culture_section.h"
@@ -78,6 +79,33 @@ TEST(ProceduralCulture, IsDeterministicAndDenserInTheCity) {
   for (const auto& i : a.instances) towers = towers || i.model == pipeline::CultureModelId::kTower;
   EXPECT_TRUE(towers) << "the core has towers";
   EXPECT_GT(count(a.instances, formats::CultureKind::kTree), 100u);
+}
+
+// A tree never stands on a building's ground: none within 20 m of a building in both axes, over
+// the city-centre tile (which spans negative and positive lattice cells on both axes).
+TEST(ProceduralCulture, NoTreeStandsWhereABuildingDoes) {
+  const auto made = culturist(city_options());
+  ASSERT_TRUE(made);
+  const Placed p = place({-3840, -3840, 7680}, made->rules(), [](double, double) { return 45.0; });
+  std::map<std::pair<long long, long long>, std::vector<std::pair<double, double>>> buildings;  // by 30 m cell
+  const auto cell = [](double v) { return static_cast<long long>(std::floor(v / 30.0)); };
+  for (const auto& i : p.instances)
+    if (pipeline::culture_model_info(i.model).kind == formats::CultureKind::kBuilding)
+      buildings[{cell(i.x_m), cell(i.y_m)}].push_back({i.x_m, i.y_m});
+  std::size_t trees = 0;
+  for (const auto& i : p.instances) {
+    if (pipeline::culture_model_info(i.model).kind != formats::CultureKind::kTree) continue;
+    ++trees;
+    for (long long dj = -1; dj <= 1; ++dj)
+      for (long long di = -1; di <= 1; ++di) {
+        const auto it = buildings.find({cell(i.x_m) + di, cell(i.y_m) + dj});
+        if (it == buildings.end()) continue;
+        for (const auto& [bx, by] : it->second)
+          ASSERT_FALSE(std::abs(bx - i.x_m) < 20 && std::abs(by - i.y_m) < 20)
+              << "a tree at (" << i.x_m << ", " << i.y_m << ") in the building at (" << bx << ", " << by << ")";
+      }
+  }
+  EXPECT_GT(trees, 100u);
 }
 
 TEST(ProceduralCulture, FollowsSlopeElevationAndSeaRules) {
