@@ -1,6 +1,8 @@
 # FVSS: Flight Visual Simulation System.
-# One library per room (formats, fdm, pipeline, runtime); dependencies point one way:
-#   runtime -> formats <- pipeline, runtime/fdm -> Eigen only.
+# One target per source folder (a "room", cmake/fvss_room.cmake), each compiled against only the
+# folders it declares it uses, so the layers below are checked by the compiler:
+#   runtime -> formats <- pipeline; runtime/fdm -> Eigen only; the pure mesher and the headless
+#   measurement link no GDAL, OSG or assimp.
 cmake_minimum_required(VERSION 3.25)
 project(FVSS VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -43,8 +45,6 @@ endif()
 # Third-party libraries (Debian packages; `make deps` installs them).
 find_package(GDAL CONFIG REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(CGAL REQUIRED)
-include(CGAL_Eigen3_support)
 find_package(meshoptimizer CONFIG REQUIRED)
 find_package(assimp CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -65,15 +65,19 @@ target_link_libraries(fvss_osg INTERFACE ${OPENSCENEGRAPH_LIBRARIES} OpenGL::GL)
 add_library(fvss_version INTERFACE)
 target_compile_definitions(fvss_version INTERFACE FVSS_VERSION="${PROJECT_VERSION}")
 
-# Includes are rooted at the repository, so a path names its room: "formats/tile_key.h".
-include_directories(${CMAKE_SOURCE_DIR})
+# Includes are rooted at the repository, so a path names its room: "formats/tile_key.h"; each
+# room sees only its own and its declared rooms' folders.
+include(GNUInstallDirs)
+include(cmake/fvss_room.cmake)
 
 add_subdirectory(formats)
-add_subdirectory(runtime/fdm)
-add_subdirectory(runtime/fdm_io)
-add_subdirectory(runtime/report)
 add_subdirectory(pipeline)
 add_subdirectory(runtime)
+
+# `make install`: the two tools on the PATH, and what the project provides (aircraft and vehicle
+# definitions, configurations, routes, check-case initial states) under share/fvss.
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fvss
+        PATTERN "*.py" EXCLUDE)
 
 # Our own switch: some third-party config files force CTest's BUILD_TESTING off.
 option(FVSS_TESTS "Build the tests and benchmarks" ON)

@@ -10,7 +10,7 @@ MAKEFLAGS  += --no-print-directory
 # Every Debian package the project needs to build, test, run the demo and plot.
 DEBIAN_PACKAGES := \
   build-essential cmake pkg-config ccache git \
-  libgdal-dev gdal-bin libcgal-dev libeigen3-dev libmeshoptimizer-dev libassimp-dev \
+  libgdal-dev gdal-bin libeigen3-dev libmeshoptimizer-dev libassimp-dev \
   libopenscenegraph-dev openscenegraph \
   libgtest-dev libgmock-dev libbenchmark-dev \
   nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev libzstd-dev libssl-dev \
@@ -19,7 +19,7 @@ DEBIAN_PACKAGES := \
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test bench bench-fly sanitize fuzz demo demo-database demo-fly clean FORCE
+.PHONY: all deps build install test bench bench-fly sanitize fuzz demo demo-database demo-fly clean FORCE
 
 all: build
 
@@ -39,6 +39,12 @@ $(BUILD)/CMakeCache.txt:
 
 build: $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
+
+# fvss-db and fvss-fly in $(PREFIX)/bin, the project's data (aircraft, configs, routes, check-case
+# states) and the default aircraft model in $(PREFIX)/share/fvss.
+PREFIX ?= /usr/local
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 test: deps
 	$(MAKE) build
@@ -104,8 +110,8 @@ DEMO_WORK     ?= out/db/work
 DEMO_DB       ?= out/db/shenyang
 DEMO_MODEL    ?= out/db/kitty_hawk_500.fvm
 DEMO_OUT      ?= out/demo
-FVSS_DB       := $(BUILD)/pipeline/fvss-db
-FVSS_FLY      := $(BUILD)/runtime/fvss-fly
+FVSS_DB       := $(BUILD)/bin/fvss-db
+FVSS_FLY      := $(BUILD)/bin/fvss-fly
 XVFB_RUN      := xvfb-run -a -s "-screen 0 1280x720x24"
 DEMO_BUILD_OPTIONS := --bounds $(DEMO_BOUNDS) --detail --spacing $(DEMO_SPACING) --detail-spacing $(DEMO_SPACING) --name shenyang \
   --city Shenyang,41.80,123.43

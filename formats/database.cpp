@@ -1,10 +1,10 @@
 #include "formats/database.h"
 
 #include <algorithm>
-#include <fstream>
 #include <string>
 #include <system_error>
 
+#include "formats/file_read.h"
 #include "formats/manifest_io.h"
 #include "formats/path_safety.h"
 
@@ -14,28 +14,6 @@ namespace {
 
 std::string key_text(const TileKey& key) {
   return std::to_string(key.level) + "/" + std::to_string(key.x) + "/" + std::to_string(key.y);
-}
-
-// Reads at most `limit` bytes of a regular file; `name` is how errors call it. `prefix_only`
-// stops after `limit` bytes instead of failing on a larger file.
-Result<std::vector<std::uint8_t>> read_bytes(const std::filesystem::path& path, const std::string& name,
-                                             std::uintmax_t limit, bool prefix_only = false) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) return Error{name + ": no such file"};
-  if (!std::filesystem::is_regular_file(status)) return Error{name + ": not a regular file"};
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec) return Error{name + ": cannot read its size (" + ec.message() + ")"};
-  if (size > limit && !prefix_only)
-    return Error{name + ": " + std::to_string(size) + " bytes, more than the " + std::to_string(limit) +
-                 " a database file may have"};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{name + ": cannot open it"};
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(std::min(size, limit)));
-  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  if (in.gcount() != static_cast<std::streamsize>(bytes.size()))
-    return Error{name + ": read " + std::to_string(in.gcount()) + " of " + std::to_string(bytes.size()) + " bytes"};
-  return bytes;
 }
 
 }  // namespace
@@ -48,9 +26,9 @@ Result<Database> Database::open(const std::filesystem::path& directory) {
   const auto manifest_path = directory / "manifest.json";
   if (!std::filesystem::exists(manifest_path, ec))
     return Error{"not a database: " + directory.string() + " has no manifest.json"};
-  auto bytes = read_bytes(manifest_path, (directory / "manifest.json").string(), kMaxManifestBytes);
-  if (!bytes) return bytes.take_error();
-  auto manifest = parse_manifest_json({reinterpret_cast<const char*>(bytes->data()), bytes->size()});
+  auto text = read_text_file(manifest_path, kMaxManifestBytes);
+  if (!text) return text.take_error();
+  auto manifest = parse_manifest_json(*text);
   if (!manifest) return Error{manifest_path.string() + ": " + manifest.error()};
   return Database(directory, std::move(*manifest));
 }
@@ -63,12 +41,14 @@ Result<std::filesystem::path> Database::resolve(std::string_view reference) cons
 Result<std::vector<std::uint8_t>> Database::read_file(std::string_view reference) const {
   auto path = resolve(reference);
   if (!path) return path.take_error();
-  return read_bytes(*path, std::string(reference), kMaxDatabaseFileBytes);
+  return formats::read_file(*path, kMaxDatabaseFileBytes, std::string(reference));
 }
 
-Result<Tile> Database::checked_tile(std::string_view reference, const TileKey* expected) const {
+Result<Tile> Database::checked_tile(std::string_view reference, const TileKey* expected,
+                                   std::uint64_t* file_bytes) const {
   auto bytes = read_file(reference);
   if (!bytes) return bytes.take_error();
+  if (file_bytes) *file_bytes = bytes->size();
   auto tile = decode_tile(*bytes);
   const std::string name(reference);
   if (!tile) return Error{name + ": " + tile.error()};
@@ -80,30 +60,30 @@ Result<Tile> Database::checked_tile(std::string_view reference, const TileKey* e
   return tile;
 }
 
-Result<Tile> Database::read_tile(const TileKey& key) const {
+Result<Tile> Database::read_tile(const TileKey& key, std::uint64_t* file_bytes) const {
   if (!key.is_valid()) return Error{"tile key " + key_text(key) + " is outside the quadtree"};
-  return checked_tile(tile_path(key), &key);
+  return checked_tile(tile_path(key), &key, file_bytes);
 }
 
 Result<Tile> Database::read_tile(std::string_view reference) const {
   const auto key = parse_tile_path(reference);
-  return checked_tile(reference, key ? &*key : nullptr);
+  return checked_tile(reference, key ? &*key : nullptr, nullptr);
 }
 
-Result<TileHeader> Database::peek_tile(std::string_view reference) const {
+Result<TileDirectory> Database::peek_tile(std::string_view reference) const {
   auto path = resolve(reference);
   if (!path) return path.take_error();
   const std::string name(reference);
-  auto start = read_bytes(*path, name, kTileFixedHeaderBytes, true);
+  auto start = read_file_prefix(*path, kTileFixedHeaderBytes, name);
   if (!start) return start.take_error();
   // The directory's size is at byte 12; read that much, then parse.
   std::uint32_t directory_size = kTileFixedHeaderBytes;
   if (start->size() >= 16)
     directory_size = (*start)[12] | (*start)[13] << 8 | (*start)[14] << 16 | std::uint32_t{(*start)[15]} << 24;
   const std::uintmax_t limit = std::clamp<std::uintmax_t>(directory_size, kTileFixedHeaderBytes, kMaxDatabaseFileBytes);
-  auto directory = read_bytes(*path, name, limit, true);
+  auto directory = read_file_prefix(*path, limit, name);
   if (!directory) return directory.take_error();
-  auto header = peek_tile_header(*directory);
+  auto header = peek_tile_directory(*directory);
   if (!header) return Error{name + ": " + header.error()};
   return header;
 }

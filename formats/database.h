@@ -31,12 +31,12 @@ class Database {
   const std::filesystem::path& directory() const { return directory_; }
 
   // Reads and decodes tiles/L/X/Y.fvt, and checks it is that tile of this database (key and
-  // posts per side as the manifest says).
-  Result<Tile> read_tile(const TileKey& key) const;
+  // posts per side as the manifest says). `file_bytes`, when given, receives the file's size.
+  Result<Tile> read_tile(const TileKey& key, std::uint64_t* file_bytes = nullptr) const;
   // Reads and decodes the tile a reference path names (a child path, the root tile).
   Result<Tile> read_tile(std::string_view reference) const;
   // The header only: reads the file's directory, not its sections.
-  Result<TileHeader> peek_tile(std::string_view reference) const;
+  Result<TileDirectory> peek_tile(std::string_view reference) const;
   // The bytes of any file a reference path names (models, textures), at most
   // kMaxDatabaseFileBytes.
   Result<std::vector<std::uint8_t>> read_file(std::string_view reference) const;
@@ -47,7 +47,7 @@ class Database {
   Database(std::filesystem::path directory, Manifest manifest)
       : directory_(std::move(directory)), manifest_(std::move(manifest)) {}
 
-  Result<Tile> checked_tile(std::string_view reference, const TileKey* expected) const;
+  Result<Tile> checked_tile(std::string_view reference, const TileKey* expected, std::uint64_t* file_bytes) const;
 
   std::filesystem::path directory_;
   Manifest manifest_;

@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "formats/vertex_attributes.h"
+
 namespace fvss::formats {
 
 namespace {
@@ -31,7 +33,7 @@ TileHeightField::TileHeightField(const Tile& tile)
   for (std::uint32_t i = 0; i < mesh.surface_vertex_count; ++i) {
     const MeshVertex& vertex = mesh.vertices[i];
     corners_.push_back({static_cast<double>(vertex.u), static_cast<double>(vertex.v),
-                        mesh.height_offset_m + vertex.height_q * mesh.height_step_m});
+                        vertex_height_m(mesh, vertex)});
   }
   for (std::uint32_t t = 0; t + 2 < mesh.surface_index_count; t += 3) {
     const std::array<std::uint32_t, 3> tri{mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};

@@ -25,7 +25,7 @@ struct MeshVertex {
   std::uint32_t u = 0;         // finest-grid sample column from the tile's west edge
   std::uint32_t v = 0;         // finest-grid sample row from the tile's south edge
   std::uint16_t height_q = 0;  // quantised height, see TileMesh::height_offset_m / height_step_m
-  std::int8_t normal_oct[2]{};  // unit normal from the DEM, octahedral encoding, snorm8
+  std::array<std::int8_t, 2> normal_oct{};  // unit normal from the DEM (formats/vertex_attributes.h)
 
   bool operator==(const MeshVertex&) const = default;
 };
@@ -53,7 +53,10 @@ struct TileSection {
   bool operator==(const TileSection&) const = default;
 };
 
-struct Tile {
+// What a tile says about itself, apart from its contents: the fixed header of its file, what
+// tools that walk a database (info, reference checks) read without decoding meshes, and what a
+// pager keeps of a tile once its mesh has gone to the renderer and the ground field.
+struct TileHeader {
   TileKey key;
   // South-west corner of the tile in the database frame (metres, double: placed exactly).
   double origin_x_m = 0;
@@ -68,11 +71,16 @@ struct Tile {
   // External references: paths, relative to the database directory, of the child tile files
   // that exist (0 to 4; a child outside the data is absent).
   std::vector<std::string> child_paths;
-  TileMesh mesh;
-  std::vector<TileSection> extra_sections;
 
   double post_spacing_m() const { return sample_spacing_m * post_step; }
   double size_m() const { return post_spacing_m() * (posts_per_side - 1); }
+  bool operator==(const TileHeader&) const = default;
+};
+
+struct Tile : TileHeader {
+  TileMesh mesh;
+  std::vector<TileSection> extra_sections;
+
   bool operator==(const Tile&) const = default;
 };
 

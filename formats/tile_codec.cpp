@@ -79,7 +79,7 @@ Result<SectionBytes> section_raw_bytes(std::span<const std::uint8_t> file, const
   return section;
 }
 
-Status decode_mesh(std::span<const std::uint8_t> file, const TileHeader& header, const DecodeOptions& options,
+Status decode_mesh(std::span<const std::uint8_t> file, const TileDirectory& header, const DecodeOptions& options,
                    TileMesh& mesh) {
   mesh.height_offset_m = header.height_offset_m;
   mesh.height_step_m = header.height_step_m;
@@ -111,7 +111,7 @@ Status decode_mesh(std::span<const std::uint8_t> file, const TileHeader& header,
 
 }  // namespace
 
-Result<TileHeader> peek_tile_header(std::span<const std::uint8_t> prefix) { return read_tile_directory(prefix); }
+Result<TileDirectory> peek_tile_directory(std::span<const std::uint8_t> prefix) { return read_tile_directory(prefix); }
 
 Result<Tile> decode_tile(std::span<const std::uint8_t> bytes, const DecodeOptions& options) {
   auto header = read_tile_directory(bytes, options.verify_checksums);
@@ -119,7 +119,8 @@ Result<Tile> decode_tile(std::span<const std::uint8_t> bytes, const DecodeOption
   if (header->file_size != bytes.size())
     return Error{"tile file is " + std::to_string(bytes.size()) + " bytes but its header says " +
                  std::to_string(header->file_size)};
-  Tile tile = tile_from_header(*header);
+  Tile tile;
+  static_cast<TileHeader&>(tile) = *header;
   if (Status status = decode_mesh(bytes, *header, options, tile.mesh); !status) return status.take_error();
   for (std::size_t i = 3; i < header->sections.size(); ++i) {
     auto raw = section_raw_bytes(bytes, header->sections[i], options);

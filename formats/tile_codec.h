@@ -35,21 +35,15 @@ struct TileSectionInfo {
   std::uint32_t crc32 = 0;        // CRC-32 (IEEE, as zlib/PNG) of the stored bytes
 };
 
-// Everything of a tile but its mesh and section contents: enough for tools that walk a
-// database (info, reference checks) without decoding meshes.
-struct TileHeader {
+// A tile file's directory: the tile's header, its mesh's quantisation and counts, and where each
+// section is. Enough to walk a database without decoding meshes.
+struct TileDirectory : TileHeader {
   std::uint16_t format_version = 0;
   std::uint32_t file_size = 0;
   std::uint32_t directory_size = 0;  // fixed header + child references + section table + CRC
-  TileKey key;
-  double origin_x_m = 0, origin_y_m = 0, sample_spacing_m = 0;
-  std::uint32_t post_step = 0;
-  std::uint16_t posts_per_side = 0;
   double height_offset_m = 0, height_step_m = 0;
-  float error_budget_m = 0, measured_error_m = 0, min_height_m = 0, max_height_m = 0;
   std::uint32_t vertex_count = 0, surface_vertex_count = 0;
   std::uint32_t index_count = 0, surface_index_count = 0;
-  std::vector<std::string> child_paths;
   std::vector<TileSectionInfo> sections;  // in file order
 
   std::uint32_t surface_triangle_count() const { return surface_index_count / 3; }
@@ -76,6 +70,6 @@ Result<Tile> decode_tile(std::span<const std::uint8_t> bytes, const DecodeOption
 // Reads and checks (magic, version, directory checksum, section ranges) only the directory.
 // `prefix` is the whole file or at least its first directory_size bytes; the file's total size
 // is taken from the header, so section ranges are checked against it, not against `prefix`.
-Result<TileHeader> peek_tile_header(std::span<const std::uint8_t> prefix);
+Result<TileDirectory> peek_tile_directory(std::span<const std::uint8_t> prefix);
 
 }  // namespace fvss::formats

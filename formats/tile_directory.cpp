@@ -81,7 +81,7 @@ std::vector<std::uint8_t> write_tile_file(const Tile& tile, const std::vector<Se
 
 namespace {
 
-Status read_fixed_fields(ByteReader& in, TileHeader& header) {
+Status read_fixed_fields(ByteReader& in, TileDirectory& header) {
   header.key.level = static_cast<int>(in.u32());
   header.key.x = in.u32();
   header.key.y = in.u32();
@@ -130,7 +130,7 @@ Status read_fixed_fields(ByteReader& in, TileHeader& header) {
   return Ok{};
 }
 
-Status read_child_paths(ByteReader& in, TileHeader& header) {
+Status read_child_paths(ByteReader& in, TileDirectory& header) {
   for (std::string& path : header.child_paths) {
     const std::uint16_t length = in.u16();
     const auto bytes = in.bytes(length);
@@ -143,7 +143,7 @@ Status read_child_paths(ByteReader& in, TileHeader& header) {
 
 // The most raw bytes section `index` can hold for the header's counts; extra sections are
 // stored as given, so their raw size is their stored size.
-std::uint64_t raw_size_bound(const TileHeader& header, std::size_t index, const TileSectionInfo& info) {
+std::uint64_t raw_size_bound(const TileDirectory& header, std::size_t index, const TileSectionInfo& info) {
   switch (index) {
     case 0: return vertex_stream_bound(header.vertex_count);
     case 1: return triangle_stream_bound(header.surface_index_count, header.vertex_count);
@@ -152,7 +152,7 @@ std::uint64_t raw_size_bound(const TileHeader& header, std::size_t index, const 
   }
 }
 
-Status check_section_entry(const TileHeader& header, const TileSectionInfo& info, std::size_t index,
+Status check_section_entry(const TileDirectory& header, const TileSectionInfo& info, std::size_t index,
                            std::uint64_t expected_offset) {
   const std::string name = "section #" + std::to_string(index) + " (" + section_type_name(info.type) + ")";
   const bool core = index < kCoreSectionCount;
@@ -177,7 +177,7 @@ Status check_section_entry(const TileHeader& header, const TileSectionInfo& info
   return Ok{};
 }
 
-Status read_section_table(ByteReader& in, TileHeader& header) {
+Status read_section_table(ByteReader& in, TileDirectory& header) {
   std::uint64_t offset = header.directory_size;
   for (std::size_t i = 0; i < header.sections.size(); ++i) {
     TileSectionInfo& info = header.sections[i];
@@ -204,7 +204,7 @@ Status read_section_table(ByteReader& in, TileHeader& header) {
   return Ok{};
 }
 
-Status read_directory_start(std::span<const std::uint8_t> prefix, TileHeader& header) {
+Status read_directory_start(std::span<const std::uint8_t> prefix, TileDirectory& header) {
   if (prefix.size() < kTileFixedHeaderBytes)
     return Error{"truncated at byte " + std::to_string(prefix.size()) + " (a tile header is 128 bytes)"};
   if (std::memcmp(prefix.data(), kMagic.data(), kMagic.size()) != 0)
@@ -231,8 +231,8 @@ Status read_directory_start(std::span<const std::uint8_t> prefix, TileHeader& he
 
 }  // namespace
 
-Result<TileHeader> read_tile_directory(std::span<const std::uint8_t> prefix, bool verify_checksum) {
-  TileHeader header;
+Result<TileDirectory> read_tile_directory(std::span<const std::uint8_t> prefix, bool verify_checksum) {
+  TileDirectory header;
   if (Status status = read_directory_start(prefix, header); !status) return status.take_error();
   const auto directory = prefix.first(header.directory_size);
   if (verify_checksum) {
@@ -248,22 +248,6 @@ Result<TileHeader> read_tile_directory(std::span<const std::uint8_t> prefix, boo
   if (in.remaining() != 0)
     return Error{"tile directory has " + std::to_string(in.remaining()) + " bytes after its section table"};
   return header;
-}
-
-Tile tile_from_header(const TileHeader& header) {
-  Tile tile;
-  tile.key = header.key;
-  tile.origin_x_m = header.origin_x_m;
-  tile.origin_y_m = header.origin_y_m;
-  tile.sample_spacing_m = header.sample_spacing_m;
-  tile.post_step = header.post_step;
-  tile.posts_per_side = header.posts_per_side;
-  tile.error_budget_m = header.error_budget_m;
-  tile.measured_error_m = header.measured_error_m;
-  tile.min_height_m = header.min_height_m;
-  tile.max_height_m = header.max_height_m;
-  tile.child_paths = header.child_paths;
-  return tile;
 }
 
 }  // namespace fvss::formats

@@ -33,9 +33,6 @@ std::uint32_t crc32_of(std::span<const std::uint8_t> bytes);
 std::vector<std::uint8_t> write_tile_file(const Tile& tile, const std::vector<SectionPayload>& sections);
 
 // Parses and checks the directory; with verify_checksum off the directory CRC is not compared.
-Result<TileHeader> read_tile_directory(std::span<const std::uint8_t> prefix, bool verify_checksum = true);
-
-// A Tile holding the header's fields and child paths, with an empty mesh and no extra sections.
-Tile tile_from_header(const TileHeader& header);
+Result<TileDirectory> read_tile_directory(std::span<const std::uint8_t> prefix, bool verify_checksum = true);
 
 }  // namespace fvss::formats

@@ -8,6 +8,9 @@ if(NOT FVSS_ETOPO5)
   message(FATAL_ERROR "ETOPO5 (etopo5.cdf) not found: run `make deps` to install ferret-datasets")
 endif()
 
+# Tests are the one room that sees every folder: they reach into any layer they specify.
+include_directories(${PROJECT_SOURCE_DIR})
+
 set(FVSS_TEST_SCRATCH ${CMAKE_BINARY_DIR}/test-scratch)
 file(MAKE_DIRECTORY ${FVSS_TEST_SCRATCH})
 
@@ -45,6 +48,7 @@ add_subdirectory(pipeline)
 add_subdirectory(runtime)
 add_subdirectory(measure)
 add_subdirectory(tools)
+add_subdirectory(layers)
 add_subdirectory(bench)
 if(FVSS_FUZZ)
   add_subdirectory(fuzz)

@@ -10,15 +10,13 @@
 #include <mutex>
 #include <set>
 
-#include "formats/tile_codec.h"
+#include "formats/database.h"
 #include "formats/tile_key.h"
-#include "pipeline/build/atomic_file.h"
-#include "pipeline/build/build_driver.h"
-#include "formats/manifest_io.h"
-#include "pipeline/build/progress.h"
-#include "pipeline/build/worker_pool.h"
+#include "pipeline/assembly/build_driver.h"
 #include "pipeline/check/surface_grid.h"
 #include "pipeline/check/tile_audit.h"
+#include "pipeline/common/progress.h"
+#include "pipeline/common/worker_pool.h"
 
 namespace fvss::pipeline {
 namespace fs = std::filesystem;
@@ -40,22 +38,16 @@ double remeasure_tolerance_m(const formats::Manifest& m) {
   return 1e-6 + std::ldexp(std::max(std::abs(m.min_height_m), std::abs(m.max_height_m)), -22);
 }
 
-TileResult examine(const fs::path& root, const formats::TileKey& key, const QuadtreePlan& plan, const SampleGrid* sources) {
+// The tile as formats::Database reads it for every client (key and posts checked), then audited.
+TileResult examine(const formats::Database& db, const formats::TileKey& key, const QuadtreePlan& plan,
+                   const SampleGrid* sources) {
   TileResult r;
-  const std::string path = formats::tile_path(key);
-  auto bytes = read_whole_file((root / path).string());
-  if (!bytes) {
-    r.audit.failures.push_back("missing or unreadable");
-    return r;
-  }
-  r.bytes = bytes->size();
-  auto tile = formats::decode_tile(*bytes);
+  auto tile = db.read_tile(key, &r.bytes);
   if (!tile) {
-    r.audit.failures.push_back(tile.error());
-    return r;
-  }
-  if (tile->key != key) {
-    r.audit.failures.push_back("holds tile " + formats::tile_path(tile->key) + ", not the one its path names");
+    // The database names the file; the report already does.
+    const std::string prefix = formats::tile_path(key) + ": ";
+    const std::string& error = tile.error();
+    r.audit.failures.push_back(error.starts_with(prefix) ? error.substr(prefix.size()) : error);
     return r;
   }
   r.loaded = true;
@@ -142,14 +134,14 @@ void check_level_sums(const formats::Manifest& m, const std::vector<formats::Til
 
 Result<CheckReport> check_database(const std::string& dir, const CheckOptions& options) {
   const fs::path root(dir);
-  auto text = read_whole_file((root / kManifestFile).string());
-  if (!text) {
+  auto db = formats::Database::open(root);
+  if (!db) {
     std::error_code ec;
-    if (fs::exists(root / kBuildStateDir, ec)) return Error{dir + " is an unfinished build (no manifest.json): finish it with fvss-db build --resume"};
-    return Error{dir + " is not a database: " + text.error()};
+    if (fs::exists(root / kBuildStateDir, ec) && !fs::exists(root / kManifestFile, ec))
+      return Error{dir + " is an unfinished build (no manifest.json): finish it with fvss-db build --resume"};
+    return db.take_error();
   }
-  auto manifest = formats::parse_manifest_json(std::string(text->begin(), text->end()));
-  if (!manifest) return Error{dir + "/manifest.json: " + manifest.error()};
+  const formats::Manifest* manifest = &db->manifest();
   auto plan = plan_from_manifest(*manifest);
   if (!plan) return Error{dir + "/manifest.json: " + plan.error()};
 
@@ -164,7 +156,7 @@ Result<CheckReport> check_database(const std::string& dir, const CheckOptions& o
   std::atomic<std::int64_t> done{0};
   WorkerPool pool(options.threads);
   Status ran = pool.run(static_cast<std::int64_t>(keys.size()), [&](std::int64_t k) -> Status {
-    results[static_cast<std::size_t>(k)] = examine(root, keys[static_cast<std::size_t>(k)], *plan, sources ? &*sources : nullptr);
+    results[static_cast<std::size_t>(k)] = examine(*db, keys[static_cast<std::size_t>(k)], *plan, sources ? &*sources : nullptr);
     progress.update(++done);
     return Ok{};
   });

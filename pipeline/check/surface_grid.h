@@ -3,9 +3,9 @@
 // the two agree wherever the sources are unchanged.
 #pragma once
 
-#include "pipeline/ingest/elevation_surface.h"
 #include "pipeline/plan/quadtree_plan.h"
 #include "pipeline/plan/sample_grid.h"
+#include "pipeline/surface/elevation_surface.h"
 
 namespace fvss::pipeline {
 

@@ -6,15 +6,12 @@
 #include <set>
 
 #include "formats/tile_key.h"
-#include "pipeline/build/tile_builder.h"
+#include "formats/vertex_attributes.h"
+#include "pipeline/assembly/tile_builder.h"
 #include "pipeline/mesh/error_measure.h"
 
 namespace fvss::pipeline {
 namespace {
-
-double decoded_height(const formats::TileMesh& m, const formats::MeshVertex& v) {
-  return m.height_offset_m + static_cast<double>(v.height_q) * m.height_step_m;
-}
 
 void check_geometry(const formats::Tile& t, const QuadtreePlan& plan, std::vector<std::string>& out) {
   const auto& k = t.key;
@@ -51,7 +48,7 @@ BorderLine border_line(const formats::TileMesh& m, bool along_u, std::uint32_t f
   for (std::uint32_t k = 0; k < m.surface_vertex_count; ++k) {
     const auto& v = m.vertices[k];
     if ((on_u ? v.u : v.v) != fixed) continue;
-    line.push_back({along_u ? v.u : v.v, decoded_height(m, v)});
+    line.push_back({along_u ? v.u : v.v, formats::vertex_height_m(m, v)});
   }
   std::sort(line.begin(), line.end());
   return line;
@@ -85,7 +82,7 @@ void check_skirts(const formats::Tile& t, const QuadtreePlan& plan, const TileAu
         const std::pair<std::uint32_t, std::uint32_t> uv = along_u ? std::pair{s, fixed} : std::pair{fixed, s};
         ids[e] = surface_at.at(uv);
         const auto low = skirt_at.find(uv);
-        if (low == skirt_at.end() || decoded_height(m, m.vertices[ids[e]]) - decoded_height(m, m.vertices[low->second]) < required) {
+        if (low == skirt_at.end() || formats::vertex_height_m(m, m.vertices[ids[e]]) - formats::vertex_height_m(m, m.vertices[low->second]) < required) {
           out.push_back(std::string("no skirt of the required depth under the ") + name + " border at " + std::to_string(s));
           return;
         }
@@ -123,7 +120,7 @@ TileAudit audit_tile(const formats::Tile& t, const QuadtreePlan& plan, const Sam
   std::vector<mesh::TinPoint> points;
   for (std::uint32_t k = 0; k < t.mesh.surface_vertex_count; ++k) {
     const auto& v = t.mesh.vertices[k];
-    points.push_back({static_cast<std::int32_t>(v.u), static_cast<std::int32_t>(v.v), decoded_height(t.mesh, v)});
+    points.push_back({static_cast<std::int32_t>(v.u), static_cast<std::int32_t>(v.v), formats::vertex_height_m(t.mesh, v)});
   }
   const std::vector<std::int32_t> triangles(t.mesh.indices.begin(), t.mesh.indices.begin() + t.mesh.surface_index_count);
   auto error = mesh::measure_mesh_error(*sources, {plan.first_column(t.key), plan.first_row(t.key), static_cast<std::int32_t>(size)},

@@ -19,8 +19,8 @@
 
 #include "formats/culture_section.h"
 #include "pipeline/culture/culture_models.h"
-#include "pipeline/ingest/elevation_surface.h"
-#include "pipeline/ingest/grid_height.h"
+#include "pipeline/surface/elevation_surface.h"
+#include "pipeline/surface/grid_height.h"
 #include "pipeline/texture/terrain_texture.h"
 
 namespace fvss::pipeline {

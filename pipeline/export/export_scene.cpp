@@ -15,8 +15,8 @@
 
 #include "formats/bc1.h"
 #include "formats/model_codec.h"
-#include "formats/octahedral.h"
 #include "formats/texture_section.h"
+#include "formats/vertex_attributes.h"
 
 #ifndef GL_COMPRESSED_RGB_S3TC_DXT1_EXT
 #define GL_COMPRESSED_RGB_S3TC_DXT1_EXT 0x83F0
@@ -88,8 +88,8 @@ osg::ref_ptr<osg::MatrixTransform> tile_node(const formats::Tile& tile, const Te
   osg::ref_ptr<osg::Vec3Array> normals = new osg::Vec3Array;
   for (const formats::MeshVertex& v : mesh.vertices) {
     positions->push_back(osg::Vec3(static_cast<float>(v.u * tile.sample_spacing_m), static_cast<float>(v.v * tile.sample_spacing_m),
-                                   static_cast<float>(mesh.height_offset_m + v.height_q * mesh.height_step_m)));
-    const auto n = formats::decode_octahedral({v.normal_oct[0], v.normal_oct[1]});
+                                   static_cast<float>(formats::vertex_height_m(mesh, v))));
+    const auto n = formats::decode_oct_normal(v.normal_oct);
     normals->push_back(osg::Vec3(n[0], n[1], n[2]));
   }
   osg::ref_ptr<osg::Geometry> geometry = new osg::Geometry;
@@ -185,7 +185,7 @@ osg::ref_ptr<osg::Node> model_node(const formats::Model& model) {
     osg::ref_ptr<osg::Vec2Array> uv = new osg::Vec2Array;
     for (const auto& v : mesh.vertices) {
       const auto pos = formats::vertex_position(mesh, v);
-      const auto nor = formats::decode_octahedral(v.normal_oct);
+      const auto nor = formats::decode_oct_normal(v.normal_oct);
       const auto tex = formats::vertex_uv(mesh, v);
       p->push_back({pos[0], pos[1], pos[2]});
       n->push_back({nor[0], nor[1], nor[2]});

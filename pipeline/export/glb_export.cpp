@@ -10,8 +10,8 @@
 #include "formats/bc1.h"
 #include "formats/culture_section.h"
 #include "formats/model_codec.h"
-#include "formats/octahedral.h"
 #include "formats/texture_section.h"
+#include "formats/vertex_attributes.h"
 #include "pipeline/export/glb_writer.h"
 
 namespace fvss::pipeline::exporting {
@@ -33,8 +33,8 @@ int tile_mesh(GlbWriter& glb, const formats::Tile& tile) {
     if (auto decoded = formats::decode_texture_section(section->bytes)) texture = std::move(*decoded);
   for (const formats::MeshVertex& v : mesh.vertices) {
     const float x = static_cast<float>(v.u * tile.sample_spacing_m), y = static_cast<float>(v.v * tile.sample_spacing_m);
-    p.positions.push_back(to_gltf(x, y, static_cast<float>(mesh.height_offset_m + v.height_q * mesh.height_step_m)));
-    const auto n = formats::decode_octahedral({v.normal_oct[0], v.normal_oct[1]});
+    p.positions.push_back(to_gltf(x, y, static_cast<float>(formats::vertex_height_m(mesh, v))));
+    const auto n = formats::decode_oct_normal(v.normal_oct);
     p.normals.push_back(to_gltf(n[0], n[1], n[2]));
     if (texture) {
       const double su = texture->texel_size_m * texture->width, sv = texture->texel_size_m * texture->height;
@@ -80,7 +80,7 @@ EmbeddedModel embed_model(GlbWriter& glb, const formats::Model& model) {
       GlbPrimitive p;
       for (const auto& v : mesh.vertices) {
         const auto pos = formats::vertex_position(mesh, v);
-        const auto n = formats::decode_octahedral(v.normal_oct);
+        const auto n = formats::decode_oct_normal(v.normal_oct);
         const auto uv = formats::vertex_uv(mesh, v);
         p.positions.push_back(to_gltf(pos[0], pos[1], pos[2]));
         p.normals.push_back(to_gltf(n[0], n[1], n[2]));

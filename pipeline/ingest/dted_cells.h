@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "formats/result.h"
-#include "pipeline/ingest/atomic_output.h"
+#include "pipeline/common/atomic_output.h"
 #include "pipeline/ingest/dem_convert.h"
 #include "pipeline/ingest/source_vrt.h"
 

@@ -5,8 +5,8 @@
 #include <memory>
 #include <vector>
 
-#include "pipeline/ingest/elevation_surface.h"
 #include "pipeline/ingest/source_sampler.h"
+#include "pipeline/surface/elevation_surface.h"
 
 namespace fvss::pipeline {
 

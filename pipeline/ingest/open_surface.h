@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "formats/result.h"
-#include "pipeline/ingest/elevation_surface.h"
+#include "pipeline/surface/elevation_surface.h"
 
 namespace fvss::pipeline {
 

@@ -17,10 +17,10 @@
 #include <optional>
 #include <vector>
 
-#include "pipeline/ingest/elevation_surface.h"
 #include "pipeline/ingest/fractal_detail.h"
 #include "pipeline/ingest/source_reader.h"
 #include "pipeline/ingest/void_fill.h"
+#include "pipeline/surface/elevation_surface.h"
 
 namespace fvss::pipeline {
 

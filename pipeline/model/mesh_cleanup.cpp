@@ -9,7 +9,7 @@
 #include <tuple>
 
 #include "formats/model_codec.h"
-#include "formats/octahedral.h"
+#include "formats/vertex_attributes.h"
 
 namespace fvss::pipeline {
 
@@ -50,7 +50,8 @@ formats::ModelMesh quantise_mesh(const SourceMesh& source) {
     formats::ModelVertex q;
     for (int a = 0; a < 3; ++a) q.position_q[a] = quantise(v.position[a], mesh.position_offset_m[a], mesh.position_step_m[a]);
     const bool usable = std::isfinite(v.normal[0]) && (v.normal[0] != 0 || v.normal[1] != 0 || v.normal[2] != 0);
-    q.normal_oct = formats::encode_octahedral(usable ? v.normal : Vec3f{0, 0, 1});
+    const Vec3f n = usable ? v.normal : Vec3f{0, 0, 1};
+    q.normal_oct = formats::encode_oct_normal(n[0], n[1], n[2]);
     for (int a = 0; a < 2; ++a) q.uv_q[a] = quantise(v.uv[a], mesh.uv_offset[a], mesh.uv_step[a]);
     mesh.vertices.push_back(q);
   }

@@ -1,5 +1,6 @@
-// Model files on disk: read and decoded, or encoded and written whole or not at all (to
-// "<path>.tmp", then renamed), so an interrupted write never leaves a file that looks complete.
+// Model files on disk: read and decoded, or encoded and written whole or not at all
+// (formats/file_write.h), so an interrupted write never leaves a file that looks
+// complete.
 #pragma once
 
 #include <cstdint>

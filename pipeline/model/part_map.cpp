@@ -3,10 +3,10 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 
+#include "formats/database.h"
+#include "formats/file_read.h"
 #include "pipeline/model/node_transforms.h"
 
 namespace fvss::pipeline {
@@ -118,11 +118,9 @@ Result<PartMap> parse_part_map(const std::string& json_text, const std::string& 
 }
 
 Result<PartMap> read_part_map(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Error{"parts map " + path + " cannot be read"};
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_part_map(text.str(), path);
+  auto text = formats::read_text_file(path, formats::kMaxManifestBytes, "parts map " + path);
+  if (!text) return text.take_error();
+  return parse_part_map(*text, path);
 }
 
 Status apply_part_map(const PartMap& map, SourceModel& model, const std::string& model_name) {

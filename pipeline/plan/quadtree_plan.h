@@ -16,8 +16,8 @@
 
 #include "formats/result.h"
 #include "formats/tile_key.h"
-#include "pipeline/ingest/elevation_surface.h"
 #include "pipeline/plan/tile_coverage.h"
+#include "pipeline/surface/elevation_surface.h"
 
 namespace fvss::pipeline {
 

@@ -8,7 +8,8 @@
 #include <optional>
 #include <vector>
 
-#include "pipeline/ingest/grid_height.h"
+#include "formats/hypsometric_tint.h"
+#include "pipeline/surface/grid_height.h"
 #include "pipeline/texture/bc1_encoder.h"
 
 namespace fvss::pipeline {
@@ -17,17 +18,6 @@ namespace {
 
 using Rgb = std::array<double, 3>;
 
-struct TintStop {
-  double height_m;
-  Rgb colour;
-};
-
-// Hypsometric tint of the mid-latitude temperate ramp (plains green, hills tan, mountains brown,
-// high rock grey, snow white); values chosen to read as ground under daylight.
-constexpr TintStop kTint[] = {
-    {0, {86, 128, 62}},     {150, {112, 150, 74}},   {400, {150, 160, 96}},  {800, {176, 160, 112}},
-    {1400, {150, 124, 92}}, {2200, {130, 122, 112}}, {3000, {170, 168, 164}}, {3600, {240, 242, 245}},
-};
 constexpr Rgb kWater{52, 92, 140};
 constexpr Rgb kRock{128, 118, 104};
 constexpr double kRockSlopeStartDeg = 28;
@@ -46,17 +36,7 @@ constexpr double kStreetPeriodM = 240, kStreetWidthM = 24, kStreetMaxTexelM = 40
 constexpr double kArterialPeriodM = 960, kArterialShade = 0.66;
 constexpr int kDensityStep = 8;  // texels between samples of the building density
 
-Rgb tint(double height_m) {
-  if (height_m <= kTint[0].height_m) return kTint[0].colour;
-  for (std::size_t i = 1; i < std::size(kTint); ++i)
-    if (height_m < kTint[i].height_m) {
-      const double t = (height_m - kTint[i - 1].height_m) / (kTint[i].height_m - kTint[i - 1].height_m);
-      Rgb c;
-      for (int ch = 0; ch < 3; ++ch) c[ch] = kTint[i - 1].colour[ch] + t * (kTint[i].colour[ch] - kTint[i - 1].colour[ch]);
-      return c;
-    }
-  return kTint[std::size(kTint) - 1].colour;
-}
+Rgb tint(double height_m) { return formats::hypsometric_tint(height_m); }
 
 double hash01(std::int64_t x, std::int64_t y) {
   std::uint64_t h = static_cast<std::uint64_t>(x) * 0x9e3779b97f4a7c15ull ^ static_cast<std::uint64_t>(y) * 0xc2b2ae3d27d4eb4full;

@@ -18,7 +18,7 @@
 
 #include "formats/result.h"
 #include "formats/texture_section.h"
-#include "pipeline/ingest/elevation_surface.h"
+#include "pipeline/surface/elevation_surface.h"
 #include "pipeline/texture/rgba_image.h"
 
 namespace fvss::pipeline {

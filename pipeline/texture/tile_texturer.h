@@ -9,7 +9,7 @@
 #include "formats/manifest.h"
 #include "formats/result.h"
 #include "formats/tile.h"
-#include "pipeline/ingest/elevation_surface.h"
+#include "pipeline/surface/elevation_surface.h"
 #include "pipeline/texture/imagery_source.h"
 #include "pipeline/texture/terrain_texture.h"
 

@@ -6,10 +6,10 @@
 #include <sstream>
 #include <string>
 
-#include "pipeline/build/build_driver.h"
+#include "pipeline/assembly/build_driver.h"
 #include "pipeline/culture/tile_culturist.h"
-#include "pipeline/texture/tile_texturer.h"
 #include "pipeline/ingest/open_surface.h"
+#include "pipeline/texture/tile_texturer.h"
 #include "pipeline/tool/commands.h"
 #include "pipeline/tool/default_aircraft_bytes.h"
 #include "pipeline/tool/surface_cli.h"

@@ -6,9 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/build/atomic_file.h"
-#include "pipeline/build/build_driver.h"
-#include "formats/manifest_io.h"
+#include "formats/database.h"
 #include "pipeline/check/db_check.h"
 #include "pipeline/ingest/open_surface.h"
 #include "pipeline/tool/commands.h"
@@ -30,10 +28,9 @@ int fail(const std::string& message) {
 }
 
 Result<std::unique_ptr<ElevationSurface>> open_sources(const CheckCli& cli) {
-  auto text = read_whole_file(cli.database + "/" + kManifestFile);
-  if (!text) return Error{cli.database + " is not a database: " + text.error()};
-  auto m = formats::parse_manifest_json(std::string(text->begin(), text->end()));
-  if (!m) return Error{cli.database + "/manifest.json: " + m.error()};
+  auto db = formats::Database::open(cli.database);
+  if (!db) return db.take_error();
+  const formats::Manifest* m = &db->manifest();
   SurfaceOptions o = cli.sources;
   o.frame = m->frame.proj_definition;
   o.bounds = RegionBounds{m->data_min_x_m, m->data_min_y_m, m->data_max_x_m, m->data_max_y_m, "frame"};

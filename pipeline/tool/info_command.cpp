@@ -3,26 +3,20 @@
 #include <memory>
 #include <string>
 
-#include "pipeline/build/atomic_file.h"
-#include "pipeline/build/build_driver.h"
+#include "formats/database.h"
 #include "pipeline/plan/quadtree_plan.h"
-#include "formats/manifest_io.h"
 #include "pipeline/tool/commands.h"
 
 namespace fvss::pipeline::tool {
 namespace {
 
 int run_info(const std::string& dir) {
-  auto text = read_whole_file(dir + "/" + kManifestFile);
-  if (!text) {
-    std::fprintf(stderr, "fvss-db: error: %s is not a database: %s\n", dir.c_str(), text.error().c_str());
+  auto db = formats::Database::open(dir);
+  if (!db) {
+    std::fprintf(stderr, "fvss-db: error: %s\n", db.error().c_str());
     return 1;
   }
-  auto m = formats::parse_manifest_json(std::string(text->begin(), text->end()));
-  if (!m) {
-    std::fprintf(stderr, "fvss-db: error: %s/manifest.json: %s\n", dir.c_str(), m.error().c_str());
-    return 1;
-  }
+  const formats::Manifest* m = &db->manifest();
   std::printf("%s: database '%s', format %d, by %s\n", dir.c_str(), m->name.c_str(), m->format_version, m->created_by.c_str());
   std::printf("frame: %s\n", m->frame.proj_definition.c_str());
   std::printf("data: %.1f x %.1f m, heights %.2f .. %.2f m; root tile %.1f m, %d x %d posts%s\n",

@@ -1,11 +1,12 @@
 // fvss-db synth -o FILE --size N [--seed S] [--format GTiff|HFA|USGSDEM]: a fractal DEM of any
 // size, for tests and scale benchmarks.
 #include <cstdio>
+#include <cmath>
 #include <memory>
 
+#include "pipeline/common/progress.h"
 #include "pipeline/ingest/fractal_synth.h"
 #include "pipeline/tool/commands.h"
-#include "pipeline/tool/progress.h"
 
 namespace fvss::pipeline::tool {
 namespace {
@@ -13,6 +14,7 @@ namespace {
 struct SynthCli {
   SynthOptions options;
   std::string centre;
+  bool quiet = false;
 };
 
 int run_synth(SynthCli& cli) {
@@ -23,14 +25,15 @@ int run_synth(SynthCli& cli) {
       return 1;
     }
   }
-  Status st = [&] {
-    Progress progress("synth " + cli.options.output);
-    return write_synthetic_dem(cli.options, [&](double done) { progress(done); });
-  }();
+  Progress progress("synthesising " + cli.options.output, "rows", cli.options.size, !cli.quiet);
+  const Status st = write_synthetic_dem(cli.options, [&](double done) {
+    progress.update(std::llround(done * cli.options.size));
+  });
   if (!st) {
     std::fprintf(stderr, "fvss-db: error: %s\n", st.error().c_str());
     return 1;
   }
+  progress.finish();
   std::printf("%s: %d x %d samples, %g m apart, fractal (seed %llu)\n", cli.options.output.c_str(), cli.options.size,
               cli.options.size, cli.options.spacing_m, static_cast<unsigned long long>(cli.options.seed));
   return 0;
@@ -47,6 +50,7 @@ void add_synth_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--format", cli->options.format, "GTiff, HFA or USGSDEM (default: from the extension)");
   cmd->add_option("--spacing", cli->options.spacing_m, "Sample spacing in metres (default 30)");
   cmd->add_option("--centre", cli->centre, "LAT,LON of the centre (default 41.8,123.4: Shenyang)");
+  cmd->add_flag("-q,--quiet", cli->quiet, "No progress on stderr");
   cmd->callback([cli, &exit_code] { exit_code = run_synth(*cli); });
 }
 

@@ -11,7 +11,7 @@
 #include "formats/result.h"
 #include "formats/tile.h"
 #include "pipeline/culture/tile_culturist.h"
-#include "pipeline/ingest/elevation_surface.h"
+#include "pipeline/surface/elevation_surface.h"
 #include "pipeline/texture/tile_texturer.h"
 
 namespace fvss::pipeline {

@@ -1,20 +1,18 @@
 #include "runtime/app/aircraft_model.h"
 
 #include <algorithm>
-#include <fstream>
-#include <iterator>
 #include <vector>
 
+#include "formats/database.h"
+#include "formats/file_read.h"
 #include "formats/model_codec.h"
 
 namespace fvss::app {
 
 Result<scene::AircraftNode> load_aircraft_model(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return Error{"aircraft.model: cannot read " + file.string()};
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return Error{"aircraft.model: cannot read " + file.string()};
-  auto model = formats::decode_model(bytes);
+  auto bytes = formats::read_file(file, formats::kMaxDatabaseFileBytes, "aircraft.model: " + file.string());
+  if (!bytes) return bytes.take_error();
+  auto model = formats::decode_model(*bytes);
   if (!model) return Error{"aircraft.model: " + file.string() + ": " + model.error()};
   auto node = scene::AircraftNode::create(*model);
   if (!node) return Error{"aircraft.model: " + file.string() + ": " + node.error()};

@@ -17,8 +17,9 @@
 #include <ctime>
 #include <vector>
 
-#include "runtime/app/process_memory.h"
+#include "formats/file_write.h"
 #include "runtime/app/run_modes.h"
+#include "runtime/flight/process_memory.h"
 #include "runtime/report/csv_table.h"
 
 namespace fvss::app {
@@ -119,13 +120,13 @@ Status run_benchmark(FlightViewer& viewer, const BenchmarkRun& run) {
     f.flight_time_s = viewer.flight().time();
     f.height_agl_m = viewer.flight().outputs().height_agl.value_or(std::nan(""));
     if (first_terrain_s < 0 && f.terrain.tiles_drawn > 0) {
-      first_terrain_s = process_age_s();
+      first_terrain_s = flight::process_age_s();
       first_terrain_cpu_s = process_cpu_s();
     }
     f.flying = view_complete_s >= 0;
-    if (!f.flying && f.terrain.view_complete) view_complete_s = process_age_s();
+    if (!f.flying && f.terrain.view_complete) view_complete_s = flight::process_age_s();
     peak_resident = std::max(peak_resident, f.terrain.tiles_resident);
-    peak_rss = std::max(peak_rss, resident_set_bytes());
+    peak_rss = std::max(peak_rss, flight::resident_set_bytes());
     frames.push_back(f);
   }
   const std::vector<double> all = flying_ms(frames, [](const FrameSample&) { return true; });
@@ -161,7 +162,7 @@ Status run_benchmark(FlightViewer& viewer, const BenchmarkRun& run) {
   j["tiles_resident_peak"] = peak_resident;
   j["tiles_failed"] = viewer.terrain().status().tiles_failed;
   j["rss_peak_mib"] = peak_rss / 1048576.0;
-  if (auto s = report::write_file_atomically(run.report_json, j.dump(2) + "\n"); !s) return s;
+  if (auto s = formats::write_file_atomically(run.report_json, j.dump(2) + "\n"); !s) return s;
   if (run.frames_csv)
     if (auto s = write_frames_csv(frames, *run.frames_csv); !s) return s;
   std::printf("start to first terrain frame %.3f s (CPU %.3f s), to complete view %.3f s; flying %zu frames: median %.1f ms, "

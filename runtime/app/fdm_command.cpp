@@ -7,12 +7,12 @@
 #include <numbers>
 #include <sstream>
 
-#include "runtime/app/control_inputs.h"
 #include "runtime/app/fdm_plots.h"
-#include "runtime/app/flight_recorder.h"
 #include "runtime/fdm/simulation.h"
 #include "runtime/fdm_io/initial_state_file.h"
 #include "runtime/fdm_io/vehicle_file.h"
+#include "runtime/flight/control_inputs.h"
+#include "runtime/flight/flight_recorder.h"
 
 namespace fvss::app {
 namespace {
@@ -36,7 +36,7 @@ Result<std::vector<double>> numbers(const std::string& text, std::size_t count, 
 struct Plan {
   fdm::Vehicle vehicle;
   fdm::SimulationOptions sim;
-  std::vector<ControlInput> inputs;
+  std::vector<flight::ControlInput> inputs;
 };
 
 Result<fdm::SimulationOptions> simulation_options(const FdmCommandOptions& o) {
@@ -115,13 +115,13 @@ Status run(const FdmCommandOptions& o) {
   if (o.csv.empty()) return Error{"--csv OUT is required"};
   if (!(o.duration_s > 0 && o.duration_s <= 86400)) return Error{"--duration must be within (0, 86400] s"};
   if (o.gear != "up" && o.gear != "down") return Error{"--gear '" + o.gear + "' is not one of up, down"};
-  const CsvStyle style = o.csv_style == "nasa" ? CsvStyle::kNasa : CsvStyle::kFvss;
+  const flight::CsvStyle style = o.csv_style == "nasa" ? flight::CsvStyle::kNasa : flight::CsvStyle::kFvss;
   if (o.csv_style != "nasa" && o.csv_style != "fvss") return Error{"--csv-style '" + o.csv_style + "' is not one of fvss, nasa"};
   if (o.axes != "model" && o.axes != "paper") return Error{"--axes '" + o.axes + "' is not one of model, paper"};
-  if (!o.plots.empty() && style == CsvStyle::kNasa) return Error{"--plots draws from the fvss-style CSV; drop --csv-style nasa"};
-  std::vector<ControlInput> inputs;
+  if (!o.plots.empty() && style == flight::CsvStyle::kNasa) return Error{"--plots draws from the fvss-style CSV; drop --csv-style nasa"};
+  std::vector<flight::ControlInput> inputs;
   for (const std::string& spec : o.inputs) {
-    auto in = parse_control_input(spec);
+    auto in = flight::parse_control_input(spec);
     if (!in) return in.take_error();
     inputs.push_back(*in);
   }
@@ -135,7 +135,7 @@ Status run(const FdmCommandOptions& o) {
   if (auto s = reset(sim, o); !s) return s;
   if (sim.trim_result()) print_trim(*sim.trim_result());
 
-  FlightRecorder recorder(style, o.axes == "paper" ? BodyAxes::kPaper : BodyAxes::kModel,
+  flight::FlightRecorder recorder(style, o.axes == "paper" ? flight::BodyAxes::kPaper : flight::BodyAxes::kModel,
                           options->earth == fdm::EarthModel::kWgs84);
   const long steps = std::lround(o.duration_s / sim.step_size());
   const long every = o.sample_s > 0 ? std::max(1L, std::lround(o.sample_s / sim.step_size())) : 1;
@@ -143,7 +143,7 @@ Status run(const FdmCommandOptions& o) {
   recorder.record(sim.outputs());
   for (long i = 1; i <= steps; ++i) {
     if (!inputs.empty())
-      if (auto s = sim.set_controls(apply_inputs(inputs, sim.time(), base)); !s) return s;
+      if (auto s = sim.set_controls(flight::apply_inputs(inputs, sim.time(), base)); !s) return s;
     sim.step();
     if (i % every == 0 || i == steps || sim.outputs().crashed) recorder.record(sim.outputs());
     if (sim.outputs().crashed) break;

@@ -10,9 +10,9 @@
 
 #include "formats/geo_frame.h"
 #include "runtime/app/aircraft_model.h"
-#include "runtime/app/flight_setup.h"
-#include "runtime/app/process_memory.h"
 #include "runtime/fdm_io/vehicle_file.h"
+#include "runtime/flight/flight_setup.h"
+#include "runtime/flight/process_memory.h"
 #include "runtime/scene/frames.h"
 
 namespace fvss::app {
@@ -25,11 +25,11 @@ double now_s() {
 }
 
 // The sky dome's radius fits inside the nearest far plane: 0.8 of 1.6 visibilities.
-double sky_radius(const WeatherConfig& w) { return 0.8 * std::clamp(w.visibility_m * 1.6, 20000.0, 250000.0); }
+double sky_radius(const flight::WeatherConfig& w) { return 0.8 * std::clamp(w.visibility_m * 1.6, 20000.0, 250000.0); }
 
 // The haze hides the ground beyond its visual range from the eye (2 % contrast left, so the cut
 // does not show); from 3000 m over a plain that is well beyond the visibility along the ground.
-double far_plane(const WeatherConfig& w, const scene::Haze& haze, double eye_m) {
+double far_plane(const flight::WeatherConfig& w, const scene::Haze& haze, double eye_m) {
   return std::clamp(std::max(w.visibility_m * 1.6, 1.05 * haze.ground_visual_range_m(eye_m)), 20000.0, 250000.0);
 }
 
@@ -60,7 +60,7 @@ class FlightViewer::UpdateCallback : public osg::NodeCallback {
   FlightViewer* viewer_;
 };
 
-Result<std::unique_ptr<FlightViewer>> FlightViewer::create(const AppConfig& config, const ViewerOptions& options) {
+Result<std::unique_ptr<FlightViewer>> FlightViewer::create(const flight::AppConfig& config, const ViewerOptions& options) {
   std::unique_ptr<FlightViewer> v(new FlightViewer);
   v->config_ = config;
   v->options_ = options;
@@ -75,18 +75,18 @@ Result<std::unique_ptr<FlightViewer>> FlightViewer::create(const AppConfig& conf
     if (!model) return model.take_error();
     v->aircraft_model_ = std::move(*model);
   }
-  auto setup = make_flight_setup(config, v->terrain_->manifest());
+  auto setup = flight::make_flight_setup(config, v->terrain_->manifest());
   if (!setup) return setup.take_error();
-  auto flight = Flight::create(*vehicle, std::move(*setup), v->terrain_->flight_model_terrain());
+  auto flight = flight::Flight::create(*vehicle, std::move(*setup), v->terrain_->flight_model_terrain());
   if (!flight) return flight.take_error();
   v->flight_ = std::move(*flight);
   v->flight_->set_terrain_following(options.terrain_following_agl_m);
   v->controls_ = v->flight_->pilot_controls();
   if (options.record_csv) {
-    v->recorder_ = std::make_unique<FlightLog>(formats::GeoFrame(v->terrain_->manifest().frame),
+    v->recorder_ = std::make_unique<flight::FlightLog>(formats::GeoFrame(v->terrain_->manifest().frame),
                                                     v->flight_->setup().grid_convergence);
-    FlightLog* recorder = v->recorder_.get();
-    Flight* f = v->flight_.get();
+    flight::FlightLog* recorder = v->recorder_.get();
+    flight::Flight* f = v->flight_.get();
     v->flight_->on_step([recorder, f](const fdm::Outputs& o) { recorder->record(o, f->simulation().autopilot().status()); });
     recorder->record(v->flight_->outputs(), v->flight_->simulation().autopilot().status());
   }
@@ -106,7 +106,7 @@ FlightViewer::~FlightViewer() {
   viewer_ = nullptr;
 }
 
-void FlightViewer::build_scene(const AppConfig& config) {
+void FlightViewer::build_scene(const flight::AppConfig& config) {
   const formats::Manifest& m = terrain_->manifest();
   const formats::GeoFrame frame(m.frame);
   const formats::FramePoint start{flight_->setup().initial.east, flight_->setup().initial.north};
@@ -138,7 +138,7 @@ void FlightViewer::build_scene(const AppConfig& config) {
 
   chase_ = scene::ChaseCamera(config.view.chase.distance_m, config.view.chase.height_m);
   if (config.view.tower.place) {
-    const formats::FramePoint t = frame_point(*config.view.tower.place, frame);
+    const formats::FramePoint t = flight::frame_point(*config.view.tower.place, frame);
     tower_eye_ = osg::Vec3d(t.x_m, t.y_m, 0);
   } else {
     // Beside the start: 1 km ahead and 1.5 km to the right of the initial heading.
@@ -149,7 +149,7 @@ void FlightViewer::build_scene(const AppConfig& config) {
   tower_eye_.z() = std::max(m.min_height_m, 0.0) + config.view.tower.height_agl_m;
 }
 
-Status FlightViewer::open_window(const AppConfig& config) {
+Status FlightViewer::open_window(const flight::AppConfig& config) {
   if (!std::getenv("DISPLAY")) return Error{"no X display (DISPLAY is unset): run under Xvfb, e.g. xvfb-run -a fvss-fly ..."};
   osg::ref_ptr<osg::GraphicsContext::Traits> traits = new osg::GraphicsContext::Traits;
   traits->readDISPLAY();
@@ -198,9 +198,9 @@ Status FlightViewer::open_window(const AppConfig& config) {
   return Ok{};
 }
 
-void FlightViewer::set_view(ViewMode mode) {
-  if (mode == ViewMode::kFree && view_ != ViewMode::kFree) free_.place(last_camera_);
-  if (mode == ViewMode::kChase) chase_.reset();
+void FlightViewer::set_view(flight::ViewMode mode) {
+  if (mode == flight::ViewMode::kFree && view_ != flight::ViewMode::kFree) free_.place(last_camera_);
+  if (mode == flight::ViewMode::kChase) chase_.reset();
   view_ = mode;
 }
 
@@ -249,7 +249,7 @@ void FlightViewer::update() {
   const scene::AircraftPlacement placement{scene::db_from_ned(pose.position_ned), scene::db_from_body(pose.q_body_to_ned)};
   aircraft_->setMatrix(osg::Matrixd::rotate(scene::db_from_model(pose.q_body_to_ned)) *
                        osg::Matrixd::translate(placement.position));
-  aircraft_->setNodeMask(view_ == ViewMode::kCockpit ? 0u : ~0u);
+  aircraft_->setNodeMask(view_ == flight::ViewMode::kCockpit ? 0u : ~0u);
   if (aircraft_model_) aircraft_model_->update(parts_state(pose));
 
   const scene::CameraPose camera = camera_pose(placement, wall_dt_);
@@ -282,7 +282,7 @@ void FlightViewer::handle(const ViewerCommands& c) {
         break;
       case Command::kPause: flight_->set_paused(!flight_->paused()); break;
       case Command::kAutopilot: flight_->set_autopilot(!flight_->autopilot_engaged()); break;
-      case Command::kNextView: set_view(static_cast<ViewMode>((static_cast<int>(view_) + 1) % kViewModeCount)); break;
+      case Command::kNextView: set_view(static_cast<flight::ViewMode>((static_cast<int>(view_) + 1) % flight::kViewModeCount)); break;
       case Command::kToggleHud: hud_visible_ = !hud_visible_; break;
       case Command::kQuit: quit_ = true; break;
       case Command::kScreenshot: {
@@ -294,7 +294,7 @@ void FlightViewer::handle(const ViewerCommands& c) {
     }
   }
   if (c.view) set_view(*c.view);
-  if (view_ == ViewMode::kFree) {
+  if (view_ == flight::ViewMode::kFree) {
     free_.look(c.look_yaw, c.look_pitch);
     free_.move(c.move_forward, c.move_right, c.move_up);
   }
@@ -303,19 +303,19 @@ void FlightViewer::handle(const ViewerCommands& c) {
 scene::CameraPose FlightViewer::camera_pose(const scene::AircraftPlacement& a, double dt) {
   const double fov = config_.view.vertical_fov;
   switch (view_) {
-    case ViewMode::kChase: return chase_.update(a, dt, fov);
-    case ViewMode::kCockpit: {
+    case flight::ViewMode::kChase: return chase_.update(a, dt, fov);
+    case flight::ViewMode::kCockpit: {
       const Eigen::Vector3d& e = config_.aircraft.pilot_eye_body;
       return scene::cockpit_camera(a, osg::Vec3d(e.x(), e.y(), e.z()), config_.view.cockpit_vertical_fov);
     }
-    case ViewMode::kTower:
+    case flight::ViewMode::kTower:
       if (!tower_on_ground_)
         if (const auto h = terrain_->height_at(tower_eye_.x(), tower_eye_.y())) {
           tower_eye_.z() = *h + config_.view.tower.height_agl_m;
           tower_on_ground_ = true;
         }
       return scene::tower_camera(tower_eye_, a, fov);
-    case ViewMode::kFree: return free_.pose(fov);
+    case flight::ViewMode::kFree: return free_.pose(fov);
   }
   return last_camera_;
 }
@@ -354,15 +354,15 @@ void FlightViewer::update_hud(const scene::CameraPose&) {
   s.tiles_loading = t.tiles_loading;
   s.tiles_queued = t.tiles_queued;
   s.resident_mib = t.resident_bytes / 1048576.0;
-  s.rss_mib = resident_set_bytes() / 1048576.0;
-  s.view = view_mode_name(view_);
+  s.rss_mib = flight::resident_set_bytes() / 1048576.0;
+  s.view = flight::view_mode_name(view_);
 
   std::string message;
   if (o.crashed) message = "CRASH: " + o.crash_detail + "  -  press R to reset";
   else if (flight_->paused()) message = "PAUSED (P)";
   else if (now_s() < message_until_s_) message = message_;
   const osg::Viewport* vp = viewer_->getCamera()->getViewport();
-  hud_->update(static_cast<int>(vp->width()), static_cast<int>(vp->height()), f, s, view_ == ViewMode::kCockpit, message);
+  hud_->update(static_cast<int>(vp->width()), static_cast<int>(vp->height()), f, s, view_ == flight::ViewMode::kCockpit, message);
 }
 
 }  // namespace fvss::app

@@ -16,12 +16,12 @@
 #include <string>
 
 #include "formats/result.h"
-#include "runtime/app/app_config.h"
-#include "runtime/app/flight.h"
-#include "runtime/app/flight_log.h"
 #include "runtime/app/joystick.h"
 #include "runtime/app/keyboard.h"
 #include "runtime/app/terrain_layer.h"
+#include "runtime/flight/app_config.h"
+#include "runtime/flight/flight.h"
+#include "runtime/flight/flight_log.h"
 #include "runtime/scene/aircraft_node.h"
 #include "runtime/scene/camera_views.h"
 #include "runtime/scene/environment.h"
@@ -47,7 +47,7 @@ class FlightViewer {
  public:
   // Opens the database, the aircraft and the window; every failure is one line naming its cause
   // ("missing database", "cannot read vehicle ...", "no X display").
-  static Result<std::unique_ptr<FlightViewer>> create(const AppConfig& config, const ViewerOptions& options);
+  static Result<std::unique_ptr<FlightViewer>> create(const flight::AppConfig& config, const ViewerOptions& options);
   ~FlightViewer();
 
   // One frame: `flight_dt_s` of flight time (the wall time of the last frame in real time,
@@ -55,8 +55,8 @@ class FlightViewer {
   void frame(double flight_dt_s);
   bool done() { return viewer_->done() || quit_; }
 
-  void set_view(ViewMode mode);
-  ViewMode view() const { return view_; }
+  void set_view(flight::ViewMode mode);
+  flight::ViewMode view() const { return view_; }
   // Renders one more frame and writes what it shows (HUD included) as PNG.
   Status screenshot(const std::filesystem::path& path);
 
@@ -65,9 +65,9 @@ class FlightViewer {
   osgGA::EventQueue* event_queue() { return viewer_->getEventQueue(); }
   bool hud_visible() const { return hud_visible_; }
 
-  Flight& flight() { return *flight_; }
+  flight::Flight& flight() { return *flight_; }
   const TerrainLayer& terrain() const { return *terrain_; }
-  const FlightLog* recorder() const { return recorder_.get(); }
+  const flight::FlightLog* recorder() const { return recorder_.get(); }
   bool joystick_connected() const { return joystick_.has_value(); }
   double last_frame_ms() const { return frame_ms_; }
   std::uint64_t frame_count() const { return frames_; }
@@ -75,18 +75,18 @@ class FlightViewer {
  private:
   class UpdateCallback;
   FlightViewer() = default;
-  Status open_window(const AppConfig& config);
-  void build_scene(const AppConfig& config);
+  Status open_window(const flight::AppConfig& config);
+  void build_scene(const flight::AppConfig& config);
   void update();  // the update traversal
   void handle(const ViewerCommands& commands);
   scene::CameraPose camera_pose(const scene::AircraftPlacement& aircraft, double dt);
   void update_hud(const scene::CameraPose& camera);
 
-  AppConfig config_;
+  flight::AppConfig config_;
   ViewerOptions options_;
   std::unique_ptr<TerrainLayer> terrain_;
-  std::unique_ptr<Flight> flight_;
-  std::unique_ptr<FlightLog> recorder_;
+  std::unique_ptr<flight::Flight> flight_;
+  std::unique_ptr<flight::FlightLog> recorder_;
   std::unique_ptr<scene::Environment> environment_;
   std::unique_ptr<scene::Hud> hud_;
   osg::ref_ptr<osgViewer::Viewer> viewer_;
@@ -98,7 +98,7 @@ class FlightViewer {
   std::optional<Joystick> joystick_;
   fdm::Controls controls_;
 
-  ViewMode view_ = ViewMode::kChase;
+  flight::ViewMode view_ = flight::ViewMode::kChase;
   scene::ChaseCamera chase_{22, 5};
   scene::FreeCamera free_;
   scene::CameraPose last_camera_;

@@ -83,10 +83,10 @@ void Keyboard::key_down(int key, fdm::Controls& c) {
     case 'h': pending_.commands.push_back(Command::kToggleHud); break;
     case 'k':
     case Key::KEY_F12: pending_.commands.push_back(Command::kScreenshot); break;
-    case '1': pending_.view = ViewMode::kChase; break;
-    case '2': pending_.view = ViewMode::kCockpit; break;
-    case '3': pending_.view = ViewMode::kTower; break;
-    case '4': pending_.view = ViewMode::kFree; break;
+    case '1': pending_.view = flight::ViewMode::kChase; break;
+    case '2': pending_.view = flight::ViewMode::kCockpit; break;
+    case '3': pending_.view = flight::ViewMode::kTower; break;
+    case '4': pending_.view = flight::ViewMode::kFree; break;
     default: break;
   }
 }

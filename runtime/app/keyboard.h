@@ -19,8 +19,8 @@
 #include <set>
 #include <vector>
 
-#include "runtime/app/app_config.h"
 #include "runtime/fdm/controls.h"
+#include "runtime/flight/app_config.h"
 
 namespace fvss::app {
 
@@ -28,7 +28,7 @@ enum class Command { kReset, kPause, kAutopilot, kScreenshot, kNextView, kToggle
 
 struct ViewerCommands {
   std::vector<Command> commands;
-  std::optional<ViewMode> view;
+  std::optional<flight::ViewMode> view;
   // Free camera: rad of look, m of travel since the last take.
   double look_yaw = 0, look_pitch = 0, move_forward = 0, move_right = 0, move_up = 0;
 };

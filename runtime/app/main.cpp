@@ -17,10 +17,10 @@
 #include <sstream>
 #include <string>
 
-#include "runtime/app/app_config.h"
 #include "runtime/app/fdm_command.h"
 #include "runtime/app/flight_viewer.h"
 #include "runtime/app/run_modes.h"
+#include "runtime/flight/app_config.h"
 #include "runtime/measure/headless_command.h"
 #include "runtime/measure/route_file.h"
 
@@ -51,11 +51,11 @@ int fail(const std::string& message) {
   return 1;
 }
 
-fvss::Result<std::vector<fvss::app::ViewMode>> parse_views(const std::string& list) {
-  std::vector<fvss::app::ViewMode> views;
+fvss::Result<std::vector<fvss::flight::ViewMode>> parse_views(const std::string& list) {
+  std::vector<fvss::flight::ViewMode> views;
   std::stringstream s(list);
   for (std::string name; std::getline(s, name, ',');) {
-    const auto mode = fvss::app::view_mode_from_name(name);
+    const auto mode = fvss::flight::view_mode_from_name(name);
     if (!mode) return fvss::Error{"--screenshot-views: '" + name + "' is not a view (chase, cockpit, tower, free)"};
     views.push_back(*mode);
   }
@@ -64,11 +64,11 @@ fvss::Result<std::vector<fvss::app::ViewMode>> parse_views(const std::string& li
 
 int run(const FlyCli& cli) {
   if (cli.config.empty()) return fail("a configuration file is required (see fvss-fly --help)");
-  auto config = fvss::app::load_app_config(cli.config);
+  auto config = fvss::flight::load_app_config(cli.config);
   if (!config) return fail(config.error());
   if (!cli.database.empty()) config->database = cli.database;
   if (!cli.view.empty()) {
-    const auto mode = fvss::app::view_mode_from_name(cli.view);
+    const auto mode = fvss::flight::view_mode_from_name(cli.view);
     if (!mode) return fail("--view: '" + cli.view + "' is not a view (chase, cockpit, tower, free)");
     config->view.initial = *mode;
   }
@@ -83,7 +83,7 @@ int run(const FlyCli& cli) {
     auto route = fvss::measure::load_route(*config, cli.measure.route);
     if (!route) return fail(route.error());
     if (route->trajectory_csv) return fail(cli.measure.route + ": a recorded trajectory is replayed only with --headless");
-    const fvss::app::ViewMode view = config->view.initial;  // --view stays
+    const fvss::flight::ViewMode view = config->view.initial;  // --view stays
     config = std::move(route->config);
     config->view.initial = view;
     terrain_following_agl_m = route->height_agl_m;

@@ -36,15 +36,15 @@ Status run_interactive(FlightViewer& viewer) {
   return Ok{};
 }
 
-std::filesystem::path screenshot_path(const std::filesystem::path& file, ViewMode view, bool several) {
+std::filesystem::path screenshot_path(const std::filesystem::path& file, flight::ViewMode view, bool several) {
   if (!several) return file;
   std::filesystem::path p = file;
-  p.replace_filename(file.stem().string() + "-" + view_mode_name(view) + file.extension().string());
+  p.replace_filename(file.stem().string() + "-" + flight::view_mode_name(view) + file.extension().string());
   return p;
 }
 
 Status run_scripted(FlightViewer& viewer, const ScriptedRun& run) {
-  Flight& flight = viewer.flight();
+  flight::Flight& flight = viewer.flight();
   const double end = flight.time() + run.after_s;
   while (flight.time() + 1e-9 < end && !flight.crashed() && !viewer.done())
     viewer.frame(std::min(run.frame_step_s, end - flight.time()));
@@ -52,15 +52,15 @@ Status run_scripted(FlightViewer& viewer, const ScriptedRun& run) {
     std::fprintf(stderr, "fvss-fly: the aircraft crashed at t = %.1f s: %s\n", flight.time(),
                  flight.outputs().crash_detail.c_str());
   if (run.screenshot) {
-    const std::vector<ViewMode> views = run.views.empty() ? std::vector<ViewMode>{viewer.view()} : run.views;
-    for (ViewMode view : views) {
+    const std::vector<flight::ViewMode> views = run.views.empty() ? std::vector<flight::ViewMode>{viewer.view()} : run.views;
+    for (flight::ViewMode view : views) {
       viewer.set_view(view);
       if (!settle(viewer, run.settle_limit_s))
         std::fprintf(stderr, "fvss-fly: warning: the %s view's terrain was still loading after %.0f s\n",
-                     view_mode_name(view), run.settle_limit_s);
+                     flight::view_mode_name(view), run.settle_limit_s);
       const auto path = screenshot_path(*run.screenshot, view, views.size() > 1);
       if (auto s = viewer.screenshot(path); !s) return s;
-      std::printf("%s: %s view at t = %.1f s\n", path.string().c_str(), view_mode_name(view), flight.time());
+      std::printf("%s: %s view at t = %.1f s\n", path.string().c_str(), flight::view_mode_name(view), flight.time());
     }
   }
   if (run.csv) {

@@ -19,13 +19,13 @@ struct ScriptedRun {
   double after_s = 0;                          // simulated seconds flown before the screenshots
   double frame_step_s = 1.0 / 30;              // simulated time per rendered frame
   std::optional<std::filesystem::path> screenshot;
-  std::vector<ViewMode> views;                 // several: FILE-<view>.png each; empty: the config's view
+  std::vector<flight::ViewMode> views;                 // several: FILE-<view>.png each; empty: the config's view
   std::optional<std::filesystem::path> csv;
   double settle_limit_s = 60;                  // wall time allowed for a view's terrain to load
 };
 
 // The file a view's screenshot goes to: `file` itself for a single view, else "file-<view>.ext".
-std::filesystem::path screenshot_path(const std::filesystem::path& file, ViewMode view, bool several);
+std::filesystem::path screenshot_path(const std::filesystem::path& file, flight::ViewMode view, bool several);
 
 Status run_scripted(FlightViewer& viewer, const ScriptedRun& run);
 

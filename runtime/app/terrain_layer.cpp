@@ -9,10 +9,10 @@
 namespace fvss::app {
 
 Result<std::unique_ptr<TerrainLayer>> TerrainLayer::open(const std::filesystem::path& database,
-                                                         const PagingConfig& paging,
+                                                         const flight::PagingConfig& paging,
                                                          std::function<void(const std::string&)> warn) {
   paging::PagerOptions options;
-  options.policy = paging.policy == PagingPolicy::kReactive ? paging::PagerPolicy::kReactive
+  options.policy = paging.policy == flight::PagingPolicy::kReactive ? paging::PagerPolicy::kReactive
                                                             : paging::PagerPolicy::kPredictive;
   options.budget_bytes = paging.budget_bytes;
   options.selection.max_pixel_error = paging.max_pixel_error;

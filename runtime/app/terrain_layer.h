@@ -15,8 +15,8 @@
 
 #include "formats/manifest.h"
 #include "formats/result.h"
-#include "runtime/app/app_config.h"
 #include "runtime/fdm/simulation.h"
+#include "runtime/flight/app_config.h"
 #include "runtime/paging/view.h"
 
 namespace fvss::terrain {
@@ -43,7 +43,7 @@ struct TerrainStatus {
 class TerrainLayer {
  public:
   // `warn` receives one line per tile that cannot be loaded.
-  static Result<std::unique_ptr<TerrainLayer>> open(const std::filesystem::path& database, const PagingConfig& paging,
+  static Result<std::unique_ptr<TerrainLayer>> open(const std::filesystem::path& database, const flight::PagingConfig& paging,
                                                     std::function<void(const std::string&)> warn);
   ~TerrainLayer();
 

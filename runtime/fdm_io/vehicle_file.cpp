@@ -1,11 +1,8 @@
 #include "runtime/fdm_io/vehicle_file.h"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 
+#include "formats/file_read.h"
 #include "runtime/fdm_io/json_reader.h"
 
 namespace fvss::fdm_io {
@@ -210,12 +207,7 @@ fdm::AutopilotGains autopilot(ObjectReader r) {
 }  // namespace
 
 Result<std::string> read_text_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{"cannot read " + path.string() + ": " + std::strerror(errno)};
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) return Error{"cannot read " + path.string()};
-  return s.str();
+  return formats::read_text_file(path, kMaxDefinitionFileBytes);
 }
 
 Result<fdm::Vehicle> parse_vehicle(const std::string& text, const std::string& source) {

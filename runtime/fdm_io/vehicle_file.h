@@ -5,6 +5,7 @@
 // The format is described in data/aircraft/README.md.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -13,12 +14,15 @@
 
 namespace fvss::fdm_io {
 
+// JSON definitions (vehicles, initial states, configurations, routes): far above any real one.
+inline constexpr std::uintmax_t kMaxDefinitionFileBytes = 16u << 20;
+
 inline constexpr const char* kVehicleFormat = "fvss-vehicle-1";
 
 Result<fdm::Vehicle> parse_vehicle(const std::string& json_text, const std::string& source_name);
 Result<fdm::Vehicle> load_vehicle_file(const std::filesystem::path& path);
 
-// Reads a whole text file, or says why not ("cannot read FILE: ...").
+// Reads a whole definition file, at most kMaxDefinitionFileBytes (formats/file_read.h errors).
 Result<std::string> read_text_file(const std::filesystem::path& path);
 
 }  // namespace fvss::fdm_io

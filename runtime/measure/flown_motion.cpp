@@ -1,9 +1,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "runtime/app/flight.h"
-#include "runtime/app/flight_setup.h"
 #include "runtime/fdm_io/vehicle_file.h"
+#include "runtime/flight/flight.h"
+#include "runtime/flight/flight_setup.h"
 #include "runtime/measure/aircraft_motion.h"
 
 namespace fvss::measure {
@@ -13,7 +13,7 @@ paging::Vec3 db_from_ned(const Eigen::Vector3d& ned) { return {ned.y(), ned.x(),
 
 class FlownMotion final : public AircraftMotion {
  public:
-  FlownMotion(std::unique_ptr<app::Flight> flight, bool until_route_complete)
+  FlownMotion(std::unique_ptr<flight::Flight> flight, bool until_route_complete)
       : flight_(std::move(flight)), until_route_complete_(until_route_complete) {}
 
   void advance(double dt_s) override { flight_->advance(dt_s); }
@@ -45,7 +45,7 @@ class FlownMotion final : public AircraftMotion {
   }
 
  private:
-  std::unique_ptr<app::Flight> flight_;
+  std::unique_ptr<flight::Flight> flight_;
   bool until_route_complete_;
 };
 
@@ -53,17 +53,17 @@ class FlownMotion final : public AircraftMotion {
 
 Result<std::unique_ptr<AircraftMotion>> make_flown_motion(const HeadlessRoute& route, const formats::Manifest& manifest,
                                                           std::shared_ptr<const paging::TerrainHeightQuery> heights) {
-  const app::AppConfig& config = route.config;
+  const flight::AppConfig& config = route.config;
   auto vehicle = fdm_io::load_vehicle_file(config.aircraft.vehicle);
   if (!vehicle) return Error{"aircraft: " + vehicle.error()};
-  auto setup = app::make_flight_setup(config, manifest);
+  auto setup = flight::make_flight_setup(config, manifest);
   if (!setup) return setup.take_error();
   fdm::TerrainHeight terrain = [heights](double north, double east) -> std::optional<double> {
     const auto h = heights->height_at(east, north);
     if (!h) return std::nullopt;
     return h->ground.height_m;
   };
-  auto flight = app::Flight::create(*vehicle, std::move(*setup), std::move(terrain));
+  auto flight = flight::Flight::create(*vehicle, std::move(*setup), std::move(terrain));
   if (!flight) return flight.take_error();
   (*flight)->set_terrain_following(route.height_agl_m);
   const bool until_complete = !route.duration_s && !config.autopilot.route.empty();

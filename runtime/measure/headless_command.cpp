@@ -23,7 +23,7 @@ Result<std::uint64_t> parse_budget(const std::string& text) {
   return static_cast<std::uint64_t>(bytes);
 }
 
-Status run_headless_command(const app::AppConfig& config, const HeadlessCli& cli) {
+Status run_headless_command(const flight::AppConfig& config, const HeadlessCli& cli) {
   if (cli.route.empty()) return Error{"--headless needs --route ROUTE.json"};
   auto route = load_route(config, cli.route);
   if (!route) return route.take_error();

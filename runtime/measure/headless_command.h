@@ -9,7 +9,7 @@
 #include <string>
 
 #include "formats/result.h"
-#include "runtime/app/app_config.h"
+#include "runtime/flight/app_config.h"
 
 namespace fvss::measure {
 
@@ -29,6 +29,6 @@ struct HeadlessCli {
 Result<std::uint64_t> parse_budget(const std::string& text);
 
 // Runs and reports; the Status is the one error line (without the "fvss-fly: error: " prefix).
-Status run_headless_command(const app::AppConfig& config, const HeadlessCli& cli);
+Status run_headless_command(const flight::AppConfig& config, const HeadlessCli& cli);
 
 }  // namespace fvss::measure

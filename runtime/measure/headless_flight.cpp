@@ -4,16 +4,16 @@
 #include <cmath>
 #include <thread>
 
-#include "runtime/app/process_memory.h"
+#include "runtime/flight/process_memory.h"
 #include "runtime/paging/prediction.h"
 
 namespace fvss::measure {
 namespace {
 
-paging::PagerOptions pager_options(const app::AppConfig& config, const HeadlessOptions& o) {
+paging::PagerOptions pager_options(const flight::AppConfig& config, const HeadlessOptions& o) {
   paging::PagerOptions p;
   const bool reactive = o.policy ? *o.policy == paging::PagerPolicy::kReactive
-                                 : config.paging.policy == app::PagingPolicy::kReactive;
+                                 : config.paging.policy == flight::PagingPolicy::kReactive;
   p.policy = reactive ? paging::PagerPolicy::kReactive : paging::PagerPolicy::kPredictive;
   p.budget_bytes = o.budget_bytes.value_or(config.paging.budget_bytes);
   p.selection.max_pixel_error = config.paging.max_pixel_error;
@@ -25,7 +25,7 @@ paging::PagerOptions pager_options(const app::AppConfig& config, const HeadlessO
 }
 
 // The viewer's far plane: fog hides the terrain beyond about 1.3 visibilities.
-double far_plane(const app::WeatherConfig& w) { return std::clamp(w.visibility_m * 1.6, 20000.0, 250000.0); }
+double far_plane(const flight::WeatherConfig& w) { return std::clamp(w.visibility_m * 1.6, 20000.0, 250000.0); }
 
 }  // namespace
 
@@ -53,12 +53,12 @@ paging::ViewCamera HeadlessFlight::camera(const AircraftState& s) const {
   const paging::Vec3 x_ned{cy * cp, sy * cp, -sp};
   const paging::Vec3 z_ned{cy * sp * cr + sy * sr, sy * sp * cr - cy * sr, cp * cr};
   const auto db = [](const paging::Vec3& n) { return paging::Vec3{n.y, n.x, -n.z}; };
-  const app::AppConfig& c = route_.config;
+  const flight::AppConfig& c = route_.config;
   paging::ViewCamera camera;
   camera.position_m = s.position_db;
   camera.forward = db(x_ned).normalized();
   camera.up = (db(z_ned) * -1).normalized();
-  camera.vertical_fov_rad = c.view.initial == app::ViewMode::kCockpit ? c.view.cockpit_vertical_fov : c.view.vertical_fov;
+  camera.vertical_fov_rad = c.view.initial == flight::ViewMode::kCockpit ? c.view.cockpit_vertical_fov : c.view.vertical_fov;
   camera.aspect = static_cast<double>(c.window.width_px) / c.window.height_px;
   camera.viewport_height_px = c.window.height_px;
   camera.far_m = far_plane(c.weather);
@@ -142,7 +142,7 @@ void HeadlessFlight::record(const AircraftState& s, int phase) {
   r.resident_bytes = st.resident_bytes();
   r.cpu_bytes = st.cpu_bytes;
   r.gpu_bytes = st.gpu_bytes;
-  r.rss_bytes = app::resident_set_bytes();
+  r.rss_bytes = flight::resident_set_bytes();
   peak_rss_bytes_ = std::max(peak_rss_bytes_, r.rss_bytes);
   r.queued_now = st.queued[static_cast<int>(paging::Urgency::kNeededNow)];
   r.queued_predicted = st.queued[static_cast<int>(paging::Urgency::kPredicted)];

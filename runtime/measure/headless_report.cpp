@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "formats/file_write.h"
 #include "runtime/measure/paging_plots.h"
 #include "runtime/report/csv_table.h"
 
@@ -63,7 +64,7 @@ Status write_headless_report(const HeadlessResult& result, const std::filesystem
   if (auto s = tiles_table(f).write(dir / "tiles.csv"); !s) return s;
   PlotInputs plots{dir, summary, f.manifest(), f.pager().layout().finest_level(), !f.drawn_ever().empty()};
   if (auto s = write_paging_plots(plots); !s) return s;
-  return report::write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
+  return formats::write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
 }
 
 }  // namespace fvss::measure

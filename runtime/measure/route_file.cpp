@@ -12,14 +12,14 @@ using fdm_io::ObjectReader;
 using fdm_io::Range;
 
 // The config's file with the route's sections in place of its own, for the config's parser.
-Result<app::AppConfig> config_with(const app::AppConfig& config, const nlohmann::json& route, const std::string& source) {
+Result<flight::AppConfig> config_with(const flight::AppConfig& config, const nlohmann::json& route, const std::string& source) {
   auto config_text = fdm_io::read_text_file(config.source);
   if (!config_text) return config_text.take_error();
   nlohmann::json merged = nlohmann::json::parse(*config_text, nullptr, false);
   if (merged.is_discarded()) return Error{config.source.filename().string() + ": not valid JSON"};
   for (const char* section : {"initial", "autopilot"})
     if (route.contains(section)) merged[section] = route[section];
-  auto parsed = app::parse_app_config(merged.dump(), config.source.parent_path(), source);
+  auto parsed = flight::parse_app_config(merged.dump(), config.source.parent_path(), source);
   if (!parsed) return parsed.take_error();
   parsed->source = config.source;
   parsed->database = config.database;  // a --database override stays
@@ -28,7 +28,7 @@ Result<app::AppConfig> config_with(const app::AppConfig& config, const nlohmann:
 
 }  // namespace
 
-Result<HeadlessRoute> load_route(const app::AppConfig& config, const std::filesystem::path& route_path) {
+Result<HeadlessRoute> load_route(const flight::AppConfig& config, const std::filesystem::path& route_path) {
   const std::string source = route_path.filename().string();
   auto text = fdm_io::read_text_file(route_path);
   if (!text) return text.take_error();

@@ -15,7 +15,7 @@
 #include <string>
 
 #include "formats/result.h"
-#include "runtime/app/app_config.h"
+#include "runtime/flight/app_config.h"
 
 namespace fvss::measure {
 
@@ -25,13 +25,13 @@ inline constexpr double kMaxRouteDuration_s = 3600;
 struct HeadlessRoute {
   std::string name;
   std::filesystem::path source;
-  app::AppConfig config;  // the configuration with the route's initial state and autopilot
+  flight::AppConfig config;  // the configuration with the route's initial state and autopilot
   std::optional<double> duration_s;
   std::optional<double> height_agl_m;                 // terrain following
   std::optional<std::filesystem::path> trajectory_csv;  // resolved against the route's folder
 };
 
 // `config` is already loaded (its own errors are its own); the route's errors name the route.
-Result<HeadlessRoute> load_route(const app::AppConfig& config, const std::filesystem::path& route_path);
+Result<HeadlessRoute> load_route(const flight::AppConfig& config, const std::filesystem::path& route_path);
 
 }  // namespace fvss::measure

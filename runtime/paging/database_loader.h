@@ -1,7 +1,8 @@
-// Paging a database directory: its manifest gives the layout, its tile files are read and
-// decoded on the pager's workers (formats::Database is immutable, so any number of them share
-// it). A tile that is absent, truncated, corrupt or not the tile its path names is an error
-// naming the file; the pager reports it once and keeps the parent on screen.
+// Paging a database directory: its manifest gives the layout, its tile files are read, decoded
+// and checked by formats::Database::read_tile on the pager's workers (the Database is immutable,
+// so any number of them share it). A tile that is absent, truncated, corrupt or not the tile its
+// path names is an error naming the file; the pager reports it once and keeps the parent on
+// screen.
 #pragma once
 
 #include <filesystem>
@@ -23,11 +24,14 @@ class DatabaseTileLoader final : public TileLoader {
   std::shared_ptr<const formats::Database> database_;
 };
 
-// What a pager needs of a database: the manifest (frame, levels), its layout, a loader.
+// What a pager needs of a database: the manifest (frame, levels), its layout, a loader; and the
+// database itself, for the other files its tiles refer to (culture models; null for test
+// databases that live in memory).
 struct PagedDatabase {
   formats::Manifest manifest;
   QuadtreeLayout layout;
   std::shared_ptr<TileLoader> loader;
+  std::shared_ptr<const formats::Database> database;
 };
 
 // Fails with one line when the directory is not a database, its manifest is bad, or its root

@@ -13,24 +13,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The tile without its mesh and sections: those now live in the ground field and the
-// renderer's payload.
-formats::Tile header_of(const formats::Tile& tile) {
-  formats::Tile header;
-  header.key = tile.key;
-  header.origin_x_m = tile.origin_x_m;
-  header.origin_y_m = tile.origin_y_m;
-  header.sample_spacing_m = tile.sample_spacing_m;
-  header.post_step = tile.post_step;
-  header.posts_per_side = tile.posts_per_side;
-  header.error_budget_m = tile.error_budget_m;
-  header.measured_error_m = tile.measured_error_m;
-  header.min_height_m = tile.min_height_m;
-  header.max_height_m = tile.max_height_m;
-  header.child_paths = tile.child_paths;
-  return header;
-}
-
 }  // namespace
 
 Pager::Pager(QuadtreeLayout layout, std::shared_ptr<TileLoader> loader, PagerOptions options)
@@ -59,9 +41,11 @@ Result<LoadedTile> Pager::load_checked(const formats::TileKey& key) const {
   assert(loaded->tile && "a loader that succeeds returns a tile");
   const Status fits = layout_.check_tile(key, *loaded->tile);
   if (!fits) return Error{formats::tile_path(key) + ": " + fits.error()};
+  if (options_.build_payload) loaded->payload = options_.build_payload(*loaded->tile);
   loaded->ground = std::make_shared<const formats::TileHeightField>(*loaded->tile);
   loaded->memory = tile_memory(*loaded->tile);
-  loaded->tile = std::make_shared<const formats::Tile>(header_of(*loaded->tile));
+  loaded->header = std::make_shared<const formats::TileHeader>(*loaded->tile);
+  loaded->tile.reset();
   return loaded;
 }
 
@@ -103,8 +87,8 @@ void Pager::deliver(LoadCompletion completion, double now_s) {
     return;
   }
   Resident resident;
-  resident.children = child_keys(*loaded.tile).value();  // checked by load_checked
-  const formats::Tile& t = *loaded.tile;
+  resident.children = child_keys(*loaded.header).value();  // checked by load_checked
+  const formats::TileHeader& t = *loaded.header;
   resident.view = {t.min_height_m, t.max_height_m, t.measured_error_m, {}, static_cast<float>(t.post_spacing_m())};
   resident.requested_s = completion.request.issued_s;
   resident.use = use;

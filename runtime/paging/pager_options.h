@@ -10,6 +10,7 @@
 
 #include "runtime/paging/load_executor.h"
 #include "runtime/paging/selection.h"
+#include "runtime/paging/tile_loader.h"
 
 namespace fvss::paging {
 
@@ -38,6 +39,9 @@ struct PagerOptions {
   double background_radius_m = 5000;       // predictive: the box around the aircraft
   // One line per tile that cannot be loaded; by default printed on stderr.
   std::function<void(const std::string&)> warn;
+  // The renderer's part of a tile, built on the worker once the tile passed the pager's checks;
+  // empty: no renderer (headless).
+  PayloadBuilder build_payload;
 };
 
 }  // namespace fvss::paging

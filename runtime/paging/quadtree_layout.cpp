@@ -61,7 +61,7 @@ std::optional<formats::TileKey> QuadtreeLayout::key_at(double x_m, double y_m, i
   return formats::TileKey{level, clamp(fx), clamp(fy)};
 }
 
-Status QuadtreeLayout::check_tile(const formats::TileKey& requested, const formats::Tile& tile) const {
+Status QuadtreeLayout::check_tile(const formats::TileKey& requested, const formats::TileHeader& tile) const {
   if (tile.key != requested) return Error{"holds tile " + key_text(tile.key) + ", not " + key_text(requested)};
   if (requested.level > finest_level())
     return Error{"is at level " + std::to_string(requested.level) + " but the database has " +
@@ -85,7 +85,7 @@ Status QuadtreeLayout::check_tile(const formats::TileKey& requested, const forma
   return Ok{};
 }
 
-Result<std::vector<formats::TileKey>> child_keys(const formats::Tile& tile) {
+Result<std::vector<formats::TileKey>> child_keys(const formats::TileHeader& tile) {
   std::vector<formats::TileKey> keys;
   if (tile.child_paths.size() > 4) return Error{"refers to " + std::to_string(tile.child_paths.size()) + " children"};
   const auto own = tile.key.level < formats::kMaxTileLevel ? tile.key.children() : std::array<formats::TileKey, 4>{};

@@ -43,7 +43,7 @@ class QuadtreeLayout {
 
   // Ok when `tile` is the tile `requested` names: same key, placed on its square, at a level
   // the database has, with child references that are its own children.
-  Status check_tile(const formats::TileKey& requested, const formats::Tile& tile) const;
+  Status check_tile(const formats::TileKey& requested, const formats::TileHeader& tile) const;
 
  private:
   double root_x_m_ = 0, root_y_m_ = 0, root_size_m_ = 0;
@@ -53,6 +53,6 @@ class QuadtreeLayout {
 
 // The child keys a tile refers to, or an error naming the first reference that is not one of
 // its children's paths.
-Result<std::vector<formats::TileKey>> child_keys(const formats::Tile& tile);
+Result<std::vector<formats::TileKey>> child_keys(const formats::TileHeader& tile);
 
 }  // namespace fvss::paging

@@ -1,10 +1,10 @@
 #include "runtime/report/csv_table.h"
 
 #include <cassert>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
+
+#include "formats/file_write.h"
 
 namespace fvss::report {
 
@@ -19,27 +19,6 @@ int CsvTable::column(const std::string& name) const {
   for (std::size_t i = 0; i < columns_.size(); ++i)
     if (columns_[i] == name) return static_cast<int>(i);
   return -1;
-}
-
-Status write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temporary = path.string() + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) return Error{"cannot write " + path.string() + ": " + std::strerror(errno)};
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) {
-      std::filesystem::remove(temporary);
-      return Error{"cannot write " + path.string() + " (disk full?)"};
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::filesystem::remove(temporary);
-    return Error{"cannot write " + path.string() + ": " + ec.message()};
-  }
-  return Ok{};
 }
 
 Status CsvTable::write(const std::filesystem::path& path) const {
@@ -57,7 +36,7 @@ Status CsvTable::write(const std::filesystem::path& path) const {
     }
     text += '\n';
   }
-  return write_file_atomically(path, text);
+  return formats::write_file_atomically(path, text);
 }
 
 }  // namespace fvss::report

@@ -32,7 +32,5 @@ class CsvTable {
   std::vector<double> values_;
 };
 
-// Writes `text` to `path` through a temporary file and a rename.
-Status write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace fvss::report

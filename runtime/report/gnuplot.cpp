@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "formats/file_write.h"
 #include "runtime/report/csv_table.h"
 
 extern char** environ;
@@ -97,9 +98,9 @@ Status plot_script_png(const std::function<std::string(const std::filesystem::pa
   const std::filesystem::path script_path = png.string() + ".gp";
   const std::filesystem::path log = png.string() + ".log";
   // The script that is kept names the final PNG; the one run writes the partial file.
-  if (auto st = write_file_atomically(script_path, script(png)); !st) return st;
+  if (auto st = formats::write_file_atomically(script_path, script(png)); !st) return st;
   const std::filesystem::path run_script = script_path.string() + ".run";
-  if (auto st = write_file_atomically(run_script, script(partial)); !st) return st;
+  if (auto st = formats::write_file_atomically(run_script, script(partial)); !st) return st;
   const int status = run_gnuplot(run_script, log);
   std::filesystem::remove(run_script);
   std::string first_line;

@@ -12,7 +12,7 @@
 #include <algorithm>
 
 #include "formats/model_codec.h"
-#include "formats/octahedral.h"
+#include "formats/vertex_attributes.h"
 
 namespace fvss::scene {
 
@@ -25,7 +25,7 @@ osg::ref_ptr<osg::Geometry> make_geometry(const formats::ModelMesh& mesh, bool t
   positions->reserve(mesh.vertices.size());
   for (const auto& v : mesh.vertices) {
     const auto p = formats::vertex_position(mesh, v);
-    const auto n = formats::decode_octahedral(v.normal_oct);
+    const auto n = formats::decode_oct_normal(v.normal_oct);
     positions->push_back({p[0], p[1], p[2]});
     normals->push_back({n[0], n[1], n[2]});
     if (textured) {

@@ -6,7 +6,7 @@
 
 #include <cstdlib>
 
-namespace fvss::runtime {
+namespace fvss::scene {
 namespace {
 
 // Reads the colour buffer once the frame is drawn, on the draw thread that owns the context.
@@ -70,4 +70,4 @@ Result<osg::ref_ptr<osg::Image>> render_offscreen(osg::Node& scene, const Offscr
   return image;
 }
 
-}  // namespace fvss::runtime
+}  // namespace fvss::scene

@@ -11,7 +11,7 @@
 
 #include "formats/result.h"
 
-namespace fvss::runtime {
+namespace fvss::scene {
 
 struct OffscreenView {
   int width_px = 640;
@@ -24,4 +24,4 @@ struct OffscreenView {
 // An RGBA, 8 bits a channel image, rows bottom to top as OpenGL reads them.
 Result<osg::ref_ptr<osg::Image>> render_offscreen(osg::Node& scene, const OffscreenView& view);
 
-}  // namespace fvss::runtime
+}  // namespace fvss::scene

@@ -4,6 +4,8 @@
 
 #include <system_error>
 
+#include "formats/file_write.h"
+
 namespace fvss::scene {
 
 osg::ref_ptr<osg::Image> ScreenCapture::take() {
@@ -24,7 +26,7 @@ void ScreenCapture::operator()(osg::RenderInfo& info) const {
 Status write_png(const osg::Image& image, const std::filesystem::path& path) {
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
-  const std::filesystem::path partial = path.string() + ".partial.png";
+  const std::filesystem::path partial = formats::partial_path(path);  // the .png kept: osgDB picks by it
   if (!osgDB::writeImageFile(image, partial.string())) {
     std::filesystem::remove(partial, ec);
     return Error{"cannot write " + path.string() + " (PNG writer of OpenSceneGraph unavailable or the folder not writable)"};

@@ -48,55 +48,42 @@ RenderPayload* payload_of(const paging::Pager& pager, const formats::TileKey& ke
   return loaded ? static_cast<RenderPayload*>(loaded->payload.get()) : nullptr;
 }
 
-}  // namespace
-
-// Reads and decodes through the inner loader, then builds the node, all on the worker.
-class TerrainScene::RenderingLoader final : public paging::TileLoader {
- public:
-  RenderingLoader(std::shared_ptr<paging::TileLoader> inner, std::shared_ptr<scene::ModelLibrary> models,
-                  std::function<void(const std::string&)> warn)
-      : inner_(std::move(inner)), models_(std::move(models)), warn_(std::move(warn)) {}
-  Result<paging::LoadedTile> load(const formats::TileKey& key) override {
-    Result<paging::LoadedTile> loaded = inner_->load(key);
-    if (!loaded) return loaded;
-    osg::ref_ptr<osg::MatrixTransform> node = build_tile_node(*loaded->tile);
-    // A texture or culture that does not decode leaves the tile plain, said once, on screen.
-    const scene::TileVisualsReport visuals = scene::attach_tile_visuals(*node, *loaded->tile, models_.get());
+// The renderer's part of a tile the pager has checked, built on the worker: its node, texture
+// and culture. A texture or culture that does not decode leaves the tile plain, said once.
+paging::PagerOptions with_render_payloads(paging::PagerOptions options, std::shared_ptr<scene::ModelLibrary> models) {
+  options.build_payload = [models = std::move(models),
+                           warn = options.warn](const formats::Tile& tile) -> std::shared_ptr<paging::TilePayload> {
+    osg::ref_ptr<osg::MatrixTransform> node = build_tile_node(tile);
+    const scene::TileVisualsReport visuals = scene::attach_tile_visuals(*node, tile, models.get());
     for (const std::string& error : visuals.errors) {
       const std::string line = "warning: " + error + " (the tile is drawn without it)";
-      if (warn_)
-        warn_(line);
+      if (warn)
+        warn(line);
       else
         std::fprintf(stderr, "%s\n", line.c_str());
     }
-    loaded->payload = std::make_shared<RenderPayload>(std::move(node), visuals.textured);
-    return loaded;
-  }
+    return std::make_shared<RenderPayload>(std::move(node), visuals.textured);
+  };
+  return options;
+}
 
- private:
-  std::shared_ptr<paging::TileLoader> inner_;
-  std::shared_ptr<scene::ModelLibrary> models_;
-  std::function<void(const std::string&)> warn_;
-};
+}  // namespace
 
 Result<std::unique_ptr<TerrainScene>> TerrainScene::open(const std::filesystem::path& directory,
                                                           paging::PagerOptions options) {
   auto database = paging::open_paged_database(directory);
   if (!database) return database.take_error();
   // The shared culture models under models/, read through the database's reference rules.
-  auto files = formats::Database::open(directory);
-  if (!files) return files.take_error();
-  auto shared = std::make_shared<const formats::Database>(std::move(*files));
   auto models = std::make_shared<scene::ModelLibrary>(
-      [shared](const std::string& reference) { return shared->read_file(reference); });
+      [files = database->database](const std::string& reference) { return files->read_file(reference); });
   return std::make_unique<TerrainScene>(std::move(*database), std::move(options), std::move(models));
 }
 
 TerrainScene::TerrainScene(paging::PagedDatabase database, paging::PagerOptions options,
                            std::shared_ptr<scene::ModelLibrary> models)
     : manifest_(std::move(database.manifest)),
-      loader_(std::make_shared<RenderingLoader>(std::move(database.loader), std::move(models), options.warn)),
-      pager_(std::make_unique<paging::Pager>(std::move(database.layout), loader_, std::move(options))),
+      pager_(std::make_unique<paging::Pager>(std::move(database.layout), std::move(database.loader),
+                                             with_render_payloads(std::move(options), std::move(models)))),
       root_(new osg::Group), surface_(make_surface_state()) {
   root_->setName("fvss terrain");
   root_->setStateSet(make_terrain_state());
@@ -135,7 +122,7 @@ void TerrainScene::start_compiling() {
     payload->prepared = true;
     ++started;
     // Here, on the update thread: the shared surface state's parent list is not thread-safe.
-    shade_tile(*payload->node(), *loaded->tile, payload->textured(), surface_.get());
+    shade_tile(*payload->node(), *loaded->header, payload->textured(), surface_.get());
     if (!compile_ || !compile_->isActive()) {
       payload->mark_compiled();  // compiled by the first draw instead
       continue;

@@ -28,8 +28,9 @@ class TerrainScene {
   // One error line when the directory cannot be paged (not a database, bad manifest).
   static Result<std::unique_ptr<TerrainScene>> open(const std::filesystem::path& directory,
                                                     paging::PagerOptions options);
-  // The database's loader reads and decodes tiles; the scene adds the node building, with each
-  // tile's texture and (given the database's shared models) its culture.
+  // The database's loader reads, decodes and checks tiles; the pager checks each against the
+  // layout, then the scene builds its node on the worker, with the tile's texture and (given the
+  // database's shared models) its culture.
   TerrainScene(paging::PagedDatabase database, paging::PagerOptions options,
                std::shared_ptr<scene::ModelLibrary> models = nullptr);
   ~TerrainScene();
@@ -61,12 +62,10 @@ class TerrainScene {
   std::shared_ptr<const paging::TerrainHeightQuery> heights() const { return pager_->heights(); }
 
  private:
-  class RenderingLoader;
   void start_compiling();
   void merge(const std::vector<formats::TileKey>& drawn);
 
   formats::Manifest manifest_;
-  std::shared_ptr<RenderingLoader> loader_;
   std::unique_ptr<paging::Pager> pager_;
   osg::ref_ptr<osg::Group> root_;
   osg::ref_ptr<osg::StateSet> surface_;  // every tile's surface shading (terrain_shading.h)

@@ -86,7 +86,7 @@ osg::ref_ptr<osg::StateSet> make_surface_state() {
   return state;
 }
 
-void shade_tile(osg::MatrixTransform& tile_node, const formats::Tile& tile, bool textured, osg::StateSet* surface) {
+void shade_tile(osg::MatrixTransform& tile_node, const formats::TileHeader& tile, bool textured, osg::StateSet* surface) {
   for (unsigned c = 0; c < tile_node.getNumChildren(); ++c)
     if (osg::Geode* geode = tile_node.getChild(c)->asGeode()) {
       geode->setStateSet(surface);

@@ -26,6 +26,6 @@ osg::ref_ptr<osg::StateSet> make_surface_state();
 // Puts a node from build_tile_node under `surface` with its own uniforms: where its south-west
 // corner lies in the field pattern, and whether it draws its texture (attach_tile_visuals) or
 // its vertex tint.
-void shade_tile(osg::MatrixTransform& tile_node, const formats::Tile& tile, bool textured, osg::StateSet* surface);
+void shade_tile(osg::MatrixTransform& tile_node, const formats::TileHeader& tile, bool textured, osg::StateSet* surface);
 
 }  // namespace fvss::terrain

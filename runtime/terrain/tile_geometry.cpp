@@ -9,26 +9,17 @@
 #include <array>
 #include <cmath>
 
+#include "formats/hypsometric_tint.h"
+#include "formats/vertex_attributes.h"
+
 namespace fvss::terrain {
 namespace {
 
-// Hypsometric tint: lowland green to upland brown, bare rock grey, snow white above 3500 m.
+// The database's one hypsometric ramp (formats/hypsometric_tint.h), as the textures bake it.
 osg::Vec4ub height_colour(double height_m) {
-  struct Stop {
-    double height_m;
-    std::array<float, 3> rgb;
-  };
-  static constexpr Stop kStops[] = {{0, {0.30f, 0.52f, 0.25f}},    {400, {0.45f, 0.60f, 0.30f}},
-                                    {1200, {0.60f, 0.52f, 0.34f}}, {2500, {0.55f, 0.50f, 0.47f}},
-                                    {3500, {0.95f, 0.95f, 0.97f}}};
-  const double h = std::clamp(height_m, kStops[0].height_m, kStops[4].height_m);
-  int i = 0;
-  while (i < 3 && h > kStops[i + 1].height_m) ++i;
-  const double t = (h - kStops[i].height_m) / (kStops[i + 1].height_m - kStops[i].height_m);
-  osg::Vec4ub colour(0, 0, 0, 255);
-  for (int c = 0; c < 3; ++c)
-    colour[c] = static_cast<unsigned char>(std::lround(255 * (kStops[i].rgb[c] + t * (kStops[i + 1].rgb[c] - kStops[i].rgb[c]))));
-  return colour;
+  const std::array<double, 3> rgb = formats::hypsometric_tint(height_m);
+  return osg::Vec4ub(static_cast<unsigned char>(std::lround(rgb[0])), static_cast<unsigned char>(std::lround(rgb[1])),
+                     static_cast<unsigned char>(std::lround(rgb[2])), 255);
 }
 
 template <class Elements>
@@ -41,20 +32,6 @@ osg::ref_ptr<osg::PrimitiveSet> triangles(const std::vector<std::uint32_t>& indi
 
 }  // namespace
 
-osg::Vec3 decode_normal_oct(const std::int8_t encoded[2]) {
-  float x = std::max(encoded[0] / 127.0f, -1.0f), y = std::max(encoded[1] / 127.0f, -1.0f);
-  const float z = 1.0f - std::abs(x) - std::abs(y);
-  if (z < 0) {
-    const float fx = (1.0f - std::abs(y)) * (x >= 0 ? 1.0f : -1.0f);
-    const float fy = (1.0f - std::abs(x)) * (y >= 0 ? 1.0f : -1.0f);
-    x = fx;
-    y = fy;
-  }
-  osg::Vec3 n(x, y, z);
-  n.normalize();
-  return n;
-}
-
 osg::ref_ptr<osg::MatrixTransform> build_tile_node(const formats::Tile& tile) {
   const auto& mesh = tile.mesh;
   osg::ref_ptr<osg::Vec3Array> positions = new osg::Vec3Array;
@@ -64,12 +41,12 @@ osg::ref_ptr<osg::MatrixTransform> build_tile_node(const formats::Tile& tile) {
   normals->reserve(mesh.vertices.size());
   colours->reserve(mesh.vertices.size());
   for (const formats::MeshVertex& v : mesh.vertices) {
-    const double height_m = mesh.height_offset_m + v.height_q * mesh.height_step_m;
+    const auto [x_m, y_m, height_m] = formats::vertex_local_position_m(tile, v);
     // Offsets within a tile are at most its side: float keeps them to well under a millimetre
     // for tiles up to a few kilometres, a few millimetres for a continent-sized root.
-    positions->push_back(osg::Vec3(static_cast<float>(v.u * tile.sample_spacing_m),
-                                   static_cast<float>(v.v * tile.sample_spacing_m), static_cast<float>(height_m)));
-    normals->push_back(decode_normal_oct(v.normal_oct));
+    positions->push_back(osg::Vec3(static_cast<float>(x_m), static_cast<float>(y_m), static_cast<float>(height_m)));
+    const auto n = formats::decode_oct_normal(v.normal_oct);
+    normals->push_back(osg::Vec3(n[0], n[1], n[2]));
     colours->push_back(height_colour(height_m));
   }
   osg::ref_ptr<osg::Geometry> geometry = new osg::Geometry;

@@ -21,7 +21,4 @@ osg::ref_ptr<osg::MatrixTransform> build_tile_node(const formats::Tile& tile);
 // driving ambient and diffuse, no back-face culling (skirts are seen from both sides).
 osg::ref_ptr<osg::StateSet> make_terrain_state();
 
-// A unit normal from its octahedral snorm8 encoding (formats/tile.h MeshVertex::normal_oct).
-osg::Vec3 decode_normal_oct(const std::int8_t encoded[2]);
-
 }  // namespace fvss::terrain

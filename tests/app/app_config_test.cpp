@@ -5,9 +5,9 @@
 #include <cmath>
 #include <string>
 
-#include "runtime/app/app_config.h"
+#include "runtime/flight/app_config.h"
 
-namespace fvss::app {
+namespace fvss::flight {
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180;
@@ -142,4 +142,4 @@ TEST(Iso8601, InstantsWithTheirOffsets) {
 }
 
 }  // namespace
-}  // namespace fvss::app
+}  // namespace fvss::flight

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "runtime/app/app_config.h"
+#include "runtime/flight/app_config.h"
 #include "runtime/scene/cloud_layer.h"
 #include "runtime/scene/haze.h"
 #include "runtime/scene/sky_colors.h"
@@ -19,7 +19,7 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180;
 
-double utc(const char* iso) { return *app::parse_iso8601_utc_seconds(iso); }
+double utc(const char* iso) { return *flight::parse_iso8601_utc_seconds(iso); }
 
 // Meeus' low-accuracy solar position is good to 0.01 deg; 0.05 deg allows for the neglected
 // difference between UT and TT and for the test's own minute grid.

@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "runtime/app/flight.h"
 #include "runtime/fdm_io/vehicle_file.h"
+#include "runtime/flight/flight.h"
 
-namespace fvss::app {
+namespace fvss::flight {
 namespace {
 
 fdm::Vehicle kitty_hawk() {
@@ -136,4 +136,4 @@ TEST(Flight, NonFiniteControlsAreIgnored) {
 }
 
 }  // namespace
-}  // namespace fvss::app
+}  // namespace fvss::flight

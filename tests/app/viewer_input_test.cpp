@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/app/app_config.h"
 #include "runtime/app/flight_viewer.h"
+#include "runtime/flight/app_config.h"
 #include "tests/app/hills_database.h"
 #include "tests/app/image_regions.h"
 #include "tests/support/shared_data.h"
@@ -33,7 +33,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using app::FlightViewer;
-using app::ViewMode;
+using flight::ViewMode;
 using Key = osgGA::GUIEventAdapter::KeySymbol;
 
 constexpr double kFrame_s = 1.0 / 30;  // simulated time per frame
@@ -69,7 +69,7 @@ struct Viewer {
 // The viewer on `initial`, its view's terrain loaded (the aircraft held meanwhile).
 std::unique_ptr<Viewer> open_viewer(const std::string& initial, app::ViewerOptions options = {}) {
   auto v = std::make_unique<Viewer>();
-  auto config = app::load_app_config(write_config(initial));
+  auto config = flight::load_app_config(write_config(initial));
   EXPECT_TRUE(config.ok()) << config.error();
   if (!config) return nullptr;
   options.screenshot_folder = test_dir();
@@ -402,7 +402,7 @@ TEST(ViewerInput, AnUnpluggedJoystickIsOneWarningAndTheKeyboardFliesOn) {
   app::ViewerOptions options;
   options.joystick_asked_for = true;
   options.joystick_device = fifo.string();
-  auto config = app::load_app_config(write_config(kLevelStart));
+  auto config = flight::load_app_config(write_config(kLevelStart));
   ASSERT_TRUE(config.ok());
   // The viewer opens the FIFO for reading first; then the stick (the writer) can connect. So
   // open_viewer's settling runs with the stick connected, the viewer is made here in two steps.

@@ -24,11 +24,11 @@ fvss_add_benchmark(sampling_bench SOURCES sampling_bench.cpp LIBS fvss_pipeline)
 
 fvss_add_benchmark(runtime_terrain_bench
   SOURCES terrain_bench.cpp
-  LIBS fvss_runtime fvss_test_terrain)
+  LIBS fvss_terrain fvss_scene fvss_test_terrain)
 target_compile_definitions(runtime_terrain_bench PRIVATE FVSS_DB_EXE="$<TARGET_FILE:fvss-db>")
 add_dependencies(runtime_terrain_bench fvss-db)
 
-# The flight model's steps per second (issue 3's target: 1,000,000 RK4 steps/s, one core).
+# The flight model's steps per second (target: 1,000,000 RK4 steps/s on one core).
 fvss_add_benchmark(fdm_bench SOURCES fdm_bench.cpp LIBS fvss_fdm fvss_fdm_io)
 target_compile_definitions(fdm_bench PRIVATE FVSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -36,5 +36,5 @@ target_compile_definitions(fdm_bench PRIVATE FVSS_SOURCE_DIR="${PROJECT_SOURCE_D
 fvss_add_bench_command(paging_bench SOURCES paging_bench.cpp LIBS fvss_measure)
 target_compile_definitions(paging_bench PRIVATE FVSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Visual content (issue 7): model optimisation per step, texture formats, culture memory.
-fvss_add_benchmark(visual_bench SOURCES visual_bench.cpp LIBS fvss_pipeline fvss_runtime GDAL::GDAL)
+# Visual content: model optimisation per step, texture formats, culture memory.
+fvss_add_benchmark(visual_bench SOURCES visual_bench.cpp LIBS fvss_pipeline fvss_terrain fvss_scene GDAL::GDAL)

@@ -14,7 +14,7 @@
 #include <map>
 #include <vector>
 
-#include "runtime/app/app_config.h"
+#include "runtime/flight/app_config.h"
 #include "runtime/measure/headless_run.h"
 #include "runtime/paging/database_loader.h"
 
@@ -137,7 +137,7 @@ int main() {
                 database.string().c_str());
     return 0;
   }
-  app::AppConfig config = app::load_app_config(source / "data/configs/shenyang.json").value();
+  flight::AppConfig config = flight::load_app_config(source / "data/configs/shenyang.json").value();
   config.database = database;
   std::map<std::string, measure::HeadlessRoute> routes;
   for (const auto& entry : fs::directory_iterator(source / "data/routes"))

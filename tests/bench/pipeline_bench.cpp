@@ -21,7 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/build/atomic_file.h"
+#include "formats/database.h"
+#include "formats/file_read.h"
 #include "formats/manifest_io.h"
 #include "tests/bench/bench_inputs.h"
 
@@ -56,7 +57,7 @@ ChildRun run_child(std::vector<std::string> args) {
 }
 
 std::uint64_t finest_triangles(const fs::path& db) {
-  auto text = fvss::pipeline::read_whole_file((db / "manifest.json").string());
+  auto text = fvss::formats::read_file(db / "manifest.json", fvss::formats::kMaxManifestBytes);
   if (!text) return 0;
   auto m = fvss::formats::parse_manifest_json(std::string(text->begin(), text->end()));
   return m ? m->levels.back().triangle_count : 0;

@@ -18,12 +18,12 @@
 
 #include <meshoptimizer.h>
 
-#include "pipeline/build/sample_cache.h"
-#include "pipeline/build/tile_builder.h"
-#include "pipeline/build/worker_pool.h"
+#include "pipeline/assembly/sample_cache.h"
+#include "pipeline/assembly/tile_builder.h"
+#include "pipeline/common/worker_pool.h"
 #include "pipeline/ingest/open_surface.h"
-#include "pipeline/mesh/alternative_simplifiers.h"
 #include "pipeline/mesh/error_measure.h"
+#include "tests/bench/alternative_simplifiers.h"
 #include "tests/bench/bench_inputs.h"
 
 namespace fvss::pipeline {

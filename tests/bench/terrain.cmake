@@ -18,7 +18,7 @@ target_link_libraries(fvss_bench_inputs PUBLIC fvss_pipeline fvss_test_surfaces 
 target_compile_definitions(fvss_bench_inputs PRIVATE
   FVSS_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   FVSS_BENCH_SCRATCH_DIR="${CMAKE_BINARY_DIR}/bench-scratch")
-fvss_add_bench_command(simplifier_bench SOURCES simplifier_bench.cpp
+fvss_add_bench_command(simplifier_bench SOURCES simplifier_bench.cpp alternative_simplifiers.cpp
   LIBS fvss_bench_inputs fvss_pipeline meshoptimizer::meshoptimizer)
 fvss_add_benchmark(pipeline_bench SOURCES pipeline_bench.cpp LIBS fvss_bench_inputs fvss_pipeline)
 target_compile_definitions(pipeline_bench PRIVATE FVSS_DB_EXE="$<TARGET_FILE:fvss-db>")

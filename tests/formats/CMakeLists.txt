@@ -9,7 +9,7 @@ fvss_add_test(formats_tests
           vertex_attributes_test.cpp
   LIBS fvss_formats fvss_formats_fixtures ZLIB::ZLIB nlohmann_json::nlohmann_json)
 
-# Visual content (issue 7): texture and culture sections, BC1, the model file.
+# Visual content: texture and culture sections, BC1, the model file.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FVSS_TEST_ZSTD REQUIRED IMPORTED_TARGET libzstd)
 add_library(fvss_visual_fixtures STATIC visual_fixtures.cpp)

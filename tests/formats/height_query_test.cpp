@@ -8,6 +8,7 @@
 
 #include "formats/height_query.h"
 #include "formats/tile_check.h"
+#include "formats/vertex_attributes.h"
 #include "tests/formats/tile_fixtures.h"
 
 using namespace fvss::formats;
@@ -15,7 +16,7 @@ using namespace fvss::formats;
 namespace {
 
 double vertex_height(const Tile& tile, std::uint32_t i) {
-  return tile.mesh.height_offset_m + tile.mesh.vertices[i].height_q * tile.mesh.height_step_m;
+  return vertex_height_m(tile.mesh, tile.mesh.vertices[i]);
 }
 
 // The slow reference: every surface triangle, barycentric weights by Cramer's rule in long

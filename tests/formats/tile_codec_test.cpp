@@ -45,7 +45,7 @@ TEST(TileCodec, FrozenBytesDecodeToTheGoldenTile) {
 }
 
 TEST(TileCodec, GoldenTileHeaderPeeks) {
-  const auto header = peek_tile_header(fvss::test::kGoldenTileV1);
+  const auto header = peek_tile_directory(fvss::test::kGoldenTileV1);
   ASSERT_TRUE(header.ok()) << header.error();
   EXPECT_EQ(header->format_version, 1);
   EXPECT_EQ(header->key, (TileKey{2, 1, 3}));
@@ -59,11 +59,11 @@ TEST(TileCodec, GoldenTileHeaderPeeks) {
 }
 
 TEST(TileCodec, PeekNeedsOnlyTheDirectory) {
-  const auto header = peek_tile_header(fvss::test::kGoldenTileV1);
+  const auto header = peek_tile_directory(fvss::test::kGoldenTileV1);
   ASSERT_TRUE(header.ok()) << header.error();
   const std::span<const std::uint8_t> all(fvss::test::kGoldenTileV1);
-  EXPECT_TRUE(peek_tile_header(all.first(header->directory_size)).ok());
-  const auto short_prefix = peek_tile_header(all.first(header->directory_size - 1));
+  EXPECT_TRUE(peek_tile_directory(all.first(header->directory_size)).ok());
+  const auto short_prefix = peek_tile_directory(all.first(header->directory_size - 1));
   ASSERT_FALSE(short_prefix.ok());
   EXPECT_NE(short_prefix.error().find("truncated at byte"), std::string::npos) << short_prefix.error();
 }

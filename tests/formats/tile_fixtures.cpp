@@ -169,8 +169,8 @@ Tile terrain_tile(int posts, std::size_t target_triangles, std::uint32_t seed) {
 
   auto [lo, hi] = std::minmax_element(tile.mesh.vertices.begin(), tile.mesh.vertices.begin() + tile.mesh.surface_vertex_count,
                                       [](const MeshVertex& a, const MeshVertex& b) { return a.height_q < b.height_q; });
-  tile.min_height_m = static_cast<float>(tile.mesh.height_offset_m + lo->height_q * tile.mesh.height_step_m);
-  tile.max_height_m = static_cast<float>(tile.mesh.height_offset_m + hi->height_q * tile.mesh.height_step_m);
+  tile.min_height_m = static_cast<float>(formats::vertex_height_m(tile.mesh, *lo));
+  tile.max_height_m = static_cast<float>(formats::vertex_height_m(tile.mesh, *hi));
   tile.measured_error_m = 0.8f;
   for (const TileKey& child : tile.key.children()) tile.child_paths.push_back(formats::tile_path(child));
   return tile;

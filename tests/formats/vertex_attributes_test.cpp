@@ -23,7 +23,7 @@ TEST(VertexAttributes, OctahedralNormalsRoundTripWithinQuantisation) {
     const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     for (double& c : n) c /= length;
     const auto oct = encode_oct_normal(n[0], n[1], n[2]);
-    const auto back = decode_oct_normal(oct[0], oct[1]);
+    const auto back = decode_oct_normal(oct);
     const double dot = n[0] * back[0] + n[1] * back[1] + n[2] * back[2];
     worst_deg = std::max(worst_deg, std::acos(std::min(1.0, dot)) * 180 / std::numbers::pi);
   }
@@ -32,16 +32,16 @@ TEST(VertexAttributes, OctahedralNormalsRoundTripWithinQuantisation) {
 }
 
 TEST(VertexAttributes, AxesAndEveryPairDecodeToUnitVectors) {
-  const auto up = decode_oct_normal(0, 0);
+  const auto up = decode_oct_normal({0, 0});
   EXPECT_FLOAT_EQ(up[2], 1.0f);
   const auto east = encode_oct_normal(1, 0, 0);
   EXPECT_EQ(east[0], 127);
   EXPECT_EQ(east[1], 0);
-  const auto down = decode_oct_normal(127, 0);  // lower hemisphere folds: (1, 0) on the rim is east
+  const auto down = decode_oct_normal({127, 0});  // lower hemisphere folds: (1, 0) on the rim is east
   EXPECT_NEAR(down[0], 1.0f, 1e-6f);
   for (int x = -128; x <= 127; ++x)
     for (int y = -128; y <= 127; ++y) {
-      const auto n = decode_oct_normal(static_cast<std::int8_t>(x), static_cast<std::int8_t>(y));
+      const auto n = decode_oct_normal({static_cast<std::int8_t>(x), static_cast<std::int8_t>(y)});
       ASSERT_NEAR(n[0] * n[0] + n[1] * n[1] + n[2] * n[2], 1.0f, 1e-6f) << x << ", " << y;
     }
 }

@@ -27,7 +27,7 @@ void check_properties(const Tile& tile) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::span<const std::uint8_t> bytes(data, size);
-  (void)peek_tile_header(bytes);
+  (void)peek_tile_directory(bytes);
   if (const auto tile = decode_tile(bytes); tile.ok()) check_properties(*tile);
   if (const auto tile = decode_tile(bytes, DecodeOptions{.verify_checksums = false}); tile.ok()) check_properties(*tile);
   return 0;

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "runtime/app/app_config.h"
+#include "runtime/flight/app_config.h"
 #include "runtime/measure/headless_report.h"
 #include "runtime/measure/headless_run.h"
 #include "runtime/paging/database_loader.h"
@@ -30,7 +30,7 @@ struct Hills {
   fs::path route_file = write_hills_route(dir);
 
   measure::HeadlessRoute route(const std::string& paging = R"({"budget_MiB": 64})") const {
-    const app::AppConfig config = app::load_app_config(write_test_config(dir, database, paging)).value();
+    const flight::AppConfig config = flight::load_app_config(write_test_config(dir, database, paging)).value();
     return measure::load_route(config, route_file).value();
   }
 };
@@ -136,7 +136,7 @@ TEST(Headless, RecordedTrajectoryIsReplayedWhereItWasRecorded) {
   }
   const fs::path route_file = hills.dir / "replay.json";
   std::ofstream(route_file) << R"({"format": "fvss-route-1", "trajectory_csv": "track.csv"})";
-  const app::AppConfig config = app::load_app_config(write_test_config(hills.dir, hills.database)).value();
+  const flight::AppConfig config = flight::load_app_config(write_test_config(hills.dir, hills.database)).value();
   const auto result = measure::run_headless(measure::load_route(config, route_file).value(), deterministic(64 << 20)).value();
   EXPECT_NEAR(result.route_s, 60, 0.1);
   for (const measure::FrameRecord& r : result.flight->records()) {

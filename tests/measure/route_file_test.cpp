@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "runtime/app/app_config.h"
+#include "runtime/flight/app_config.h"
 #include "runtime/measure/headless_command.h"
 #include "runtime/measure/route_file.h"
 #include "tests/measure/test_databases.h"
@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 struct RouteFiles {
   fs::path dir = scratch_dir("route_file_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  app::AppConfig config = app::load_app_config(write_test_config(dir, dir / "no-database-needed")).value();
+  flight::AppConfig config = flight::load_app_config(write_test_config(dir, dir / "no-database-needed")).value();
 
   Result<measure::HeadlessRoute> load(const std::string& text) {
     const fs::path path = dir / "route.json";

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "runtime/app/app_config.h"
+#include "runtime/flight/app_config.h"
 #include "runtime/measure/headless_run.h"
 #include "tests/measure/test_databases.h"
 #include "tests/support/shared_data.h"
@@ -28,7 +28,7 @@ measure::HeadlessResult fly(const measure::HeadlessRoute& route, paging::PagerPo
 TEST(ShippedRoutes, PredictiveIsNeverLaterThanReactive) {
   const fs::path dir = scratch_dir("shipped_routes");
   const fs::path database = build_coarse_shenyang_database(dir);
-  app::AppConfig config = app::load_app_config(fs::path(FVSS_SOURCE_DIR) / "data/configs/shenyang.json").value();
+  flight::AppConfig config = flight::load_app_config(fs::path(FVSS_SOURCE_DIR) / "data/configs/shenyang.json").value();
   config.database = database;
   int routes = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(FVSS_SOURCE_DIR) / "data/routes")) {

@@ -15,7 +15,7 @@ target_compile_definitions(terrain_tests PRIVATE FVSS_BUILD_CHILD_EXE="$<TARGET_
 fvss_add_test(terrain_cli_tests SOURCES db_cli_test.cpp test_rasters.cpp LIBS fvss_pipeline GDAL::GDAL)
 add_dependencies(terrain_cli_tests fvss-db)
 
-# Visual content (issue 7).
+# Visual content: textures, culture, models.
 add_library(fvss_visual_test_grids STATIC visual_grids.cpp)
 target_link_libraries(fvss_visual_test_grids PUBLIC fvss_pipeline PRIVATE GDAL::GDAL fvss_warnings)
 fvss_add_test(visual_pipeline_tests

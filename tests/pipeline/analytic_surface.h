@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-#include "pipeline/ingest/elevation_surface.h"
+#include "pipeline/surface/elevation_surface.h"
 
 namespace fvss::test {
 

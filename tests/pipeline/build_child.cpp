@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "pipeline/build/build_driver.h"
+#include "pipeline/assembly/build_driver.h"
 #include "tests/pipeline/analytic_surface.h"
 
 int main(int argc, char** argv) {

@@ -14,9 +14,11 @@
 #include <fstream>
 #include <thread>
 
+#include "formats/database.h"
+#include "formats/file_read.h"
+#include "formats/file_write.h"
 #include "formats/tile_codec.h"
-#include "pipeline/build/atomic_file.h"
-#include "pipeline/build/build_driver.h"
+#include "pipeline/assembly/build_driver.h"
 #include "pipeline/check/db_check.h"
 #include "tests/pipeline/analytic_surface.h"
 #include "tests/pipeline/db_files.h"
@@ -166,13 +168,14 @@ TEST(Check, FindsCorruptionBrokenBordersMissingTilesAndErrorsOverTheRecord) {
 
   const fs::path missing = damaged("missing");
   fs::remove(missing / "tiles/1/0/1.fvt");
-  EXPECT_NE(first_failure(missing, nullptr).find("tiles/1/0/1.fvt: missing"), std::string::npos);
+  // The same words every reader of a database gives for an absent tile (formats::Database).
+  EXPECT_NE(first_failure(missing, nullptr).find("tiles/1/0/1.fvt: no such file"), std::string::npos);
 
   // A tile whose east border vertex is lifted by one height step: re-encoded with valid
   // checksums, so only the border comparison can see it.
   const fs::path border = damaged("border");
   {
-    auto bytes = read_whole_file((border / "tiles/1/0/0.fvt").string());
+    auto bytes = formats::read_file(border / "tiles/1/0/0.fvt", formats::kMaxDatabaseFileBytes);
     auto tile = formats::decode_tile(*bytes);
     ASSERT_TRUE(tile.ok());
     for (std::uint32_t k = 0; k < tile->mesh.surface_vertex_count; ++k)
@@ -180,7 +183,7 @@ TEST(Check, FindsCorruptionBrokenBordersMissingTilesAndErrorsOverTheRecord) {
         tile->mesh.vertices[k].height_q += 1;
         break;
       }
-    ASSERT_TRUE(write_file_atomically((border / "tiles/1/0/0.fvt").string(), formats::encode_tile(*tile)).ok());
+    ASSERT_TRUE(formats::write_file_atomically(border / "tiles/1/0/0.fvt", formats::encode_tile(*tile)).ok());
   }
   const std::string border_failure = first_failure(border, nullptr);
   EXPECT_NE(border_failure.find("border vertices differ"), std::string::npos) << border_failure;

@@ -5,9 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pipeline/build/sample_cache.h"
-#include "pipeline/build/tile_builder.h"
-#include "pipeline/build/tile_inputs.h"
+#include "formats/vertex_attributes.h"
+#include "pipeline/assembly/sample_cache.h"
+#include "pipeline/assembly/tile_builder.h"
+#include "pipeline/assembly/tile_inputs.h"
 #include "pipeline/mesh/border_polyline.h"
 #include "pipeline/mesh/delaunay_tin.h"
 #include "pipeline/mesh/error_measure.h"
@@ -113,7 +114,7 @@ double brute_force_error(const SampleGrid& grid, const formats::Tile& tile, std:
   EXPECT_TRUE(block.ok());
   std::vector<TinPoint> pts;
   for (const auto& v : m.vertices)
-    pts.push_back({static_cast<std::int32_t>(v.u), static_cast<std::int32_t>(v.v), m.height_offset_m + v.height_q * m.height_step_m});
+    pts.push_back({static_cast<std::int32_t>(v.u), static_cast<std::int32_t>(v.v), formats::vertex_height_m(m, v)});
   double worst = 0;
   for (std::uint32_t k = 0; k < m.surface_index_count; k += 3) {
     const auto &a = pts[m.indices[k]], &b = pts[m.indices[k + 1]], &c = pts[m.indices[k + 2]];

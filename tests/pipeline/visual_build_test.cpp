@@ -23,7 +23,7 @@
 #include "formats/database.h"
 #include "formats/model_codec.h"
 #include "formats/texture_section.h"
-#include "pipeline/build/build_driver.h"
+#include "pipeline/assembly/build_driver.h"
 #include "pipeline/check/db_check.h"
 #include "pipeline/export/database_export.h"
 #include "tests/pipeline/analytic_surface.h"

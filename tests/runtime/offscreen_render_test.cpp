@@ -79,7 +79,7 @@ Rgb pixel(const osg::Image& image, int x, int y) {
 }  // namespace
 
 TEST(OffscreenRender, LitMeshShowsInThePng) {
-  fvss::runtime::OffscreenView view;
+  fvss::scene::OffscreenView view;
   view.width_px = 320;
   view.height_px = 240;
   view.clear_color = osg::Vec4(0.f, 0.f, 1.f, 1.f);  // pure blue background
@@ -88,7 +88,7 @@ TEST(OffscreenRender, LitMeshShowsInThePng) {
   view.projection = osg::Matrixd::perspective(45.0, 320.0 / 240.0, 0.5, 10.0);
 
   osg::ref_ptr<osg::Group> scene = make_lit_scene();
-  const auto rendered = fvss::runtime::render_offscreen(*scene, view);
+  const auto rendered = fvss::scene::render_offscreen(*scene, view);
   ASSERT_TRUE(rendered.ok()) << rendered.error();
   const osg::Image& image = *rendered.value();
   ASSERT_EQ(image.s(), 320);

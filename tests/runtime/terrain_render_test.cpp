@@ -42,8 +42,8 @@ AnalyticDatabase make_db(bool skirts, double origin_x = 0, double origin_y = 0) 
 
 // Straight down from `altitude_m` over the database's centre; at 3.8 km the 60 degree view
 // stays inside the 10 km square, so every pixel should be terrain.
-fvss::runtime::OffscreenView top_down(double centre_x, double centre_y, double altitude_m = 3800) {
-  fvss::runtime::OffscreenView view;
+fvss::scene::OffscreenView top_down(double centre_x, double centre_y, double altitude_m = 3800) {
+  fvss::scene::OffscreenView view;
   view.width_px = kWidth;
   view.height_px = kHeight;
   view.clear_color = osg::Vec4(1, 0, 0, 1);
@@ -56,8 +56,8 @@ fvss::runtime::OffscreenView top_down(double centre_x, double centre_y, double a
 // Looking north-east 50 degrees down from 1.6 km above the hills: the top of the view meets the
 // ground about 3.5 km ahead, still inside the database, so again every pixel should be terrain;
 // level transitions are seen at a slant, where a gap opens widest.
-fvss::runtime::OffscreenView slanted() {
-  fvss::runtime::OffscreenView view = top_down(0, 0);
+fvss::scene::OffscreenView slanted() {
+  fvss::scene::OffscreenView view = top_down(0, 0);
   const osg::Vec3d eye(1500, 1500, 2200);
   const double down = 50 * M_PI / 180;
   const osg::Vec3d forward(std::cos(down) * std::sqrt(0.5), std::cos(down) * std::sqrt(0.5), -std::sin(down));
@@ -99,8 +99,8 @@ osg::ref_ptr<osg::Group> scene_of(const AnalyticDatabase& db, const std::vector<
   return group;
 }
 
-osg::ref_ptr<osg::Image> render(osg::Node& scene, const fvss::runtime::OffscreenView& view) {
-  auto image = fvss::runtime::render_offscreen(scene, view);
+osg::ref_ptr<osg::Image> render(osg::Node& scene, const fvss::scene::OffscreenView& view) {
+  auto image = fvss::scene::render_offscreen(scene, view);
   EXPECT_TRUE(image.ok()) << image.error();
   return image.ok() ? image.value() : osg::ref_ptr<osg::Image>(new osg::Image);
 }
@@ -142,9 +142,9 @@ TEST(TerrainCracks, NoRedShowsThroughThePagersOwnCutWithFailedTiles) {
   std::vector<std::string> warnings;
   options.warn = [&](const std::string& line) { warnings.push_back(line); };
   fvss::terrain::TerrainScene terrain(
-      {db.manifest(), fvss::paging::QuadtreeLayout::from_manifest(db.manifest()).value(), loader}, options);
+      {db.manifest(), fvss::paging::QuadtreeLayout::from_manifest(db.manifest()).value(), loader, nullptr}, options);
   double t = 0;
-  const auto settle = [&](const fvss::runtime::OffscreenView& view) {
+  const auto settle = [&](const fvss::scene::OffscreenView& view) {
     const auto camera = fvss::terrain::view_camera(view.view, view.projection, kHeight);
     ASSERT_TRUE(camera.ok());
     for (int i = 0; i < 5000 && !(terrain.pager().idle() && i > 10); ++i) terrain.update({t += 1.0 / 60, *camera, {}});
@@ -175,7 +175,7 @@ TEST(TerrainPrecision, FarFromTheOriginRendersAsAtTheOrigin) {
   random_cut(near_db, {}, rng, cut);
   // An oblique view low over the hills, where a metre of vertex error is many pixels.
   const auto oblique = [](double ox, double oy) {
-    fvss::runtime::OffscreenView view = top_down(0, 0);
+    fvss::scene::OffscreenView view = top_down(0, 0);
     view.clear_color = osg::Vec4(0.2f, 0.3f, 0.9f, 1);
     const osg::Vec3d eye(ox + 3000, oy + 2500, 1400);
     view.view = osg::Matrixd::lookAt(eye, eye + osg::Vec3d(1, 1.3, -0.6), osg::Vec3d(0, 0, 1));

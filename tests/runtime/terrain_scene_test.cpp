@@ -71,7 +71,7 @@ TEST(TerrainScene, TilesJoinTheSceneOnlyOnceTheirBuffersAreCompiled) {
   spec.height_m = fvss::test::hills_m;
   const fvss::test::AnalyticDatabase db(spec);
   auto loader = std::make_shared<fvss::test::AnalyticLoader>(db);
-  fvss::terrain::TerrainScene terrain({db.manifest(), fvss::paging::QuadtreeLayout::from_manifest(db.manifest()).value(), loader}, {});
+  fvss::terrain::TerrainScene terrain({db.manifest(), fvss::paging::QuadtreeLayout::from_manifest(db.manifest()).value(), loader, nullptr}, {});
 
   osgViewer::Viewer viewer;
   viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);
@@ -144,7 +144,7 @@ TEST(TerrainScene, ARealDatabaseShowsNoCrackAtAForcedLevelMix) {
   options.selection.max_pixel_error = 0.1;  // fine enough that level 2 is wanted all around
   fvss::terrain::TerrainScene terrain(std::move(*database), options);
 
-  fvss::runtime::OffscreenView view;
+  fvss::scene::OffscreenView view;
   view.clear_color = osg::Vec4(1, 0, 0, 1);
   const osg::Vec3d eye(cx, cy, m.max_height_m + 600);
   view.view = osg::Matrixd::lookAt(eye, eye - osg::Vec3d(0, 0, 1), osg::Vec3d(0, 1, 0));
@@ -162,7 +162,7 @@ TEST(TerrainScene, ARealDatabaseShowsNoCrackAtAForcedLevelMix) {
   const auto& drawn = terrain.pager().drawn();
   EXPECT_NE(std::find(drawn.begin(), drawn.end(), failed.parent()), drawn.end()) << "the failed tile's parent stays";
   EXPECT_TRUE(std::any_of(drawn.begin(), drawn.end(), [](const TileKey& k) { return k.level == 2; }));
-  auto image = fvss::runtime::render_offscreen(*terrain.root(), view);
+  auto image = fvss::scene::render_offscreen(*terrain.root(), view);
   ASSERT_TRUE(image.ok()) << image.error();
   osgDB::writeImageFile(**image, (fvss::test::scratch_dir("terrain_scene_st_helens_png") / "st_helens_mix.png").string());
   EXPECT_EQ(red_pixels(**image), 0);

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "formats/vertex_attributes.h"
 #include "runtime/paging/tile_memory.h"
 #include "runtime/terrain/osg_view.h"
 #include "runtime/terrain/tile_geometry.h"
@@ -64,7 +65,7 @@ TEST(TileGeometry, PlacedToTheMillimetreFarFromTheOrigin) {
   EXPECT_GT(worst_naive, 0.1) << "the test must sit where float alone fails";
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const auto& v = tile.mesh.vertices[i];
-    EXPECT_NEAR(positions[i].z(), tile.mesh.height_offset_m + v.height_q * tile.mesh.height_step_m, 1e-3);
+    EXPECT_NEAR(positions[i].z(), fvss::formats::vertex_height_m(tile.mesh, v), 1e-3);
   }
 }
 
@@ -91,17 +92,17 @@ TEST(TileGeometry, HoldsEverySurfaceAndSkirtTriangleWithUnitNormals) {
             positions_bytes(geometry));
 }
 
-TEST(TileGeometry, OctahedralNormalsDecodeWithinTheEncodingStep) {
-  // snorm8 octahedral: about 1 degree of angular error at worst.
-  for (double az = 0; az < 2 * M_PI; az += 0.37)
-    for (double el = -1.5; el <= 1.5; el += 0.25) {
-      const double nx = std::cos(el) * std::cos(az), ny = std::cos(el) * std::sin(az), nz = std::sin(el);
-      std::int8_t encoded[2];
-      fvss::test::encode_normal_oct(nx, ny, nz, encoded);
-      const osg::Vec3 n = fvss::terrain::decode_normal_oct(encoded);
-      const double angle = std::acos(std::clamp(n.x() * nx + n.y() * ny + n.z() * nz, -1.0, 1.0));
-      EXPECT_LT(angle, 1.2 * M_PI / 180) << "az " << az << " el " << el;
-    }
+TEST(TileGeometry, DrawsTheNormalsTheFormatDecodes) {
+  // The runtime draws what formats/vertex_attributes.h says a vertex means, not its own copy.
+  const auto db = far_db();
+  const fvss::formats::Tile& tile = db.tile({2, 1, 3});
+  const auto node = fvss::terrain::build_tile_node(tile);
+  const auto& normals = *static_cast<const osg::Vec3Array*>(geometry_of(*node).getNormalArray());
+  ASSERT_EQ(normals.size(), tile.mesh.vertices.size());
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    const auto n = fvss::formats::decode_oct_normal(tile.mesh.vertices[i].normal_oct);
+    ASSERT_EQ(normals[i], osg::Vec3(n[0], n[1], n[2])) << "vertex " << i;
+  }
 }
 
 TEST(OsgView, RecoversThePagingCameraFarFromTheOrigin) {

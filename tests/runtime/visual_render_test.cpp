@@ -19,7 +19,7 @@
 #include "formats/culture_section.h"
 #include "formats/database.h"
 #include "formats/model_codec.h"
-#include "pipeline/build/build_driver.h"
+#include "pipeline/assembly/build_driver.h"
 #include "pipeline/culture/tile_culturist.h"
 #include "pipeline/model/kitty_hawk.h"
 #include "pipeline/model/model_optimiser.h"
@@ -137,13 +137,13 @@ int count_pixels(const osg::Image& image, int x0, int y0, int x1, int y1, Test t
 }
 
 // Pixel (x right, y up as OpenGL reads) of a world point.
-osg::Vec2 project(const runtime::OffscreenView& view, const osg::Vec3d& world) {
+osg::Vec2 project(const scene::OffscreenView& view, const osg::Vec3d& world) {
   const osg::Vec3d ndc = world * view.view * view.projection;
   return {static_cast<float>((ndc.x() + 1) / 2 * view.width_px), static_cast<float>((ndc.y() + 1) / 2 * view.height_px)};
 }
 
-osg::ref_ptr<osg::Image> render(osg::Node& scene, const runtime::OffscreenView& view, const std::string& png) {
-  auto rendered = runtime::render_offscreen(scene, view);
+osg::ref_ptr<osg::Image> render(osg::Node& scene, const scene::OffscreenView& view, const std::string& png) {
+  auto rendered = scene::render_offscreen(scene, view);
   EXPECT_TRUE(rendered.ok()) << rendered.error();
   if (!rendered.ok()) return nullptr;
   osgDB::writeImageFile(**rendered, (test::scratch_dir("visual_render_" + png) / (png + ".png")).string());
@@ -210,7 +210,7 @@ TEST(TileTexture, ShowsOnTheTerrainWhereItsPlacementSays) {
   osg::ref_ptr<osg::Group> scene = new osg::Group;
   scene->setStateSet(terrain::make_terrain_state());
   scene->addChild(node);
-  runtime::OffscreenView view;
+  scene::OffscreenView view;
   view.width_px = view.height_px = 256;
   view.clear_color = osg::Vec4(0, 0, 0, 1);
   view.view = osg::Matrixd::lookAt(osg::Vec3d(3840, 3840, 5000), osg::Vec3d(3840, 3840, 0), osg::Vec3d(0, 1, 0));
@@ -247,7 +247,7 @@ TEST(Culture, BuildingsAndTreesStandOnTheTexturedTerrain) {
   std::vector<int> tree_pixels;
   for (const auto& [name, eye] : {std::pair{"culture_from_south", osg::Vec3d(3880, 3560, 190)},
                                   std::pair{"culture_from_east", osg::Vec3d(4140, 3820, 190)}}) {
-    runtime::OffscreenView view;
+    scene::OffscreenView view;
     view.width_px = 480;
     view.height_px = 320;
     view.clear_color = osg::Vec4(0.55f, 0.7f, 0.9f, 1);
@@ -276,11 +276,11 @@ namespace {
 
 // The Kitty Hawk seen from its left (+y), gear and door as `state` says.
 osg::ref_ptr<osg::Image> aircraft_picture(const scene::AircraftPartsState& state, const osg::Vec3d& eye,
-                                          const std::string& name, runtime::OffscreenView* used = nullptr) {
+                                          const std::string& name, scene::OffscreenView* used = nullptr) {
   auto aircraft = scene::AircraftNode::create(kitty_hawk());
   EXPECT_TRUE(aircraft.ok()) << aircraft.error();
   aircraft->update(state);
-  runtime::OffscreenView view;
+  scene::OffscreenView view;
   view.width_px = 480;
   view.height_px = 320;
   view.clear_color = osg::Vec4(0.55f, 0.7f, 0.9f, 1);
@@ -296,7 +296,7 @@ auto kNotSky = [](Rgb c) { return !(std::abs(c.r - 140) < 6 && std::abs(c.g - 17
 }  // namespace
 
 TEST(Aircraft, GearExtendsAndRetracts) {
-  runtime::OffscreenView view;
+  scene::OffscreenView view;
   const osg::Vec3d eye(-0.5, 10, -0.6);
   scene::AircraftPartsState down;
   const auto extended = aircraft_picture(down, eye, "aircraft_gear_down", &view);
@@ -316,7 +316,7 @@ TEST(Aircraft, GearExtendsAndRetracts) {
 }
 
 TEST(Aircraft, DoorOpensUpward) {
-  runtime::OffscreenView view;
+  scene::OffscreenView view;
   const osg::Vec3d eye(-0.5, 16, 1.2);
   const auto closed = aircraft_picture({}, eye, "aircraft_door_closed", &view);
   scene::AircraftPartsState state;
@@ -333,7 +333,7 @@ TEST(Aircraft, DoorOpensUpward) {
 }
 
 TEST(Aircraft, PropellerTurnsWithItsAngle) {
-  runtime::OffscreenView view;
+  scene::OffscreenView view;
   const osg::Vec3d eye(14, 0, 0);  // straight ahead
   scene::AircraftPartsState vertical;  // the blades are modelled along z
   const auto a = aircraft_picture(vertical, eye, "aircraft_propeller_0", &view);
@@ -437,7 +437,7 @@ TEST(Database, ItsTilesShowTheirTextureAndCultureInTheViewer) {
   osg::ref_ptr<osg::Group> scene = new osg::Group;
   scene->setStateSet(terrain::make_terrain_state());
   scene->addChild(node);
-  runtime::OffscreenView view;
+  scene::OffscreenView view;
   view.width_px = 640;
   view.height_px = 400;
   view.clear_color = osg::Vec4(0.55f, 0.7f, 0.9f, 1);

@@ -9,24 +9,13 @@
 
 #include "formats/manifest_io.h"
 #include "formats/tile_codec.h"
+#include "formats/vertex_attributes.h"
 
 namespace fvss::test {
 
 double hills_m(double x_m, double y_m) {
   return 600 + 250 * std::sin(x_m / 1300.0) * std::cos(y_m / 1700.0) + 120 * std::sin((x_m + 2 * y_m) / 530.0) +
          40 * std::cos((3 * x_m - y_m) / 190.0);
-}
-
-void encode_normal_oct(double nx, double ny, double nz, std::int8_t out[2]) {
-  const double l1 = std::abs(nx) + std::abs(ny) + std::abs(nz);
-  double px = nx / l1, py = ny / l1;
-  if (nz < 0) {
-    const double fx = (1 - std::abs(py)) * (px >= 0 ? 1 : -1), fy = (1 - std::abs(px)) * (py >= 0 ? 1 : -1);
-    px = fx;
-    py = fy;
-  }
-  out[0] = static_cast<std::int8_t>(std::lround(std::clamp(px, -1.0, 1.0) * 127));
-  out[1] = static_cast<std::int8_t>(std::lround(std::clamp(py, -1.0, 1.0) * 127));
 }
 
 namespace {
@@ -133,7 +122,7 @@ formats::Tile build_tile(const AnalyticSpec& spec, const FinestGrid& grid, const
       const double dy = (spec.height_m(x, y + spacing) - spec.height_m(x, y - spacing)) / (2 * spacing);
       const double len = std::sqrt(dx * dx + dy * dy + 1);
       formats::MeshVertex vertex{i * step, j * step, quantise(posts[j * p + i]), {}};
-      encode_normal_oct(-dx / len, -dy / len, 1 / len, vertex.normal_oct);
+      vertex.normal_oct = formats::encode_oct_normal(-dx / len, -dy / len, 1 / len);
       tile.mesh.vertices.push_back(vertex);
     }
   for (int j = 0; j + 1 < p; ++j)

@@ -57,8 +57,6 @@ void write_database(const AnalyticDatabase& database, const std::filesystem::pat
 // About what the codec writes for the tile: the deterministic load model charges for it.
 std::uint64_t approximate_file_bytes(const formats::Tile& tile);
 
-// Octahedral snorm8 encoding of a unit normal (the inverse of what the viewer decodes).
-void encode_normal_oct(double nx, double ny, double nz, std::int8_t out[2]);
 
 // Serves an AnalyticDatabase's tiles; keys in `missing` fail as absent files, keys in `corrupt`
 // as undecodable ones. Counts loads per key.

@@ -1,0 +1,217 @@
+#include "pipeline/assembly/build_driver.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <system_error>
+#include <vector>
+
+#include "formats/database.h"
+#include "formats/file_read.h"
+#include "formats/file_write.h"
+#include "formats/manifest_io.h"
+#include "formats/tile_check.h"
+#include "formats/tile_codec.h"
+#include "formats/tile_key.h"
+#include "pipeline/assembly/build_output.h"
+#include "pipeline/assembly/sample_cache.h"
+#include "pipeline/assembly/tile_builder.h"
+#include "pipeline/common/progress.h"
+#include "pipeline/common/worker_pool.h"
+
+namespace fvss::pipeline {
+namespace fs = std::filesystem;
+namespace {
+
+struct TileOutcome {
+  std::uint64_t triangles = 0;
+  std::uint64_t bytes = 0;
+  double measured_error_m = 0;
+  bool kept = false;
+  int rounds = 0;
+  std::uint64_t samples_measured = 0;
+  double cpu_seconds = 0;
+};
+
+struct Job {
+  formats::TileKey key;
+  const LevelParams* params = nullptr;
+};
+
+// Coarse tiles first: they take longest, and starting them early keeps every worker busy
+// until the end. The order changes nothing in the output.
+std::vector<Job> plan_jobs(const QuadtreePlan& plan, const std::vector<LevelParams>& levels) {
+  std::vector<Job> jobs;
+  for (int level = 0; level <= plan.finest_level; ++level)
+    for (const auto& key : plan.tiles_of_level(level)) jobs.push_back({key, &levels[static_cast<std::size_t>(level)]});
+  return jobs;
+}
+
+Status make_tile_directories(const fs::path& root, const std::vector<Job>& jobs) {
+  std::error_code ec;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    if (k > 0 && jobs[k].key.level == jobs[k - 1].key.level && jobs[k].key.x == jobs[k - 1].key.x) continue;
+    const fs::path dir = (root / formats::tile_path(jobs[k].key)).parent_path();
+    fs::create_directories(dir, ec);
+    if (ec) return Error{"cannot create " + dir.string() + ": " + ec.message()};
+  }
+  return Ok{};
+}
+
+// A finished tile of an interrupted build is kept when it decodes with valid checksums and is
+// the tile this plan would make there (key, level geometry and budget).
+std::optional<TileOutcome> existing_tile(const fs::path& file, const Job& job) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return std::nullopt;
+  auto bytes = formats::read_file(file, formats::kMaxDatabaseFileBytes);
+  if (!bytes) return std::nullopt;
+  auto tile = formats::decode_tile(*bytes);
+  if (!tile || tile->key != job.key || tile->error_budget_m != static_cast<float>(job.params->budget_m) ||
+      tile->measured_error_m > tile->error_budget_m)
+    return std::nullopt;
+  return TileOutcome{tile->mesh.surface_index_count / 3, bytes->size(), tile->measured_error_m, true};
+}
+
+Result<TileOutcome> make_tile(const QuadtreePlan& plan, const SampleGrid& grid, const Job& job, const fs::path& file,
+                              const TileVisuals& visuals) {
+  const bool visual = visuals.texturer || visuals.culturist;
+  auto built = build_tile(plan, *job.params, grid, job.key, visual ? &visuals : nullptr);
+  if (!built) return built.take_error();
+  if (Status valid = formats::check_tile(built->tile); !valid)
+    return Error{"internal: tile " + formats::tile_path(job.key) + " breaks the tile rules: " + valid.error()};
+  const std::vector<std::uint8_t> bytes = formats::encode_tile(built->tile);
+  if (Status w = formats::write_file_atomically(file, bytes); !w) return w.take_error();
+  return TileOutcome{built->tile.mesh.surface_index_count / 3, bytes.size(), built->tile.measured_error_m, false,
+                     built->verification_rounds, built->samples_measured};
+}
+
+formats::Manifest make_manifest(const QuadtreePlan& plan, const std::vector<LevelParams>& levels,
+                                const std::vector<Job>& jobs, const std::vector<TileOutcome>& outcomes,
+                                const HeightRange& heights, const BuildOptions& options) {
+  formats::Manifest m;
+  m.name = options.name.empty() ? fs::path(options.output_dir).lexically_normal().filename().string() : options.name;
+  if (m.name.empty()) m.name = fs::path(options.output_dir).lexically_normal().parent_path().filename().string();
+  m.frame = plan.surface.frame;
+  m.root_origin_x_m = plan.origin_x_m;
+  m.root_origin_y_m = plan.origin_y_m;
+  m.root_size_m = plan.tile_size_m(0);
+  m.posts_per_side = kPostsPerSide;
+  m.data_min_x_m = plan.surface.data_min_x_m;
+  m.data_min_y_m = plan.surface.data_min_y_m;
+  m.data_max_x_m = plan.surface.data_max_x_m;
+  m.data_max_y_m = plan.surface.data_max_y_m;
+  m.min_height_m = heights.min_m;
+  m.max_height_m = heights.max_m;
+  for (const LevelParams& p : levels)
+    m.levels.push_back({p.level, p.budget_m, plan.tile_size_m(p.level), plan.spacing_m * static_cast<double>(plan.post_step(p.level)),
+                        0, 0, 0, 0});
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    formats::LevelInfo& l = m.levels[static_cast<std::size_t>(jobs[k].key.level)];
+    ++l.tile_count;
+    l.triangle_count += outcomes[k].triangles;
+    l.bytes += outcomes[k].bytes;
+    l.max_measured_error_m = std::max(l.max_measured_error_m, outcomes[k].measured_error_m);
+  }
+  for (const Job& job : jobs) {  // the finest level's keys come row by row, west to east
+    if (job.key.level != plan.finest_level) continue;
+    auto& runs = m.finest_tile_runs;
+    if (!runs.empty() && runs.back().y == job.key.y && runs.back().x1 == job.key.x) ++runs.back().x1;
+    else runs.push_back({job.key.y, job.key.x, job.key.x + 1});
+  }
+  m.tile_count = jobs.size();
+  m.root_tile = formats::tile_path({0, 0, 0});
+  m.sources = plan.surface.sources;
+  m.synthetic_detail = plan.surface.synthetic_detail;
+  m.build_options = options.command_line;
+  m.created_by = options.created_by;
+  return m;
+}
+
+}  // namespace
+
+Result<BuildReport> build_database(const ElevationSurface& surface, const BuildOptions& options) {
+  auto plan = make_plan(surface.info(), options.plan);
+  if (!plan) return plan.take_error();
+  const fs::path root(options.output_dir);
+  // A budget too small for the surface's declared height range is refused before anything is
+  // written; the steps used are then those of the declared range joined with the samples'
+  // (a resampling kernel may overshoot the sources' range).
+  for (int level = 0; level <= plan->finest_level; ++level)
+    if (auto p = level_params(*plan, level, surface.info().min_height_m, surface.info().max_height_m); !p)
+      return p.take_error();
+  if (Status s = prepare_output(options.output_dir, build_fingerprint(*plan), options.resume); !s) return s.take_error();
+
+  WorkerPool pool(options.threads);
+  const auto resample_start = std::chrono::steady_clock::now();
+  Progress resampling("resampling sources:", "rows", plan->grid_rows, options.progress);
+  auto cache = SampleCache::create(surface, *plan, (root / kBuildStateDir / "samples.f32").string(), pool,
+                                   [&](std::int64_t rows) { resampling.update(rows); });
+  if (!cache) return cache.take_error();
+  resampling.finish();
+  if (cache->coverage()->finest_count() == 0)
+    return Error{"no source covers the inside of any tile: the data is only a line of posts along tile edges"};
+  plan->coverage = cache->coverage();
+  std::vector<LevelParams> levels;
+  for (int level = 0; level <= plan->finest_level; ++level) {
+    auto p = level_params(*plan, level, std::min(surface.info().min_height_m, cache->height_range().min_m),
+                          std::max(surface.info().max_height_m, cache->height_range().max_m));
+    if (!p) return p.take_error();
+    levels.push_back(*p);
+  }
+  const double resample_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - resample_start).count();
+
+  const std::vector<Job> jobs = plan_jobs(*plan, levels);
+  if (Status s = make_tile_directories(root, jobs); !s) return s.take_error();
+  // The shared models (the aircraft's level-of-detail chain is a second of work) are one more
+  // item of the tile pool, the first handed out, so they overlap the tiles.
+  const bool shared_models = options.visuals.texturer || options.visuals.culturist;
+  const std::int64_t first_tile = shared_models ? 1 : 0;
+
+  std::vector<TileOutcome> outcomes(jobs.size());
+  std::atomic<std::int64_t> done{0};
+  Progress tiles("tiles", "tiles", static_cast<std::int64_t>(jobs.size()), options.progress);
+  Status status = pool.run(first_tile + static_cast<std::int64_t>(jobs.size()), [&](std::int64_t item) -> Status {
+    if (item < first_tile) return write_shared_models(options.output_dir, options.visuals);
+    const std::int64_t k = item - first_tile;
+    const Job& job = jobs[static_cast<std::size_t>(k)];
+    const fs::path file = root / formats::tile_path(job.key);
+    std::optional<TileOutcome> kept = options.resume ? existing_tile(file, job) : std::nullopt;
+    if (kept) {
+      outcomes[static_cast<std::size_t>(k)] = *kept;
+    } else {
+      const double start = thread_cpu_seconds();
+      auto made = make_tile(*plan, *cache, job, file, options.visuals);
+      if (!made) return Error{formats::tile_path(job.key) + ": " + made.error()};
+      outcomes[static_cast<std::size_t>(k)] = *made;
+      outcomes[static_cast<std::size_t>(k)].cpu_seconds = thread_cpu_seconds() - start;
+    }
+    tiles.update(++done);
+    return Ok{};
+  });
+  if (!status) return status.take_error();
+  tiles.finish();
+
+  BuildReport report;
+  report.manifest = make_manifest(*plan, levels, jobs, outcomes, cache->height_range(), options);
+  for (const TileOutcome& o : outcomes) (o.kept ? report.tiles_kept : report.tiles_built) += 1;
+  report.verification_rounds.assign(levels.size(), 0);
+  report.samples_measured.assign(levels.size(), 0);
+  report.level_cpu_seconds.assign(levels.size(), 0);
+  report.resample_seconds = resample_seconds;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const auto level = static_cast<std::size_t>(jobs[k].key.level);
+    report.verification_rounds[level] += outcomes[k].rounds;
+    report.samples_measured[level] += outcomes[k].samples_measured;
+    report.level_cpu_seconds[level] += outcomes[k].cpu_seconds;
+  }
+  report.source_samples = (plan->last_data_column + 1) * (plan->last_data_row + 1);
+  std::error_code ec;
+  fs::remove(root / kBuildStateDir / "samples.f32", ec);
+  if (Status w = formats::write_file_atomically(root / kManifestFile, formats::write_manifest_json(report.manifest)); !w)
+    return w.take_error();
+  fs::remove_all(root / kBuildStateDir, ec);
+  return report;
+}
+
+}  // namespace fvss::pipeline

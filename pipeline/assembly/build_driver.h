@@ -1,0 +1,57 @@
+// fvss-db build, as a library call: surface -> plan -> sample cache -> every tile on a worker
+// pool -> manifest.json, written last (temp file + rename). A directory without a manifest is
+// an unfinished build: nothing treats it as a database, and `resume` finishes it, keeping the
+// tiles that are already whole and valid for the same plan (the build state in
+// DB/.fvss-build/state.json says which plan that was).
+//
+// Deterministic: a tile depends only on the plan and the samples, the manifest only on the
+// tiles, in plan order; no clock, thread id or path of the scratch files reaches any output.
+// Memory: each worker holds one tile's working set (tile_inputs.h, error_measure.h), not a
+// window of the input, so peak memory does not grow with the input's size.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "formats/manifest.h"
+#include "formats/result.h"
+#include "pipeline/plan/quadtree_plan.h"
+#include "pipeline/surface/elevation_surface.h"
+#include "pipeline/visual/tile_visuals.h"
+
+namespace fvss::pipeline {
+
+struct BuildOptions {
+  std::string output_dir;
+  PlanOptions plan;
+  int threads = 0;     // <= 0: one per core
+  bool resume = false;
+  bool progress = true;
+  std::string name;           // of the database; default: the output directory's name
+  std::string command_line;   // recorded in the manifest's build_options
+  std::string created_by;     // "fvss-db 0.1.0"
+  // Textures and culture (issue 7): with either, the shared models are written to DB/models/
+  // before the tiles.
+  TileVisuals visuals;
+};
+
+struct BuildReport {
+  formats::Manifest manifest;
+  std::int64_t tiles_built = 0;
+  std::int64_t tiles_kept = 0;     // finished tiles a resumed build found valid
+  std::int64_t source_samples = 0;  // finest samples of the data extent
+  // Per level, over the tiles built: verification rounds (>= tiles: the last one of each tile
+  // found nothing over budget) and the samples they read and measured beyond the candidates;
+  // what the coarse levels' meshing costs.
+  std::vector<std::int64_t> verification_rounds;
+  std::vector<std::uint64_t> samples_measured;
+  std::vector<double> level_cpu_seconds;  // per level, CPU seconds of the threads building its tiles
+  double resample_seconds = 0;        // wall time of the sample cache pass
+};
+
+Result<BuildReport> build_database(const ElevationSurface& surface, const BuildOptions& options);
+
+inline constexpr const char* kManifestFile = "manifest.json";
+inline constexpr const char* kBuildStateDir = ".fvss-build";
+
+}  // namespace fvss::pipeline

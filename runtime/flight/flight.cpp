@@ -1,0 +1,114 @@
+#include "runtime/flight/flight.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace fvss::flight {
+namespace {
+
+bool finite(const fdm::Controls& c) {
+  return std::isfinite(c.elevator) && std::isfinite(c.aileron) && std::isfinite(c.rudder) && std::isfinite(c.throttle) &&
+         std::isfinite(c.flaps) && std::isfinite(c.brake_left) && std::isfinite(c.brake_right) && std::isfinite(c.steering);
+}
+
+double degrees_0_360(double rad) {
+  const double d = std::fmod(rad * 180 / std::numbers::pi, 360.0);
+  return d < 0 ? d + 360 : d;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Flight>> Flight::create(const fdm::Vehicle& vehicle, FlightSetup setup,
+                                               fdm::TerrainHeight terrain) {
+  fdm::SimulationOptions options = setup.options;
+  options.terrain = terrain;
+  auto sim = fdm::Simulation::create(vehicle, options);
+  if (!sim) return Error{"the flight model: " + sim.error()};
+  std::unique_ptr<Flight> flight(new Flight(std::move(*sim), std::move(setup), std::move(terrain)));
+  if (auto s = flight->reset(); !s) return s.take_error();
+  return flight;
+}
+
+Status Flight::reset() {
+  if (auto s = sim_->reset(setup_.initial); !s) return Error{"the initial state: " + s.error()};
+  pilot_ = sim_->controls();  // the trim's controls: the pilot starts from a trimmed aircraft
+  remainder_s_ = 0;
+  reported_crash_ = false;
+  sim_->autopilot().disengage();
+  if (setup_.autopilot_at_start) set_autopilot(true);
+  return Ok{};
+}
+
+void Flight::advance(double elapsed) {
+  if (paused_ || !(elapsed > 0)) return;
+  if (terrain_following_agl_m_ && terrain_ && autopilot_engaged() && !crashed()) follow_terrain();
+  const double dt = sim_->step_size();
+  remainder_s_ += std::min(elapsed, kMaxFrame_s);
+  while (remainder_s_ >= dt * (1 - 1e-9)) {
+    if (crashed()) {
+      remainder_s_ = 0;
+      break;
+    }
+    (void)sim_->set_controls(pilot_);
+    sim_->step();
+    remainder_s_ = std::max(remainder_s_ - dt, 0.0);
+    if (on_step_ && !reported_crash_) {
+      const fdm::Outputs& out = sim_->outputs();
+      on_step_(out);
+      reported_crash_ = out.crashed;
+    }
+  }
+}
+
+void Flight::follow_terrain() {
+  const fdm::Outputs& o = sim_->outputs();
+  std::optional<double> highest;
+  for (double t = 0; t <= kTerrainLookahead_s; t += 1) {
+    const double north = o.position_ned.x() + o.v_ned.x() * t, east = o.position_ned.y() + o.v_ned.y() * t;
+    if (const auto h = terrain_(north, east)) highest = std::max(highest.value_or(*h), *h);
+  }
+  if (highest) sim_->autopilot().hold_altitude(*highest + *terrain_following_agl_m_);
+}
+
+void Flight::set_pilot_controls(const fdm::Controls& c) {
+  if (finite(c)) pilot_ = c;
+}
+
+void Flight::set_autopilot(bool on) {
+  fdm::Autopilot& ap = sim_->autopilot();
+  if (!on) {
+    ap.disengage();
+    return;
+  }
+  if (!setup_.route.empty()) {
+    ap.follow_route(setup_.route);
+    return;
+  }
+  const fdm::Outputs& o = sim_->outputs();
+  ap.hold_altitude(o.altitude);
+  ap.hold_heading(o.euler.yaw);
+  ap.hold_airspeed(o.airspeed);
+}
+
+bool Flight::autopilot_engaged() const { return sim_->autopilot().engaged(); }
+
+std::string Flight::autopilot_summary() const {
+  const fdm::AutopilotStatus& s = sim_->autopilot().status();
+  if (!sim_->autopilot().engaged()) return "off";
+  char text[160];
+  // Targets are shown as the pilot reads them: true heading, km/h.
+  const double heading = degrees_0_360(s.target_heading + setup_.grid_convergence);
+  if (s.route) {
+    std::snprintf(text, sizeof text, "ROUTE wp %d/%zu%s  %.1f km  XTK %+.0f m", s.waypoint + 1, sim_->autopilot().route().size(),
+                  s.route_complete ? " (done)" : "", s.distance_to_waypoint / 1000, s.cross_track_error);
+  } else {
+    std::snprintf(text, sizeof text, "ALT %.0f  HDG %03.0f  SPD %.0f", s.target_altitude, heading, s.target_airspeed * 3.6);
+  }
+  return text;
+}
+
+fdm::Pose Flight::pose() const { return sim_->pose_at(remainder_s_ / sim_->step_size()); }
+
+}  // namespace fvss::flight

@@ -1,0 +1,40 @@
+#include "runtime/flight/process_memory.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+
+namespace fvss::flight {
+
+std::uint64_t resident_set_bytes() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0;
+  unsigned long long size = 0, resident = 0;
+  const int read = std::fscanf(f, "%llu %llu", &size, &resident);
+  std::fclose(f);
+  if (read != 2) return 0;
+  return static_cast<std::uint64_t>(resident) * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+}
+
+double process_age_s() {
+  std::FILE* f = std::fopen("/proc/self/stat", "r");
+  if (!f) return -1;
+  char text[1024] = {};
+  const std::size_t n = std::fread(text, 1, sizeof text - 1, f);
+  std::fclose(f);
+  // Field 22 (starttime, clock ticks after boot) follows the command name in parentheses,
+  // which may itself hold spaces: count from the last ')'.
+  const char* p = std::strrchr(text, ')');
+  if (!n || !p) return -1;
+  unsigned long long start_ticks = 0;
+  int field = 2;
+  for (const char* c = p + 1; *c && field < 22; ++c)
+    if (*c == ' ' && ++field == 22 && std::sscanf(c + 1, "%llu", &start_ticks) != 1) return -1;
+  timespec boot{};
+  if (clock_gettime(CLOCK_BOOTTIME, &boot) != 0) return -1;
+  return boot.tv_sec + boot.tv_nsec * 1e-9 - static_cast<double>(start_ticks) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+}  // namespace fvss::flight
