@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "pipeline/ingest/atomic_output.h"
+#include "pipeline/common/atomic_output.h"
 #include "pipeline/ingest/dted_cells.h"
 #include "pipeline/ingest/raster_warp.h"
 #include "pipeline/ingest/source_vrt.h"

@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-#include "pipeline/ingest/atomic_output.h"
+#include "pipeline/common/atomic_output.h"
 #include "pipeline/ingest/fractal_detail.h"
 #include "pipeline/ingest/gdal_session.h"
 
