@@ -18,6 +18,11 @@ std::filesystem::path partial_path(const std::filesystem::path& final_path) {
   return final_path.parent_path() / name;
 }
 
+bool is_partial_path(const std::filesystem::path& path) {
+  const std::string name = path.filename().string();
+  return name.size() > 1 && name[0] == '.' && name.find(".partial-") != std::string::npos;
+}
+
 Status write_file_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {
   const std::string temp = partial_path(path).string();
   std::FILE* f = std::fopen(temp.c_str(), "wb");

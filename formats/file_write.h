@@ -18,6 +18,8 @@ namespace fvss::formats {
 
 // The temporary name of `final_path`, in its directory.
 std::filesystem::path partial_path(const std::filesystem::path& final_path);
+// Whether `path` names such a temporary (of any process): what an interrupted writer left.
+bool is_partial_path(const std::filesystem::path& path);
 
 Status write_file_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
 Status write_file_atomically(const std::filesystem::path& path, const std::string& text);

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -32,6 +33,23 @@ std::string build_fingerprint(const QuadtreePlan& plan) {
   return j.dump(2) + "\n";
 }
 
+namespace {
+
+// What the interrupted build was writing when it was killed: half-written temporaries that
+// nothing reads, removed so the finished database holds only its own files.
+Status remove_partial_files(const fs::path& root) {
+  std::error_code ec;
+  std::vector<fs::path> partial;
+  for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+    if (it->is_regular_file() && formats::is_partial_path(it->path())) partial.push_back(it->path());
+  if (ec) return Error{"cannot list " + root.string() + ": " + ec.message()};
+  for (const fs::path& file : partial)
+    if (!fs::remove(file, ec) && ec) return Error{"cannot remove " + file.string() + ": " + ec.message()};
+  return Ok{};
+}
+
+}  // namespace
+
 Status prepare_output(const std::string& dir, const std::string& fingerprint, bool resume) {
   std::error_code ec;
   const fs::path root(dir);
@@ -43,7 +61,7 @@ Status prepare_output(const std::string& dir, const std::string& fingerprint, bo
     if (!previous) return Error{dir + " holds no unfinished build to resume (no " + state.string() + ")"};
     if (*previous != fingerprint)
       return Error{dir + " was started with other inputs or options: cannot resume it with these"};
-    return Ok{};
+    return remove_partial_files(root);
   }
   if (fs::exists(root, ec) && !fs::is_empty(root, ec))
     return Error{dir + " exists and is not empty (use --resume to finish an interrupted build there)"};

@@ -105,7 +105,7 @@ std::size_t finished_tiles(const fs::path& dir) {
   std::size_t n = 0;
   std::error_code ec;
   for (auto it = fs::recursive_directory_iterator(dir / "tiles", ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-    n += it->path().extension() == ".fvt";
+    n += it->path().extension() == ".fvt" && !formats::is_partial_path(it->path());
   return n;
 }
 
@@ -135,9 +135,15 @@ TEST(Build, KilledMidBuildNeverLooksCompleteAndResumesToTheSameBytes) {
   ASSERT_FALSE(not_a_db.ok());
   EXPECT_NE(not_a_db.error().find("unfinished build"), std::string::npos) << not_a_db.error();
 
+  // A writer killed mid-file leaves its hidden temporary (formats/file_write.h); plant one
+  // where the kill may not have left any.
+  fs::create_directories(cut / "tiles/1/0");
+  std::ofstream(cut / "tiles/1/0/.0.partial-99999.fvt") << "half a tile";
+
   const pid_t resumed = spawn_child({child, cut.string(), "2049", "2", "--resume"});
   waitpid(resumed, &status, 0);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  // Whatever the kill left half-written is gone: the same files, byte for byte.
   const auto a = test::read_tree(base / "whole"), b = test::read_tree(cut);
   ASSERT_EQ(a.size(), b.size());
   for (const auto& [path, bytes] : a) EXPECT_TRUE(b.count(path) && bytes == b.at(path)) << path;
