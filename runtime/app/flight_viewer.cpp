@@ -81,7 +81,7 @@ Result<std::unique_ptr<FlightViewer>> FlightViewer::create(const flight::AppConf
   if (!flight) return flight.take_error();
   v->flight_ = std::move(*flight);
   v->flight_->set_terrain_following(options.terrain_following_agl_m);
-  v->controls_ = v->flight_->pilot_controls();
+  v->controls_ = flight::PilotControls::trimmed_at(v->flight_->pilot_controls());
   if (options.record_csv) {
     v->recorder_ = std::make_unique<flight::FlightLog>(formats::GeoFrame(v->terrain_->manifest().frame),
                                                     v->flight_->setup().grid_convergence);
@@ -232,16 +232,19 @@ Status FlightViewer::screenshot(const std::filesystem::path& path) {
 void FlightViewer::update() {
   // Held keys move the controls at their rates in the flight's time: the wall time in real time,
   // the fixed step of a scripted run (so a scripted key press means the same on any machine).
-  keyboard_->update(std::min(pending_flight_dt_, 0.1), controls_);
+  const double input_dt = std::min(pending_flight_dt_, 0.1);
+  keyboard_->update(input_dt, controls_);
   if (joystick_)
-    if (const Status polled = joystick_->poll(controls_); !polled) {
+    if (const Status polled = joystick_->poll(input_dt, controls_); !polled) {
       if (options_.warn) options_.warn(polled.error() + "; flying with the keyboard");
       message_ = "joystick unplugged: keyboard only";
       message_until_s_ = now_s() + 3;
       joystick_.reset();
     }
   handle(keyboard_->take());
-  flight_->set_pilot_controls(controls_);
+  // While the autopilot flies, the pilot's inputs still set what it does not hold (flaps, gear,
+  // brakes) and wait under the axes it does.
+  flight_->set_pilot_controls(controls_.commanded());
   flight_->advance(pending_flight_dt_);
   pending_flight_dt_ = 0;
 
@@ -277,11 +280,15 @@ void FlightViewer::handle(const ViewerCommands& c) {
     switch (command) {
       case Command::kReset:
         if (auto s = flight_->reset(); !s && options_.warn) options_.warn(s.error());
-        controls_ = flight_->pilot_controls();
+        controls_ = flight::PilotControls::trimmed_at(flight_->pilot_controls());
         chase_.reset();
         break;
       case Command::kPause: flight_->set_paused(!flight_->paused()); break;
-      case Command::kAutopilot: flight_->set_autopilot(!flight_->autopilot_engaged()); break;
+      case Command::kAutopilot:
+        flight_->set_autopilot(!flight_->autopilot_engaged());
+        // Off: the surfaces stay where the autopilot left them, as the pilot's trim.
+        if (!flight_->autopilot_engaged()) controls_ = flight::PilotControls::trimmed_at(flight_->pilot_controls());
+        break;
       case Command::kNextView: set_view(static_cast<flight::ViewMode>((static_cast<int>(view_) + 1) % flight::kViewModeCount)); break;
       case Command::kToggleHud: hud_visible_ = !hud_visible_; break;
       case Command::kQuit: quit_ = true; break;
@@ -345,6 +352,9 @@ void FlightViewer::update_hud(const scene::CameraPose&) {
   f.gear = o.gear.empty() ? 0 : o.gear.front().extension;
   f.brakes = o.controls.brake_left > 0 || o.controls.brake_right > 0;
   f.autopilot = flight_->autopilot_summary();
+  f.elevator_trim = controls_.hands_off.elevator;
+  f.aileron_trim = controls_.hands_off.aileron;
+  f.rudder_trim = controls_.hands_off.rudder;
   f.time_s = o.time;
 
   const TerrainStatus t = terrain_->status();

@@ -22,6 +22,7 @@
 #include "runtime/flight/app_config.h"
 #include "runtime/flight/flight.h"
 #include "runtime/flight/flight_log.h"
+#include "runtime/flight/pilot_controls.h"
 #include "runtime/scene/aircraft_node.h"
 #include "runtime/scene/camera_views.h"
 #include "runtime/scene/environment.h"
@@ -96,7 +97,7 @@ class FlightViewer {
   osg::ref_ptr<Keyboard> keyboard_;
   osg::ref_ptr<scene::ScreenCapture> capture_;
   std::optional<Joystick> joystick_;
-  fdm::Controls controls_;
+  flight::PilotControls controls_;  // trims and stick; the flight model gets commanded()
 
   flight::ViewMode view_ = flight::ViewMode::kChase;
   scene::ChaseCamera chase_{22, 5};

@@ -55,28 +55,40 @@ Joystick::~Joystick() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void Joystick::axis(int number, int value, fdm::Controls& c) {
+void Joystick::axis(int number, int value, flight::PilotControls& p) {
   const double v = joystick_axis_value(value);
+  const int hat = value > 16384 ? 1 : value < -16384 ? -1 : 0;
   switch (number) {
-    case 0: c.aileron = v; break;
-    case 1: c.elevator = v; break;  // the Y axis is positive towards the pilot: stick back
-    case 2: c.throttle = (1 - std::clamp(value / 32767.0, -1.0, 1.0)) / 2; break;
-    case 3: c.rudder = v; c.steering = v; break;
+    case 0: p.stick.aileron = v; break;
+    case 1: p.stick.elevator = v; break;  // the Y axis is positive towards the pilot: stick back
+    case 2: p.hands_off.throttle = (1 - std::clamp(value / 32767.0, -1.0, 1.0)) / 2; break;
+    case 3: p.stick.rudder = v; break;
+    case 4: hat_x_ = hat; break;
+    case 5: hat_y_ = hat; break;  // towards the pilot: nose up, as the stick
     default: break;
   }
 }
 
-void Joystick::apply(const unsigned char* record, fdm::Controls& c) {
+void Joystick::apply(const unsigned char* record, flight::PilotControls& p) {
   js_event e;
   std::memcpy(&e, record, sizeof e);
   // Initial-state events (JS_EVENT_INIT) carry the current positions: apply them too.
   const int type = e.type & ~JS_EVENT_INIT;
-  if (type == JS_EVENT_AXIS) axis(e.number, e.value, c);
+  const bool pressed = type == JS_EVENT_BUTTON && e.value && !(e.type & JS_EVENT_INIT);
+  fdm::Controls& c = p.hands_off;
+  if (type == JS_EVENT_AXIS) axis(e.number, e.value, p);
   if (type == JS_EVENT_BUTTON && e.number == 0) c.brake_left = c.brake_right = e.value ? 1.0 : 0.0;
-  if (type == JS_EVENT_BUTTON && e.number == 1 && e.value && !(e.type & JS_EVENT_INIT)) c.gear_down = !c.gear_down;
+  if (pressed && e.number == 1) c.gear_down = !c.gear_down;
+  if (pressed && e.number == 2) p.trim_to_current();
 }
 
-Status Joystick::poll(fdm::Controls& c) {
+// The hat trims while held, as the trim keys do.
+void Joystick::apply_hat(double dt, flight::PilotControls& p) const {
+  p.trim_aileron(hat_x_ * flight::kTrimRatePerSecond * dt);
+  p.trim_elevator(hat_y_ * flight::kTrimRatePerSecond * dt);
+}
+
+Status Joystick::poll(double dt, flight::PilotControls& c) {
   if (fd_ < 0) return Error{"joystick " + device_ + " is closed"};
   unsigned char buffer[64 * sizeof(js_event)];
   for (;;) {
@@ -91,8 +103,10 @@ Status Joystick::poll(fdm::Controls& c) {
       continue;
     }
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0 && errno == EAGAIN) return Ok{};  // nothing more waiting
-    if (n == 0 && recorded_) return Ok{};       // the end of a recorded event file
+    if ((n < 0 && errno == EAGAIN) || (n == 0 && recorded_)) {  // nothing more waiting, or a file's end
+      apply_hat(dt, c);
+      return Ok{};
+    }
     const std::string why = n == 0 ? "its writer closed it" : std::strerror(errno);
     ::close(fd_);
     fd_ = -1;

@@ -11,6 +11,7 @@ using Key = osgGA::GUIEventAdapter::KeySymbol;
 
 constexpr double kElevatorRate = 0.5, kAileronRate = 1.0, kRudderRate = 1.0, kThrottleRate = 0.35;  // per second
 constexpr double kCentringRate = 2.0;
+constexpr double kTrimRate = flight::kTrimRatePerSecond;
 constexpr double kFlapStep = 1.0 / 3.0;
 
 int normalised(int key) { return key < 128 ? std::tolower(key) : key; }
@@ -69,13 +70,15 @@ bool Keyboard::mouse(const osgGA::GUIEventAdapter& e) {
   return true;
 }
 
-void Keyboard::key_down(int key, fdm::Controls& c) {
+void Keyboard::key_down(int key, flight::PilotControls& p) {
+  fdm::Controls& c = p.hands_off;
   switch (key) {
     case '[': c.flaps = std::max(0.0, c.flaps - kFlapStep); break;
     case ']': c.flaps = std::min(1.0, c.flaps + kFlapStep); break;
     case 'g': c.gear_down = !c.gear_down; break;
     case 'b': c.brake_left = c.brake_right = c.brake_left > 0 ? 0.0 : 1.0; break;
-    case 'c': c.elevator = c.aileron = c.rudder = c.steering = 0; break;
+    case 'c': p.stick = flight::StickInput{}; break;
+    case 't': p.trim_to_current(); break;
     case 'p': pending_.commands.push_back(Command::kPause); break;
     case 'r': pending_.commands.push_back(Command::kReset); break;
     case 'a': pending_.commands.push_back(Command::kAutopilot); break;
@@ -91,26 +94,36 @@ void Keyboard::key_down(int key, fdm::Controls& c) {
   }
 }
 
-void Keyboard::update(double dt, fdm::Controls& c) {
-  for (int key : presses_) key_down(key, c);
+void Keyboard::update(double dt, flight::PilotControls& p) {
+  for (int key : presses_) key_down(key, p);
   presses_.clear();
   auto held = [&](int a, int b = -1) { return held_.count(a) || (b >= 0 && held_.count(b)); };
-  if (held(Key::KEY_Up, Key::KEY_KP_Up)) c.elevator -= kElevatorRate * dt;
-  if (held(Key::KEY_Down, Key::KEY_KP_Down)) c.elevator += kElevatorRate * dt;
+  flight::StickInput& s = p.stick;
+  if (held(Key::KEY_Up, Key::KEY_KP_Up)) s.elevator -= kElevatorRate * dt;
+  if (held(Key::KEY_Down, Key::KEY_KP_Down)) s.elevator += kElevatorRate * dt;
   const bool left = held(Key::KEY_Left, Key::KEY_KP_Left), right = held(Key::KEY_Right, Key::KEY_KP_Right);
-  if (left) c.aileron -= kAileronRate * dt;
-  if (right) c.aileron += kAileronRate * dt;
-  if (!left && !right) c.aileron = toward_zero(c.aileron, kCentringRate * dt);
+  if (left) s.aileron -= kAileronRate * dt;
+  if (right) s.aileron += kAileronRate * dt;
+  if (!left && !right) s.aileron = toward_zero(s.aileron, kCentringRate * dt);
   const bool yaw_left = held('q'), yaw_right = held('e');
-  if (yaw_left) c.rudder -= kRudderRate * dt;
-  if (yaw_right) c.rudder += kRudderRate * dt;
-  if (!yaw_left && !yaw_right) c.rudder = toward_zero(c.rudder, kCentringRate * dt);
-  c.steering = c.rudder;
+  if (yaw_left) s.rudder -= kRudderRate * dt;
+  if (yaw_right) s.rudder += kRudderRate * dt;
+  if (!yaw_left && !yaw_right) s.rudder = toward_zero(s.rudder, kCentringRate * dt);
+  // The stick's own travel: at full deflection past a trim it stops, as the surface does.
+  s.elevator = std::clamp(s.elevator, -1.0 - p.hands_off.elevator, 1.0 - p.hands_off.elevator);
+  s.aileron = std::clamp(s.aileron, -1.0 - p.hands_off.aileron, 1.0 - p.hands_off.aileron);
+  s.rudder = std::clamp(s.rudder, -1.0 - p.hands_off.rudder, 1.0 - p.hands_off.rudder);
+
+  if (held(Key::KEY_Home, Key::KEY_KP_Home)) p.trim_elevator(-kTrimRate * dt);  // nose down
+  if (held(Key::KEY_End, Key::KEY_KP_End)) p.trim_elevator(kTrimRate * dt);     // nose up
+  if (held(',')) p.trim_aileron(-kTrimRate * dt);
+  if (held('.')) p.trim_aileron(kTrimRate * dt);
+  if (held('z')) p.trim_rudder(-kTrimRate * dt);
+  if (held('x')) p.trim_rudder(kTrimRate * dt);
+
+  fdm::Controls& c = p.hands_off;
   if (held(Key::KEY_Page_Up, '=') || held('+')) c.throttle += kThrottleRate * dt;
   if (held(Key::KEY_Page_Down, '-')) c.throttle -= kThrottleRate * dt;
-  c.elevator = std::clamp(c.elevator, -1.0, 1.0);
-  c.aileron = std::clamp(c.aileron, -1.0, 1.0);
-  c.rudder = std::clamp(c.rudder, -1.0, 1.0);
   c.throttle = std::clamp(c.throttle, 0.0, 1.0);
 }
 

@@ -1,10 +1,13 @@
 // The keyboard as the pilot's controls and the viewer's commands (an osgGA event handler).
-// Held keys move a control at a fixed rate; aileron and rudder spring back to the centre when
-// released, the elevator stays where it was left (as a trimmed stick does).
+// Held keys move a control at a fixed rate, from its trim (runtime/flight/pilot_controls.h):
+// aileron and rudder spring back to their trim when released, the elevator stays where it was
+// left; the trim keys move the trims themselves.
 //   Up / Down        elevator: nose down / nose up      Left / Right   aileron
 //   Q / E            rudder left / right                Page Up / Down throttle (also + / -)
+//   Home / End       elevator trim nose down / up       , / .          aileron trim left / right
+//   Z / X            rudder trim left / right           T   trim to current (hands off, same attitude)
 //   [ / ]            flaps up / down a step             G   gear up/down
-//   B                brakes on/off                      C   centre the stick and rudder
+//   B                brakes on/off                      C   centre the stick and rudder (on the trim)
 //   P                pause                              R   reset the flight
 //   A                autopilot on/off                   V   next view; 1 2 3 4 chase, cockpit, tower, free
 //   F12 or K         screenshot                         H   flight information on/off
@@ -19,8 +22,8 @@
 #include <set>
 #include <vector>
 
-#include "runtime/fdm/controls.h"
 #include "runtime/flight/app_config.h"
+#include "runtime/flight/pilot_controls.h"
 
 namespace fvss::app {
 
@@ -37,13 +40,13 @@ class Keyboard : public osgGA::GUIEventHandler {
  public:
   bool handle(const osgGA::GUIEventAdapter& event, osgGA::GUIActionAdapter& action) override;
 
-  // Moves `controls` for the keys held during `dt` seconds.
-  void update(double dt, fdm::Controls& controls);
+  // Moves the stick, the trims and the set controls for the keys held during `dt` seconds.
+  void update(double dt, flight::PilotControls& controls);
   // The commands and free-camera motion since the last call.
   ViewerCommands take();
 
  private:
-  void key_down(int key, fdm::Controls& pending);
+  void key_down(int key, flight::PilotControls& controls);
   bool mouse(const osgGA::GUIEventAdapter& event);
 
   std::set<int> held_;

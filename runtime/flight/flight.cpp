@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <numbers>
 
+#include "runtime/fdm/flight_model.h"
+#include "runtime/fdm/trim.h"
+
 namespace fvss::flight {
 namespace {
 
@@ -79,6 +82,7 @@ void Flight::set_pilot_controls(const fdm::Controls& c) {
 void Flight::set_autopilot(bool on) {
   fdm::Autopilot& ap = sim_->autopilot();
   if (!on) {
+    if (ap.engaged()) pilot_ = release_trim();
     ap.disengage();
     return;
   }
@@ -90,6 +94,31 @@ void Flight::set_autopilot(bool on) {
   ap.hold_altitude(o.altitude);
   ap.hold_heading(o.euler.yaw);
   ap.hold_airspeed(o.airspeed);
+}
+
+// An autopilot's trim servo keeps the aircraft trimmed while it flies, so at disconnect the
+// surfaces rest where they hold the flight it leaves. Its servos' instantaneous positions are
+// not that: its integrators may not have settled, its yaw damper has no memory, and handed over
+// as they are they start a phugoid (18 m and 1.7 degrees in 30 s after 30 s of altitude hold
+// from the paper's trim). So the pilot gets the trim for the present airspeed, altitude, heading
+// and climb angle, wings level, flaps and gear as they are (the flight model's own trim, flat
+// Earth as at the start); where there is none (a stall, a control at its limit), the autopilot's
+// surfaces as they are.
+fdm::Controls Flight::release_trim() {
+  const fdm::Outputs& o = sim_->outputs();
+  fdm::Controls c = o.controls;
+  if (!(o.airspeed > 1)) return c;
+  const double climb = std::asin(std::clamp(o.vertical_speed / o.airspeed, -1.0, 1.0));
+  const fdm::TrimTarget target{o.airspeed, o.altitude, o.euler.yaw, climb, 0.0, o.surfaces.flaps, c.gear_down};
+  fdm::FlightModel flat(sim_->vehicle(), fdm::EarthModel::kFlat);
+  const auto trimmed = fdm::trim(flat, target);
+  if (!trimmed) return c;
+  c.elevator = trimmed->controls.elevator;
+  c.aileron = trimmed->controls.aileron;
+  c.rudder = trimmed->controls.rudder;
+  c.steering = c.rudder;
+  c.throttle = trimmed->controls.throttle;
+  return c;
 }
 
 bool Flight::autopilot_engaged() const { return sim_->autopilot().engaged(); }

@@ -36,6 +36,7 @@ class Flight {
   void set_paused(bool paused) { paused_ = paused; }
   bool paused() const { return paused_; }
   // On: the route when the config has one, else hold the altitude, heading and airspeed of now.
+  // Off: the pilot's controls become the trim of the flight the autopilot leaves (release_trim).
   void set_autopilot(bool on);
   bool autopilot_engaged() const;
   std::string autopilot_summary() const;  // "off", "ALT 3000 HDG 045 SPD 250", "ROUTE 2/5 ..."
@@ -60,6 +61,7 @@ class Flight {
   Flight(std::unique_ptr<fdm::Simulation> sim, FlightSetup setup, fdm::TerrainHeight terrain)
       : sim_(std::move(sim)), setup_(std::move(setup)), terrain_(std::move(terrain)) {}
   void follow_terrain();
+  fdm::Controls release_trim();
 
   std::unique_ptr<fdm::Simulation> sim_;
   FlightSetup setup_;

@@ -34,6 +34,7 @@ struct FlightInformation {
   double gear = 0;               // 0 up .. 1 down
   bool brakes = false;
   std::string autopilot;         // "off", or the held modes
+  double elevator_trim = 0, aileron_trim = 0, rudder_trim = 0;  // -1..1 of travel, the pilot's sense
   double time_s = 0;             // since the flight started
 };
 

@@ -1,5 +1,6 @@
 fvss_add_test(app_tests
   SOURCES app_config_test.cpp environment_test.cpp flight_test.cpp frames_views_test.cpp joystick_test.cpp
+          pilot_controls_test.cpp
   LIBS fvss_app)
 fvss_add_test(app_fly_tests SOURCES fly_test.cpp image_regions.cpp LIBS fvss_terrain fvss_scene XVFB LABELS slow)
 add_dependencies(app_fly_tests fvss-fly fvss-db)

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "runtime/app/joystick.h"
+#include "runtime/flight/pilot_controls.h"
 #include "tests/support/shared_data.h"
 
 namespace fvss::app {
@@ -24,6 +25,13 @@ std::string record(const std::vector<js_event>& events) {
   std::ofstream out(path, std::ios::binary);
   out.write(reinterpret_cast<const char*>(events.data()), static_cast<std::streamsize>(events.size() * sizeof(js_event)));
   return path.string();
+}
+
+// Polls as the viewer does, and gives what the flight model is then commanded.
+Status poll(Joystick& js, flight::PilotControls& p, fdm::Controls& c, double dt = 0) {
+  Status status = js.poll(dt, p);
+  c = p.commanded();
+  return status;
 }
 
 js_event axis(int number, int value, bool init = false) {
@@ -77,9 +85,10 @@ TEST(Joystick, AxesAndButtonsMoveTheControls) {
   auto js = Joystick::open(record({axis(0, 32767, true), axis(1, -16384), axis(2, -32767), axis(3, 1000),
                                    button(0, 1), button(1, 1), button(1, 0)}));
   ASSERT_TRUE(js.ok()) << js.error();
+  flight::PilotControls p;
+  p.hands_off.gear_down = true;
   fdm::Controls c;
-  c.gear_down = true;
-  EXPECT_TRUE(js->poll(c).ok());
+  EXPECT_TRUE(poll(*js, p, c).ok());
   EXPECT_DOUBLE_EQ(c.aileron, 1.0);                     // full right
   EXPECT_NEAR(c.elevator, joystick_axis_value(-16384), 1e-12);
   EXPECT_LT(c.elevator, -0.4);                          // stick forward: nose down
@@ -88,7 +97,7 @@ TEST(Joystick, AxesAndButtonsMoveTheControls) {
   EXPECT_DOUBLE_EQ(c.brake_left, 1.0);
   EXPECT_FALSE(c.gear_down);                            // toggled once: a press, not a release
   // The end of a recorded file is the end of its events, not an unplugging.
-  EXPECT_TRUE(js->poll(c).ok());
+  EXPECT_TRUE(poll(*js, p, c).ok());
   EXPECT_DOUBLE_EQ(c.aileron, 1.0);
 }
 
@@ -97,17 +106,18 @@ TEST(Joystick, AStickFollowsItsEventsFrameByFrame) {
   auto js = Joystick::open(stick.path());
   ASSERT_TRUE(js.ok()) << js.error();
   stick.plug();
+  flight::PilotControls p;
+  p.hands_off.gear_down = true;
   fdm::Controls c;
-  c.gear_down = true;
   // The driver's initial state on opening: centred, throttle back, the gear button released.
   stick.send({axis(0, 0, true), axis(1, 0, true), axis(2, 32767, true), axis(3, 0, true), button(1, 0, true)});
-  ASSERT_TRUE(js->poll(c).ok());
+  ASSERT_TRUE(poll(*js, p, c).ok());
   EXPECT_DOUBLE_EQ(c.throttle, 0.0);  // lever pulled back
   EXPECT_TRUE(c.gear_down);           // an initial button state is not a press
-  EXPECT_TRUE(js->poll(c).ok());      // nothing waiting is fine
+  EXPECT_TRUE(poll(*js, p, c).ok());      // nothing waiting is fine
 
   stick.send({axis(1, 32767), axis(0, -32767), axis(3, 32767), axis(2, 0)});  // back, left, right pedal, half
-  ASSERT_TRUE(js->poll(c).ok());
+  ASSERT_TRUE(poll(*js, p, c).ok());
   EXPECT_DOUBLE_EQ(c.elevator, 1.0);   // stick back: nose up
   EXPECT_DOUBLE_EQ(c.aileron, -1.0);   // roll left
   EXPECT_DOUBLE_EQ(c.rudder, 1.0);     // nose right
@@ -116,12 +126,12 @@ TEST(Joystick, AStickFollowsItsEventsFrameByFrame) {
 
   // Brakes while button 0 is held; each press of button 1 moves the gear once.
   stick.send({button(0, 1), button(1, 1)});
-  ASSERT_TRUE(js->poll(c).ok());
+  ASSERT_TRUE(poll(*js, p, c).ok());
   EXPECT_DOUBLE_EQ(c.brake_left, 1.0);
   EXPECT_DOUBLE_EQ(c.brake_right, 1.0);
   EXPECT_FALSE(c.gear_down);
   stick.send({button(0, 0), button(1, 0), button(1, 1)});
-  ASSERT_TRUE(js->poll(c).ok());
+  ASSERT_TRUE(poll(*js, p, c).ok());
   EXPECT_DOUBLE_EQ(c.brake_left, 0.0);
   EXPECT_TRUE(c.gear_down);
 
@@ -129,10 +139,10 @@ TEST(Joystick, AStickFollowsItsEventsFrameByFrame) {
   const js_event split = axis(0, 32767);
   const auto* bytes = reinterpret_cast<const unsigned char*>(&split);
   stick.write_bytes(bytes, 3);
-  ASSERT_TRUE(js->poll(c).ok());
+  ASSERT_TRUE(poll(*js, p, c).ok());
   EXPECT_DOUBLE_EQ(c.aileron, -1.0);  // not yet
   stick.write_bytes(bytes + 3, sizeof split - 3);
-  ASSERT_TRUE(js->poll(c).ok());
+  ASSERT_TRUE(poll(*js, p, c).ok());
   EXPECT_DOUBLE_EQ(c.aileron, 1.0);
 }
 
@@ -141,16 +151,54 @@ TEST(Joystick, AnUnpluggedStickIsSaidOnceAndTheControlsKeepTheirValues) {
   auto js = Joystick::open(stick.path());
   ASSERT_TRUE(js.ok()) << js.error();
   stick.plug();
+  flight::PilotControls p;
   fdm::Controls c;
   stick.send({axis(1, 16384)});
-  ASSERT_TRUE(js->poll(c).ok());
+  ASSERT_TRUE(poll(*js, p, c).ok());
   const double elevator = c.elevator;
   EXPECT_GT(elevator, 0.4);
   stick.unplug();
-  const Status gone = js->poll(c);
+  const Status gone = poll(*js, p, c);
   ASSERT_FALSE(gone.ok());
   EXPECT_NE(gone.error().find("joystick " + stick.path() + " is gone"), std::string::npos) << gone.error();
   EXPECT_DOUBLE_EQ(c.elevator, elevator);
+}
+
+// The stick adds to the trim; the hat trims while held; button 2 trims to the current stick.
+TEST(Joystick, TheStickAddsToTheTrimAndTheHatAndButtonTwoTrim) {
+  FakeStick stick;
+  auto js = Joystick::open(stick.path());
+  ASSERT_TRUE(js.ok()) << js.error();
+  stick.plug();
+  flight::PilotControls p;
+  p.hands_off.elevator = 0.1;
+  p.hands_off.aileron = -0.04;
+  fdm::Controls c;
+  stick.send({axis(1, 16384)});  // half stick back
+  ASSERT_TRUE(poll(*js, p, c).ok());
+  EXPECT_NEAR(c.elevator, 0.1 + joystick_axis_value(16384), 1e-12);
+  EXPECT_DOUBLE_EQ(c.aileron, -0.04) << "a centred stick leaves the aileron on its trim";
+  stick.send({axis(1, 0)});
+  ASSERT_TRUE(poll(*js, p, c).ok());
+  EXPECT_DOUBLE_EQ(c.elevator, 0.1) << "centred: back on the trim, not on zero";
+
+  // Hat back (towards the pilot) for 2 s of frames: nose-up trim at a tenth of the travel a second.
+  stick.send({axis(5, 32767)});
+  for (int i = 0; i < 20; ++i) ASSERT_TRUE(poll(*js, p, c, 0.1).ok());
+  stick.send({axis(5, 0), axis(4, -32767)});
+  ASSERT_TRUE(poll(*js, p, c, 0.1).ok());  // released; the hat now left: aileron trim left
+  EXPECT_NEAR(c.elevator, 0.1 + 2 * flight::kTrimRatePerSecond, 1e-9);
+  EXPECT_NEAR(c.aileron, -0.04 - 0.1 * flight::kTrimRatePerSecond, 1e-9);
+  stick.send({axis(4, 0)});
+  ASSERT_TRUE(poll(*js, p, c, 0.1).ok());
+
+  // Stick held a quarter back, button 2: that becomes the trim; the stick centred stays there.
+  stick.send({axis(1, 8192), button(2, 1), button(2, 0)});
+  ASSERT_TRUE(poll(*js, p, c).ok());
+  const double held = c.elevator;
+  stick.send({axis(1, 0)});
+  ASSERT_TRUE(poll(*js, p, c).ok());
+  EXPECT_NEAR(c.elevator, held, 1e-12);
 }
 
 TEST(Joystick, DeadZoneAndFullScale) {

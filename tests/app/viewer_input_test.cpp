@@ -24,6 +24,7 @@
 
 #include "runtime/app/flight_viewer.h"
 #include "runtime/flight/app_config.h"
+#include "runtime/flight/pilot_controls.h"
 #include "tests/app/hills_database.h"
 #include "tests/app/image_regions.h"
 #include "tests/support/shared_data.h"
@@ -132,22 +133,22 @@ TEST(ViewerInput, StickAndPedalKeysMoveTheControlsInThePilotsSense) {
   frames(f, 30);
   EXPECT_DOUBLE_EQ(controls(f).elevator, back);
   EXPECT_GT(f.flight().outputs().euler.pitch, pitch_before + 2 * kDeg);  // 1.5 s of stick back
-  tap(f, 'c');  // centre
-  EXPECT_EQ(controls(f).elevator, 0.0);
+  tap(f, 'c');  // centre: the stick back on the trim
+  EXPECT_DOUBLE_EQ(controls(f).elevator, trim.elevator);
   hold(f, Key::KEY_Up, 15);
-  EXPECT_NEAR(controls(f).elevator, -0.25, 1e-9);  // stick forward: nose down
+  EXPECT_NEAR(controls(f).elevator, trim.elevator - 0.25, 1e-9);  // stick forward: nose down
 
-  // Arrows left/right: aileron, springing back to the centre when released.
+  // Arrows left/right: aileron, springing back to its trim when released.
   tap(f, 'c');
   f.event_queue()->keyPress(Key::KEY_Right);
   frames(f, 15);
-  EXPECT_NEAR(controls(f).aileron, 0.5, 1e-9);  // roll right, 1 per second
+  EXPECT_NEAR(controls(f).aileron, trim.aileron + 0.5, 1e-9);  // roll right, 1 per second
   EXPECT_GT(f.flight().outputs().euler.roll, 1 * kDeg);
   f.event_queue()->keyRelease(Key::KEY_Right);
   f.frame(kFrame_s);
-  EXPECT_NEAR(controls(f).aileron, 0.5 - 2 * kFrame_s, 1e-9);  // centring at 2 per second
+  EXPECT_NEAR(controls(f).aileron, trim.aileron + 0.5 - 2 * kFrame_s, 1e-9);  // centring at 2 per second
   frames(f, 10);
-  EXPECT_EQ(controls(f).aileron, 0.0);
+  EXPECT_DOUBLE_EQ(controls(f).aileron, trim.aileron);
   f.event_queue()->keyPress(Key::KEY_Left);
   frames(f, 5);
   EXPECT_LT(controls(f).aileron, -0.1);
@@ -160,13 +161,13 @@ TEST(ViewerInput, StickAndPedalKeysMoveTheControlsInThePilotsSense) {
   EXPECT_EQ(controls(f).steering, controls(f).rudder);
   f.event_queue()->keyRelease('e');
   frames(f, 10);
-  EXPECT_EQ(controls(f).rudder, 0.0);
+  EXPECT_DOUBLE_EQ(controls(f).rudder, trim.rudder);
   f.event_queue()->keyPress('Q');  // with shift: the same key
   frames(f, 5);
   EXPECT_LT(controls(f).rudder, -0.1);
   f.event_queue()->keyRelease('Q');
   frames(f, 20);
-  EXPECT_EQ(controls(f).rudder, 0.0);
+  EXPECT_DOUBLE_EQ(controls(f).rudder, trim.rudder);
 
   // Page Up / Page Down (and + / -): throttle up / down, within 0..1.
   const double throttle = controls(f).throttle;
@@ -429,6 +430,133 @@ TEST(ViewerInput, AnUnpluggedJoystickIsOneWarningAndTheKeyboardFliesOn) {
   EXPECT_LT(controls(f).elevator, 1.0);  // the keyboard moves the stick from where it was left
   frames(f, 5);
   EXPECT_EQ(warnings.size(), 1u);  // said once
+}
+
+// The paper's trim, 250 km/h at 3000 m, over the hills: far above them, no wind, no turbulence.
+const char* kPapersTrim = R"({"north_m": -3000, "east_m": 0, "altitude_m": 3000, "heading_deg": 20, "airspeed_km_h": 250})";
+
+struct Excursion {
+  double roll_rad = 0;      // the largest |roll|
+  double altitude_m = 0;    // the largest |altitude - reference|
+};
+
+// `seconds` of the viewer's own frame loop, 0.1 s of flight a frame, nobody touching anything:
+// how far the aircraft strays from wings level and from `altitude_m`.
+Excursion fly_hands_off(FlightViewer& f, double seconds, double altitude_m) {
+  Excursion e;
+  for (int i = 0; i < static_cast<int>(seconds * 10); ++i) {
+    f.frame(0.1);
+    const fdm::Outputs& o = f.flight().outputs();
+    e.roll_rad = std::max(e.roll_rad, std::abs(o.euler.roll));
+    e.altitude_m = std::max(e.altitude_m, std::abs(o.altitude - altitude_m));
+  }
+  return e;
+}
+
+// The flight model alone holds the paper's trim for a minute (fvss-fly fdm --trim 250,3000);
+// the viewer's control path must not lose it: no key, no stick, the autopilot off.
+TEST(ViewerTrim, HandsOffTheTrimmedAircraftHoldsWingsLevelAndAltitudeForAMinute) {
+  auto v = open_viewer(kPapersTrim);
+  ASSERT_TRUE(v);
+  FlightViewer& f = *v->viewer;
+  ASSERT_FALSE(f.flight().autopilot_engaged());
+  const fdm::Controls trim = controls(f);
+  ASSERT_NE(trim.aileron, 0.0) << "the trim needs aileron (propeller torque): the test must see it kept";
+  const Excursion e = fly_hands_off(f, 60, 3000);
+  EXPECT_LT(e.roll_rad, 1 * kDeg);
+  EXPECT_LT(e.altitude_m, 10.0);
+  EXPECT_DOUBLE_EQ(controls(f).aileron, trim.aileron);
+  EXPECT_DOUBLE_EQ(controls(f).elevator, trim.elevator);
+  EXPECT_DOUBLE_EQ(controls(f).rudder, trim.rudder);
+  EXPECT_DOUBLE_EQ(controls(f).throttle, trim.throttle);
+}
+
+TEST(ViewerTrim, LettingGoOfTheAutopilotLeavesTheAircraftTrimmed) {
+  auto v = open_viewer(kPapersTrim);
+  ASSERT_TRUE(v);
+  FlightViewer& f = *v->viewer;
+  tap(f, 'a');
+  ASSERT_TRUE(f.flight().autopilot_engaged());
+  fly_hands_off(f, 30, 3000);
+  const fdm::Controls applied = f.flight().outputs().controls;  // what the autopilot flies
+  tap(f, 'a');
+  ASSERT_FALSE(f.flight().autopilot_engaged());
+  EXPECT_NEAR(controls(f).elevator, applied.elevator, 0.01);
+  EXPECT_NEAR(controls(f).aileron, applied.aileron, 0.01);
+  EXPECT_NEAR(controls(f).throttle, applied.throttle, 0.01);
+  const Excursion e = fly_hands_off(f, 30, f.flight().outputs().altitude);
+  EXPECT_LT(e.roll_rad, 1 * kDeg);
+  EXPECT_LT(e.altitude_m, 10.0);
+}
+
+TEST(ViewerTrim, ARollInputAndItsReleaseReturnTheAileronToItsTrim) {
+  auto v = open_viewer(kPapersTrim);
+  ASSERT_TRUE(v);
+  FlightViewer& f = *v->viewer;
+  const fdm::Controls trim = controls(f);
+  hold(f, Key::KEY_Left, 10);
+  frames(f, 30);
+  EXPECT_DOUBLE_EQ(controls(f).aileron, trim.aileron) << "the trim, not zero";
+
+  // , / . and Z / X move the aileron and rudder trims, a tenth of the travel a second; a trim
+  // does not spring back.
+  hold(f, ',', 10, 0.1);
+  EXPECT_NEAR(controls(f).aileron, trim.aileron - flight::kTrimRatePerSecond, 1e-9);
+  hold(f, 'x', 10, 0.1);
+  EXPECT_NEAR(controls(f).rudder, trim.rudder + flight::kTrimRatePerSecond, 1e-9);
+  frames(f, 20);
+  EXPECT_NEAR(controls(f).aileron, trim.aileron - flight::kTrimRatePerSecond, 1e-9);
+  EXPECT_NEAR(controls(f).rudder, trim.rudder + flight::kTrimRatePerSecond, 1e-9);
+}
+
+TEST(ViewerTrim, ElevatorTrimKeysChangeTheTrimmedPitch) {
+  auto v = open_viewer(kPapersTrim);
+  ASSERT_TRUE(v);
+  FlightViewer& f = *v->viewer;
+  const fdm::Controls trim = controls(f);
+  const double pitch_trimmed = f.flight().outputs().euler.pitch;
+  hold(f, Key::KEY_End, 20, 0.1);  // End: nose up, 2 s
+  EXPECT_NEAR(controls(f).elevator, trim.elevator + 2 * flight::kTrimRatePerSecond, 1e-9);
+  frames(f, 60);  // 2 s hands off
+  EXPECT_NEAR(controls(f).elevator, trim.elevator + 2 * flight::kTrimRatePerSecond, 1e-9) << "the trim stays";
+  EXPECT_GT(f.flight().outputs().euler.pitch, pitch_trimmed + 1 * kDeg) << "trimmed nose up";
+  hold(f, Key::KEY_Home, 20, 0.1);  // Home: nose down, back where it was
+  EXPECT_NEAR(controls(f).elevator, trim.elevator, 1e-9);
+}
+
+TEST(ViewerTrim, TrimToCurrentAfterAClimbInputHoldsTheNewAttitude) {
+  auto v = open_viewer(kPapersTrim);
+  ASSERT_TRUE(v);
+  FlightViewer& f = *v->viewer;
+  const fdm::Controls trim = controls(f);
+  const double pitch_trimmed = f.flight().outputs().euler.pitch;
+  hold(f, Key::KEY_Down, 8);  // stick back (the elevator stays where it is left)
+  const double held = controls(f).elevator;
+  ASSERT_GT(held, trim.elevator + 0.1);
+  tap(f, 't');  // trim to current: the stick centred on a trim where it was
+  const double trimmed = controls(f).elevator;
+  EXPECT_EQ(trimmed, held) << "the held input is now the trim";
+  frames(f, 90);  // 3 s hands off
+  EXPECT_EQ(controls(f).elevator, trimmed) << "no spring back to the old trim";
+  EXPECT_GT(f.flight().outputs().euler.pitch, pitch_trimmed + 2 * kDeg) << "still nose up, climbing";
+  EXPECT_GT(f.flight().outputs().vertical_speed, 1.0);
+  tap(f, 'c');  // centring the stick centres it on the new trim
+  EXPECT_EQ(controls(f).elevator, trimmed);
+}
+
+// R restores the trimmed initial state: the trims too.
+TEST(ViewerTrim, ResetRestoresTheInitialTrim) {
+  auto v = open_viewer(kPapersTrim);
+  ASSERT_TRUE(v);
+  FlightViewer& f = *v->viewer;
+  const fdm::Controls trim = controls(f);
+  hold(f, Key::KEY_End, 10, 0.1);
+  hold(f, 'z', 10, 0.1);
+  ASSERT_NE(controls(f).elevator, trim.elevator);
+  tap(f, 'r');
+  EXPECT_DOUBLE_EQ(controls(f).elevator, trim.elevator);
+  EXPECT_DOUBLE_EQ(controls(f).rudder, trim.rudder);
+  EXPECT_DOUBLE_EQ(controls(f).aileron, trim.aileron);
 }
 
 }  // namespace
