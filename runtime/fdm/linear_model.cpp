@@ -74,11 +74,14 @@ Result<FlightModes> flight_modes(const LinearMatrix& a, const TrimResult& t, dou
   FlightModes modes;
   const double v = std::max(velocity(t.state).norm(), 1.0);
   std::vector<std::complex<double>> longitudinal, lateral;
+  // eigenvectors() computes and returns a matrix: held here, not as a block of a temporary
+  // (`auto` would keep an Eigen expression into a matrix gone at the end of its statement).
+  const Eigen::MatrixXcd vectors = solver.eigenvectors();
   for (int i = 0; i < kLinearStates; ++i) {
     const std::complex<double> l = solver.eigenvalues()[i];
     modes.eigenvalues.push_back(l);
     if (!(l.imag() > 1e-9)) continue;
-    const auto vec = solver.eigenvectors().col(i);
+    const Eigen::VectorXcd vec = vectors.col(i);
     // Non-dimensional participation: speeds by V, rates by the reference length over 2V.
     const double lon = std::norm(vec[kU] / v) + std::norm(vec[kW] / v) + std::norm(vec[kQ] * chord / (2 * v)) +
                        std::norm(vec[kTheta]);
