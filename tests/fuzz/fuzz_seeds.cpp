@@ -1,6 +1,8 @@
 // Writes the fuzzers' seed corpora: valid tiles (golden, terrain, random, with extra sections)
-// and manifests, so mutations start from files that reach deep into the decoders.
-//   fvss_fuzz_seeds OUT   ->   OUT/tile-seeds/*.fvt, OUT/manifest-seeds/*.json
+// and manifests, so mutations start from files that reach deep into the decoders; and the
+// project's own shipped definitions (data/): vehicles, check-case initial states, configurations
+// and routes.
+//   fvss_fuzz_seeds OUT   ->   OUT/tile-seeds/*.fvt, OUT/manifest-seeds/*.json, OUT/vehicle-seeds/...
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +27,13 @@ void write(const fs::path& path, const std::string& bytes) {
 
 void write(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
   write(path, std::string(bytes.begin(), bytes.end()));
+}
+
+// Every .json file of `from`, copied into `to`.
+void copy_json(const fs::path& from, const fs::path& to) {
+  fs::create_directories(to);
+  for (const auto& entry : fs::directory_iterator(from))
+    if (entry.path().extension() == ".json") fs::copy_file(entry.path(), to / entry.path().filename(), fs::copy_options::overwrite_existing);
 }
 
 }  // namespace
@@ -70,6 +79,10 @@ int main(int argc, char** argv) {
   manifest.sources.clear();
   manifest.name.clear();
   write(out / "manifest-seeds/minimal.json", write_manifest_json(manifest));
+  copy_json(fs::path(FVSS_SOURCE_DIR) / "data/aircraft", out / "vehicle-seeds");
+  copy_json(fs::path(FVSS_SOURCE_DIR) / "data/checkcases", out / "initial_state-seeds");
+  copy_json(fs::path(FVSS_SOURCE_DIR) / "data/configs", out / "app_config-seeds");
+  copy_json(fs::path(FVSS_SOURCE_DIR) / "data/routes", out / "app_config-seeds");  // routes overlay a config
   std::printf("fvss_fuzz_seeds: wrote seeds to %s\n", out.c_str());
   return 0;
 }
