@@ -71,6 +71,13 @@ GeoFrame::GeoFrame(double origin_latitude_deg, double origin_longitude_deg)
   northing_of_origin_m_ = kRectifyingRadius * xi_eta({origin_latitude_deg, origin_longitude_deg})[0];
 }
 
+GeoFrame::GeoFrame(const Frame& frame) : GeoFrame(frame.origin_latitude_deg, frame.origin_longitude_deg) {
+  rotation_rad_ = frame.grid_rotation_deg * kDegToRad;
+  cos_rotation_ = std::cos(rotation_rad_);
+  sin_rotation_ = std::sin(rotation_rad_);
+  scale_ = frame.grid_scale;
+}
+
 GeoFrame::Conformal GeoFrame::conformal(const GeoPoint& point) const {
   assert(std::abs(point.latitude_deg) <= 90);
   Conformal c;
@@ -96,12 +103,17 @@ std::array<double, 2> GeoFrame::xi_eta(const GeoPoint& point) const {
 
 FramePoint GeoFrame::forward(const GeoPoint& point) const {
   const auto [xi, eta] = xi_eta(point);
-  return {kRectifyingRadius * eta, kRectifyingRadius * xi - northing_of_origin_m_};
+  const double x = kRectifyingRadius * eta, y = kRectifyingRadius * xi - northing_of_origin_m_;
+  // frame = R(-rotation) tm / scale
+  return {(cos_rotation_ * x + sin_rotation_ * y) / scale_, (-sin_rotation_ * x + cos_rotation_ * y) / scale_};
 }
 
 GeoPoint GeoFrame::inverse(const FramePoint& point) const {
-  const double xi = (point.y_m + northing_of_origin_m_) / kRectifyingRadius;
-  const double eta = point.x_m / kRectifyingRadius;
+  // tm = scale R(rotation) frame
+  const double x = scale_ * (cos_rotation_ * point.x_m - sin_rotation_ * point.y_m);
+  const double y = scale_ * (sin_rotation_ * point.x_m + cos_rotation_ * point.y_m);
+  const double xi = (y + northing_of_origin_m_) / kRectifyingRadius;
+  const double eta = x / kRectifyingRadius;
   double xi_prime = xi, eta_prime = eta;
   for (int j = 1; j <= 6; ++j) {
     xi_prime -= kBeta[j - 1] * std::sin(2 * j * xi) * std::cosh(2 * j * eta);
@@ -123,7 +135,8 @@ double GeoFrame::convergence_rad(const GeoPoint& point) const {
     p += 2 * j * kAlpha[j - 1] * std::cos(2 * j * c.xi_prime) * std::cosh(2 * j * c.eta_prime);
     q += 2 * j * kAlpha[j - 1] * std::sin(2 * j * c.xi_prime) * std::sinh(2 * j * c.eta_prime);
   }
-  return gamma_sphere + std::atan2(q, p);
+  // The frame's grid north is turned by -rotation from the local transverse Mercator's.
+  return gamma_sphere + std::atan2(q, p) - rotation_rad_;
 }
 
 }  // namespace fvss::formats

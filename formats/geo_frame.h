@@ -29,7 +29,10 @@ struct FramePoint {
 class GeoFrame {
  public:
   GeoFrame(double origin_latitude_deg, double origin_longitude_deg);
-  explicit GeoFrame(const Frame& frame) : GeoFrame(frame.origin_latitude_deg, frame.origin_longitude_deg) {}
+  // With the frame's fitted rotation and scale (Frame::grid_rotation_deg, grid_scale): exact at
+  // the origin; away from it a frame that is another projection differs by their second-order
+  // terms, which its builder reports.
+  explicit GeoFrame(const Frame& frame);
 
   // Precondition (asserted): |latitude| <= 90 and the point within 90 degrees of longitude of
   // the central meridian. Accuracy is as above within 3900 km of it; beyond, the series
@@ -57,6 +60,7 @@ class GeoFrame {
   double origin_latitude_deg_ = 0;
   double origin_longitude_deg_ = 0;
   double northing_of_origin_m_ = 0;  // y of the origin before the shift that makes it 0
+  double rotation_rad_ = 0, cos_rotation_ = 1, sin_rotation_ = 0, scale_ = 1;
 };
 
 }  // namespace fvss::formats

@@ -22,6 +22,13 @@ struct Frame {
   double origin_latitude_deg = 0;
   double origin_longitude_deg = 0;
   std::string proj_definition;  // the same frame as a PROJ string, for other tools
+  // A frame that is a source's own projection, shifted (so that posts fall on its samples:
+  // pipeline/ingest/aligned_frame.h), is not the local transverse Mercator at its origin; it is
+  // reached from it by a rotation and scale fitted at the origin: frame = R(-rotation) tm / scale.
+  // Identity (0, 1) for the local transverse Mercator. GeoFrame applies it for the runtime,
+  // which places latitudes and longitudes without PROJ.
+  double grid_rotation_deg = 0;
+  double grid_scale = 1;
 };
 
 struct LevelInfo {

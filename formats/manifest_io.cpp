@@ -45,12 +45,17 @@ std::string write_manifest_json(const Manifest& m) {
   Json levels = Json::array(), sources = Json::array();
   for (const LevelInfo& level : m.levels) levels.push_back(level_json(level));
   for (const SourceInfo& source : m.sources) sources.push_back(source_json(source));
+  Json frame{{"origin_latitude_deg", m.frame.origin_latitude_deg},
+             {"origin_longitude_deg", m.frame.origin_longitude_deg},
+             {"proj_definition", m.frame.proj_definition}};
+  // Only an aligned frame has them, so the manifests of local frames keep their bytes.
+  if (m.frame.grid_rotation_deg != 0 || m.frame.grid_scale != 1) {
+    frame["grid_rotation_deg"] = m.frame.grid_rotation_deg;
+    frame["grid_scale"] = m.frame.grid_scale;
+  }
   const Json json{{"format_version", m.format_version},
                   {"name", m.name},
-                  {"frame",
-                   {{"origin_latitude_deg", m.frame.origin_latitude_deg},
-                    {"origin_longitude_deg", m.frame.origin_longitude_deg},
-                    {"proj_definition", m.frame.proj_definition}}},
+                  {"frame", frame},
                   {"root_origin_x_m", m.root_origin_x_m},
                   {"root_origin_y_m", m.root_origin_y_m},
                   {"root_size_m", m.root_size_m},
@@ -154,6 +159,12 @@ void read_frame(FieldReader& top, Manifest& m, std::optional<Error>& error) {
   in.number("origin_latitude_deg", m.frame.origin_latitude_deg);
   in.number("origin_longitude_deg", m.frame.origin_longitude_deg);
   in.text("proj_definition", m.frame.proj_definition);
+  if (frame->contains("grid_rotation_deg") || frame->contains("grid_scale")) {
+    in.number("grid_rotation_deg", m.frame.grid_rotation_deg);
+    in.number("grid_scale", m.frame.grid_scale);
+    if (std::abs(m.frame.grid_rotation_deg) > 10) in.fail("grid_rotation_deg", "is outside -10..10");
+    if (!(m.frame.grid_scale > 0.9 && m.frame.grid_scale < 1.1)) in.fail("grid_scale", "is outside 0.9..1.1");
+  }
   if (std::abs(m.frame.origin_latitude_deg) > 90) in.fail("origin_latitude_deg", "is outside -90..90");
   if (std::abs(m.frame.origin_longitude_deg) > 180) in.fail("origin_longitude_deg", "is outside -180..180");
 }

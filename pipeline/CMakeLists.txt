@@ -11,6 +11,7 @@ add_subdirectory(model)
 add_subdirectory(culture)
 add_subdirectory(visual)
 add_subdirectory(assembly)
+add_subdirectory(truth)
 add_subdirectory(check)
 add_subdirectory(export)
 add_subdirectory(tool)
@@ -18,4 +19,4 @@ add_subdirectory(tool)
 # Every room of the pipeline, for the tests and benchmarks that reach into several of them.
 add_library(fvss_pipeline INTERFACE)
 target_link_libraries(fvss_pipeline INTERFACE fvss_pipeline_common fvss_ingest fvss_plan fvss_mesh fvss_texture
-  fvss_model fvss_culture fvss_visual fvss_assembly fvss_check fvss_export)
+  fvss_model fvss_culture fvss_visual fvss_assembly fvss_truth fvss_check fvss_export)

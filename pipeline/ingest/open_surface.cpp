@@ -107,6 +107,20 @@ Result<SurfaceInfo> describe_surface(const Region& region, const Prepared& p) {
     if (!sha) return Error{sha.error()};
     info.sources.push_back({sp.georef.path, *sha, sp.georef.driver});
   }
+  info.posts_between_samples = region.posts_between_samples;
+  if (region.sample_lattice_m > 0) {
+    // The data box runs from the outermost pixel centres (its footprint runs to their corners):
+    // the posts beyond would only repeat the edge.
+    const double s = region.sample_lattice_m;
+    info.sample_lattice_m = s;
+    info.native_spacing_m = s;
+    info.data_min_x_m = std::ceil((info.data_min_x_m + 0.25 * s) / s) * s;
+    info.data_min_y_m = std::ceil((info.data_min_y_m + 0.25 * s) / s) * s;
+    info.data_max_x_m = std::floor((info.data_max_x_m - 0.25 * s) / s) * s;
+    info.data_max_y_m = std::floor((info.data_max_y_m - 0.25 * s) / s) * s;
+    if (!(info.data_max_x_m > info.data_min_x_m && info.data_max_y_m > info.data_min_y_m))
+      return Error{"the region holds fewer than 2 x 2 of the source's samples"};
+  }
   return info;
 }
 

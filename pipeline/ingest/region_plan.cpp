@@ -119,9 +119,19 @@ Result<FrameBox> sources_geographic_extent(const std::vector<SourceGeoref>& sour
   return all;
 }
 
-Result<formats::Frame> frame_for(const SurfaceOptions& options, double lat, double lon) {
-  if (!options.frame.empty()) return frame_from_user(options.frame);
-  return local_tmerc_frame(lat, lon);
+// The user's frame, else the source's own projection when posts can fall on its samples,
+// else the local transverse Mercator at (lat, lon).
+Status choose_frame(const SurfaceOptions& options, const std::vector<SourceGeoref>& sources, CrsTransforms& transforms,
+                    double lat, double lon, Region& r) {
+  if (auto aligned = aligned_frame(sources, options, transforms, &r.posts_between_samples)) {
+    r.frame = aligned->frame;
+    r.sample_lattice_m = aligned->spacing_m;
+    return Ok{};
+  }
+  auto f = options.frame.empty() ? Result<formats::Frame>(local_tmerc_frame(lat, lon)) : frame_from_user(options.frame);
+  if (!f) return f.take_error();
+  r.frame = *f;
+  return Ok{};
 }
 
 Status finish_region(Region& r, CrsTransforms& transforms) {
@@ -136,7 +146,8 @@ Status finish_region(Region& r, CrsTransforms& transforms) {
   return Ok{};
 }
 
-Result<Region> region_from_bounds(const SurfaceOptions& options, const RegionBounds& b, CrsTransforms& transforms) {
+Result<Region> region_from_bounds(const SurfaceOptions& options, const RegionBounds& b,
+                                  const std::vector<SourceGeoref>& sources, CrsTransforms& transforms) {
   Region r;
   const FrameBox given{b.min_x, b.min_y, b.max_x, b.max_y};
   if (b.crs == "frame") {
@@ -145,6 +156,7 @@ Result<Region> region_from_bounds(const SurfaceOptions& options, const RegionBou
     if (!f) return f.take_error();
     r.frame = *f;
     r.box = given;
+    r.posts_between_samples = "the frame was given with --frame";
   } else {
     auto bsrs = srs_from_user(b.crs, "--bounds-crs");
     if (!bsrs) return bsrs.take_error();
@@ -154,9 +166,10 @@ Result<Region> region_from_bounds(const SurfaceOptions& options, const RegionBou
       if (!t) return t.take_error();
       geo_box = *t;
     }
-    auto f = frame_for(options, 0.5 * (geo_box.min_y + geo_box.max_y), 0.5 * (geo_box.min_x + geo_box.max_x));
-    if (!f) return f.take_error();
-    r.frame = *f;
+    if (Status st = choose_frame(options, sources, transforms, 0.5 * (geo_box.min_y + geo_box.max_y),
+                                 0.5 * (geo_box.min_x + geo_box.max_x), r);
+        !st)
+      return st.take_error();
     auto fs = frame_srs(r.frame);
     if (!fs) return fs.take_error();
     auto box = transform_box(transforms, *bsrs, *fs, given, "--bounds");
@@ -174,13 +187,14 @@ Result<Region> region_from_bounds(const SurfaceOptions& options, const RegionBou
 
 Result<Region> choose_region(const SurfaceOptions& options, const std::vector<SourceGeoref>& sources,
                              CrsTransforms& transforms) {
-  if (options.bounds) return region_from_bounds(options, *options.bounds, transforms);
+  if (options.bounds) return region_from_bounds(options, *options.bounds, sources, transforms);
   auto extent = sources_geographic_extent(sources, transforms);
   if (!extent) return extent.take_error();
   Region r;
-  auto f = frame_for(options, 0.5 * (extent->min_y + extent->max_y), 0.5 * (extent->min_x + extent->max_x));
-  if (!f) return f.take_error();
-  r.frame = *f;
+  if (Status st = choose_frame(options, sources, transforms, 0.5 * (extent->min_y + extent->max_y),
+                               0.5 * (extent->min_x + extent->max_x), r);
+      !st)
+    return st.take_error();
   auto fs = frame_srs(r.frame);
   if (!fs) return fs.take_error();
   r.frame_srs = *fs;

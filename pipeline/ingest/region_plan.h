@@ -9,6 +9,7 @@
 #include <ogr_spatialref.h>
 
 #include "formats/manifest.h"
+#include "pipeline/ingest/aligned_frame.h"
 #include "pipeline/ingest/open_surface.h"
 #include "pipeline/ingest/source_sampler.h"
 
@@ -26,6 +27,10 @@ struct Region {
   FrameBox box;                // the region in the frame
   double centre_lon_deg = 0;   // of the box's centre
   double centre_lat_deg = 0;
+  // > 0: the frame's points (i, j) * sample_lattice_m are the source's samples (aligned_frame.h);
+  // otherwise why posts fall between the samples.
+  double sample_lattice_m = 0;
+  std::string posts_between_samples;
 };
 
 Result<Region> choose_region(const SurfaceOptions& options, const std::vector<SourceGeoref>& sources,

@@ -99,7 +99,10 @@ Result<QuadtreePlan> make_plan(const SurfaceInfo& surface, const PlanOptions& op
   const double height_m = surface.data_max_y_m - surface.data_min_y_m;
   if (!std::isfinite(width_m) || !std::isfinite(height_m) || width_m <= 0 || height_m <= 0)
     return Error{"the data has no area in the frame (" + metres(width_m) + " x " + metres(height_m) + ")"};
-  plan.spacing_m = options.spacing_m ? *options.spacing_m : default_spacing_m(surface.native_spacing_m, width_m, height_m);
+  // Posts on the source's samples keep its spacing exactly (aligned_frame.h); no rounding or fitting.
+  plan.spacing_m = options.spacing_m              ? *options.spacing_m
+                   : surface.sample_lattice_m > 0 ? surface.sample_lattice_m
+                                                  : default_spacing_m(surface.native_spacing_m, width_m, height_m);
   if (!finite_positive(plan.spacing_m))
     return Error{"post spacing must be positive, got " + metres(plan.spacing_m)};
   plan.finest_error_m = options.max_error_m.value_or(plan.spacing_m * kDefaultErrorPerSpacing);

@@ -44,6 +44,11 @@ struct SurfaceInfo {
   // posts closer than native_spacing_m then still meet new relief down to this spacing.
   double detail_spacing_m = 0;
   std::vector<formats::SourceInfo> sources;
+  // > 0: the frame's points (i, j) * sample_lattice_m are the source's own samples, and the
+  // data box's corners are among them (pipeline/ingest/aligned_frame.h); otherwise the reason
+  // posts fall between the samples.
+  double sample_lattice_m = 0;
+  std::string posts_between_samples;
 };
 
 // Thread-safe: the build samples windows from several worker threads at once. Memory of a

@@ -129,6 +129,14 @@ int run_build(const BuildCli& cli) {
               static_cast<long long>(report->tiles_kept), static_cast<unsigned long long>(triangles),
               static_cast<double>(bytes) / (1 << 20), report->manifest.levels.back().error_budget_m, seconds,
               static_cast<double>(report->source_samples) / seconds / 1e6);
+  // Whether the bound the tiles record is a bound on the user's samples (aligned_frame.h).
+  const double spacing = report->manifest.levels.back().post_spacing_m;
+  if (info.sample_lattice_m > 0 && spacing == info.sample_lattice_m)
+    std::printf("posts on the source's samples: the recorded errors are against them\n");
+  else
+    std::printf("posts between the source's samples (%s): the recorded errors are against the resampled posts; "
+                "fvss-db check --source measures the samples\n",
+                info.sample_lattice_m > 0 ? "--spacing differs from the source's" : info.posts_between_samples.c_str());
   return 0;
 }
 

@@ -1,6 +1,13 @@
-// fvss-db check DB [--source INPUT...]: proves the database sound, or lists its first failures.
-// With sources, they are opened in the database's own frame and cropped to its data extent
-// (both from the manifest), so the re-measured samples are the ones the build used.
+// fvss-db check DB [--source INPUT... [--against samples|posts|both]]: proves the database
+// sound, or lists its first failures. With sources, every tile is measured against what the
+// database promises (DESIGN.md, "Error"):
+//  - samples (the default): the sources' own samples, each at its position transformed into
+//    the frame, read from the files (pipeline/truth); a tile farther from one than its level's
+//    budget fails the check. A database with synthetic detail departs from them by design: the
+//    figures are shown, not held to the budget.
+//  - posts: the error the build recorded, re-measured against the sources resampled afresh on
+//    the database's finest posts (in the database's own frame and data extent, from the
+//    manifest), so the re-measured posts are the ones the build meshed.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -10,6 +17,7 @@
 #include "pipeline/check/db_check.h"
 #include "pipeline/ingest/open_surface.h"
 #include "pipeline/tool/commands.h"
+#include "pipeline/tool/source_truth_cli.h"
 
 namespace fvss::pipeline::tool {
 namespace {
@@ -20,6 +28,9 @@ struct CheckCli {
   std::size_t max_failures = 20;
   int threads = 0;
   bool quiet = false;
+  std::string against = "samples";
+  bool posts() const { return against != "samples"; }
+  bool samples() const { return against != "posts"; }
 };
 
 int fail(const std::string& message) {
@@ -37,9 +48,28 @@ Result<std::unique_ptr<ElevationSurface>> open_sources(const CheckCli& cli) {
   return open_surface(o);
 }
 
+// The source-sample measurement: its table on stdout, its failures on stderr; false when a
+// tile breaks its budget (or the sources cannot be read).
+bool check_against_samples(const CheckCli& cli, std::uint64_t* failures, bool* held) {
+  auto db = formats::Database::open(cli.database);
+  if (!db) return fail(db.error()), false;
+  auto report = measure_source_truth(*db, {cli.sources.inputs, cli.sources.source_crs, cli.threads, !cli.quiet, cli.max_failures});
+  if (!report) return fail(report.error()), false;
+  print_source_truth(*report);
+  if (db->manifest().synthetic_detail) {
+    std::printf("synthetic detail: the surface departs from the source samples by design; not held to the budgets\n");
+    *held = false;
+    return true;
+  }
+  *held = true;
+  for (const auto& line : source_truth_failures(*report)) std::fprintf(stderr, "fvss-db: check: %s\n", line.c_str());
+  *failures = report->tiles_over_count + (report->unplaced ? 1 : 0);
+  return *failures == 0;
+}
+
 int run_check(const CheckCli& cli) {
   std::unique_ptr<ElevationSurface> surface;
-  if (!cli.sources.inputs.empty()) {
+  if (!cli.sources.inputs.empty() && cli.posts()) {
     auto opened = open_sources(cli);
     if (!opened) return fail(opened.error());
     surface = std::move(*opened);
@@ -56,6 +86,15 @@ int run_check(const CheckCli& cli) {
     return fail(cli.database + ": " + std::to_string(report->failure_count) + " failures (the first " +
                 std::to_string(report->failures.size()) + " listed above)");
   }
+  bool held_to_samples = false;
+  if (!cli.sources.inputs.empty() && cli.samples()) {
+    std::uint64_t over = 0;
+    if (!check_against_samples(cli, &over, &held_to_samples)) {
+      if (over == 0) return 1;
+      return fail(cli.database + ": " + std::to_string(over) +
+                  " tiles break their error budget against the source samples (the first listed above)");
+    }
+  }
   std::printf("%s: sound: %llu tiles decode with valid checksums and references, %llu shared borders identical, "
               "skirts present",
               cli.database.c_str(), static_cast<unsigned long long>(report->tiles_checked),
@@ -63,6 +102,7 @@ int run_check(const CheckCli& cli) {
   if (surface)
     std::printf(", %llu tiles re-measured against the sources within their recorded error",
                 static_cast<unsigned long long>(report->tiles_remeasured));
+  if (held_to_samples) std::printf(", every tile within its budget of the source samples");
   std::printf("\n");
   return 0;
 }
@@ -79,6 +119,9 @@ void add_check_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--detail-spacing", cli->sources.detail.spacing_m, "As given to build");
   cmd->add_option("--seed", cli->sources.detail.seed, "As given to build");
   cmd->add_option("--roughness", cli->sources.detail.roughness, "As given to build");
+  cmd->add_option("--against", cli->against,
+                  "With --source: measure against the source samples (default), the resampled posts, or both")
+      ->check(CLI::IsMember({"samples", "posts", "both"}));
   cmd->add_option("--max-failures", cli->max_failures, "Failures listed at most (default 20)");
   cmd->add_option("--threads", cli->threads, "Worker threads (default: one per core)");
   cmd->add_flag("-q,--quiet", cli->quiet, "No progress on stderr");

@@ -162,3 +162,21 @@ TEST(ManifestIo, NumbersBeyondDoubleAreAnError) {
   EXPECT_EQ(error.rfind("manifest.json is not JSON: ", 0), 0u) << error;
   EXPECT_NE(error.find("number overflow"), std::string::npos) << error;
 }
+
+// A frame that is a source's own projection carries its fit to the local transverse Mercator
+// (formats/manifest.h); a local frame's manifest does not write the fields at all.
+TEST(ManifestIo, AlignedFrameFitRoundTripsAndIsChecked) {
+  Manifest manifest = sample_manifest();
+  EXPECT_EQ(write_manifest_json(manifest).find("grid_rotation_deg"), std::string::npos);
+  manifest.frame.grid_rotation_deg = -0.5855592435596262;
+  manifest.frame.grid_scale = 1.0003542546971171;
+  const auto parsed = parse_manifest_json(write_manifest_json(manifest));
+  ASSERT_TRUE(parsed.ok()) << parsed.error();
+  EXPECT_EQ(parsed->frame.grid_rotation_deg, manifest.frame.grid_rotation_deg);
+  EXPECT_EQ(parsed->frame.grid_scale, manifest.frame.grid_scale);
+  auto json = nlohmann::json::parse(write_manifest_json(manifest));
+  json["frame"]["grid_scale"] = 2.0;
+  const auto bad = parse_manifest_json(json.dump());
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error(), "manifest field frame.grid_scale is outside 0.9..1.1");
+}

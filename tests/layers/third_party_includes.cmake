@@ -11,6 +11,7 @@ set(rules
   "pipeline/assembly|osg|osgDB|osgUtil|osgViewer|osgGA|osgText|assimp|CGAL|CLI|gdal|ogr|cpl_"
   "pipeline/check|osg|osgDB|osgUtil|osgViewer|osgGA|osgText|assimp|CGAL|CLI|gdal|ogr|cpl_"
   "pipeline/ingest|osg|osgDB|osgUtil|osgViewer|osgGA|osgText|assimp|CGAL|CLI"
+  "pipeline/truth|osg|osgDB|osgUtil|osgViewer|osgGA|osgText|assimp|CGAL|CLI"
   "pipeline/texture|osg|osgDB|osgUtil|osgViewer|osgGA|osgText|assimp|CGAL|CLI"
   "pipeline/culture|osg|osgDB|osgUtil|osgViewer|osgGA|osgText|assimp|CGAL|CLI"
   "pipeline/visual|osg|osgDB|osgUtil|osgViewer|osgGA|osgText|assimp|CGAL|CLI"

@@ -26,10 +26,12 @@ namespace {
 namespace fs = std::filesystem;
 constexpr const char* kShenyang = "dem/shenyang/etopo5_shenyang_40-44N_120-126E";
 
+// `frame` empty: the build's own choice (a projected source's own projection, else a local one).
 std::unique_ptr<fvss::pipeline::ElevationSurface> surface_of(const std::vector<std::string>& inputs,
-                                                             const std::string& bounds) {
+                                                             const std::string& bounds, const std::string& frame = "") {
   SurfaceOptions o;
   o.inputs = inputs;
+  o.frame = frame;
   o.bounds = fvss::pipeline::parse_bounds(bounds, "").value();
   auto s = open_surface(o);
   EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error());
@@ -121,7 +123,8 @@ TEST(Convert, UtmToDtedLevel2KeepsTheSurface) {
   auto r = run_process(FVSS_DB_EXE, {"convert", dem.string(), out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string region = "-122.24,46.14,-122.14,46.24";
-  auto a = surface_of({dem.string()}, region), b = surface_of({out}, region);
+  // One frame for both, so the same posts are compared.
+  auto a = surface_of({dem.string()}, region, "46.19,-122.19"), b = surface_of({out}, region, "46.19,-122.19");
   ASSERT_TRUE(a && b);
   const auto& i = a->info();
   auto ga = a->sample({i.data_min_x_m, i.data_min_y_m, 20.0, 300, 400});

@@ -36,10 +36,15 @@ fvss::formats::Manifest read_manifest(const fs::path& db) {
   return m ? *m : fvss::formats::Manifest{};
 }
 
-// Builds, then checks with the sources; asserts both succeed and every level holds its budget.
-// The database's manifest goes to `manifest` when given.
+// What check --source holds a database to: the sources' own samples (where the build puts its
+// posts on them, pipeline/ingest/aligned_frame.h), or the sources resampled on the posts (where
+// it cannot yet: geographic grids, mosaics, turned grids, synthetic detail).
+enum class Against { kSamples, kPosts };
+
+// Builds, then checks with the sources; asserts both succeed and every level holds its budget
+// against what `against` names. The database's manifest goes to `manifest` when given.
 void build_and_check(const std::string& name, const std::vector<std::string>& inputs, const std::vector<std::string>& options,
-                     fvss::formats::Manifest* manifest = nullptr) {
+                     fvss::formats::Manifest* manifest = nullptr, Against against = Against::kPosts) {
   const fs::path dir = fvss::test::scratch_dir("cli_" + name) / "db";
   std::vector<std::string> args{"build"};
   args.insert(args.end(), inputs.begin(), inputs.end());
@@ -49,7 +54,8 @@ void build_and_check(const std::string& name, const std::vector<std::string>& in
   ASSERT_EQ(built.exit_code, 0) << built.err;
   ASSERT_TRUE(fs::exists(dir / "manifest.json"));
 
-  std::vector<std::string> check{"check", dir.string(), "-q"};
+  std::vector<std::string> check{"check", dir.string(), "-q", "--against",
+                                 against == Against::kSamples ? "samples" : "posts"};
   for (const auto& in : inputs) check.insert(check.end(), {"--source", in});
   // The options that describe the sources, as given to build.
   for (std::size_t k = 0; k < options.size(); ++k) {
@@ -59,7 +65,10 @@ void build_and_check(const std::string& name, const std::vector<std::string>& in
   }
   const auto checked = run_process(kDb, check);
   EXPECT_EQ(checked.exit_code, 0) << checked.err;
-  EXPECT_NE(checked.out.find("re-measured against the sources within their recorded error"), std::string::npos) << checked.out;
+  EXPECT_NE(checked.out.find(against == Against::kSamples ? "every tile within its budget of the source samples"
+                                                         : "re-measured against the sources within their recorded error"),
+            std::string::npos)
+      << checked.out;
 
   const auto info = run_process(kDb, {"info", dir.string()});
   ASSERT_EQ(info.exit_code, 0) << info.err;
@@ -71,11 +80,55 @@ void build_and_check(const std::string& name, const std::vector<std::string>& in
 TEST(DbCli, SaintHelensUsgsDem) {
   FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
   fvss::formats::Manifest m;
-  build_and_check("sainthelens", {dem.string()}, {"--max-error", "2"}, &m);
-  // The source's 30 m posts, not the 30.012 m that UTM's scale factor makes of them in the
-  // local frame; 327 x 468 posts need 2 levels of 256 intervals, not 3.
+  build_and_check("sainthelens", {dem.string()}, {"--max-error", "2"}, &m, Against::kSamples);
+  // The source's own 30 m posts in its own projection, shifted; 327 x 468 posts need 2 levels
+  // of 256 intervals, not 3.
   ASSERT_EQ(m.levels.size(), 2u);
   EXPECT_EQ(m.levels.back().post_spacing_m, 30.0);
+  EXPECT_NE(m.frame.proj_definition.find("+datum=NAD27"), std::string::npos) << m.frame.proj_definition;
+  EXPECT_NEAR(m.frame.grid_rotation_deg, -0.586, 0.01) << "UTM zone 10's grid against true north there";
+}
+
+// The error bound is against the user's samples: St Helens in a local transverse Mercator
+// (the rule before posts were put on the samples: posts 0.6 degrees turned against the UTM
+// grid, each a blend of four samples) is within its budget of the resampled posts, but a
+// 2125 m crest between neighbours at 2087 and 2084 m is 21 m above its surface, and check
+// --source refuses it, naming the tile and the sample.
+TEST(DbCli, CheckRefusesADatabaseInBoundOfItsPostsButNotOfItsSamples) {
+  FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
+  const fs::path dir = fvss::test::scratch_dir("cli_posts_not_samples") / "db";
+  const auto built = run_process(kDb, {"build", dem.string(), "-o", dir.string(), "-q", "--max-error", "1", "--frame",
+                                       "46.187,-122.189"});
+  ASSERT_EQ(built.exit_code, 0) << built.err;
+  EXPECT_NE(built.out.find("posts between the source's samples (the frame was given with --frame)"), std::string::npos)
+      << built.out;
+  const auto posts = run_process(kDb, {"check", dir.string(), "-q", "--source", dem.string(), "--against", "posts"});
+  EXPECT_EQ(posts.exit_code, 0) << posts.err;
+  const auto samples = run_process(kDb, {"check", dir.string(), "-q", "--source", dem.string()});
+  EXPECT_NE(samples.exit_code, 0);
+  EXPECT_NE(samples.err.find("tiles break their error budget against the source samples"), std::string::npos) << samples.err;
+  EXPECT_NE(samples.err.find("sample 2125.000 m"), std::string::npos) << samples.err;
+}
+
+// Single-sample spikes and pits (80 m over gentle hills) in a projected source: the posts are
+// its samples, so the mesher meets each one, and every sample is within the budget at every
+// level (check --source measures them from the file).
+TEST(DbCli, SingleSampleSpikesAndPitsAreMetWithinBudget) {
+  const fs::path dir = fvss::test::scratch_dir("cli_spikes_source");
+  fvss::test::RasterSpec spec;
+  spec.width = spec.height = 400;
+  spec.geotransform = {500000.0, 30.0, 0.0, 4600000.0, 0.0, -30.0};
+  fvss::test::write_raster((dir / "spikes.tif").string(), spec, [](int c, int r) {
+    const double ground = 300.0 + 20.0 * std::sin(c * 0.03) * std::cos(r * 0.02);
+    if (c % 37 == 11 && r % 41 == 7) return ground + 80.0;
+    if (c % 43 == 29 && r % 31 == 13) return ground - 80.0;
+    return ground;
+  });
+  fvss::formats::Manifest m;
+  build_and_check("spikes", {(dir / "spikes.tif").string()}, {"--max-error", "0.5"}, &m, Against::kSamples);
+  const fs::path db = fs::path(FVSS_TEST_SCRATCH_DIR) / "cli_spikes" / "db";
+  const auto checked = run_process(kDb, {"check", db.string(), "-q", "--source", (dir / "spikes.tif").string()});
+  EXPECT_NE(checked.out.find("void pixels (filled, not samples): 0"), std::string::npos) << checked.out;
 }
 
 TEST(DbCli, ShenyangHfaAndUsgsDemCrops) {
@@ -96,7 +149,7 @@ TEST(DbCli, GeoTiffs) {
   FVSS_SHARED_FILE_OR_SKIP(olinda, "dem/geotiff/olinda_dem_utm25s.tif");
   build_and_check("elev16", {elev.string()}, {"--max-error", "8"});
   build_and_check("luxembourg", {lux.string()}, {});
-  build_and_check("olinda", {olinda.string()}, {"--max-error", "0.5"});
+  build_and_check("olinda", {olinda.string()}, {"--max-error", "0.5"}, nullptr, Against::kSamples);
 }
 
 TEST(DbCli, Etopo5ShenyangRegionWithExplicitCrs) {

@@ -1,0 +1,31 @@
+// What check and info say about a database against its sources' own samples
+// (pipeline/truth): the per-level table, and the tiles that break their budget.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "formats/database.h"
+#include "formats/result.h"
+#include "pipeline/truth/source_error.h"
+
+namespace fvss::pipeline::tool {
+
+struct SourceTruthCli {
+  std::vector<std::string> inputs;
+  std::string source_crs;
+  int threads = 0;
+  bool progress = false;
+  std::size_t max_listed = 20;
+};
+
+// Opens the sources in the database's frame and measures every tile against their samples.
+Result<truth::TruthReport> measure_source_truth(const formats::Database& db, const SourceTruthCli& cli);
+
+// The per-level table on stdout.
+void print_source_truth(const truth::TruthReport& report);
+
+// One line per listed tile over its budget (for stderr).
+std::vector<std::string> source_truth_failures(const truth::TruthReport& report);
+
+}  // namespace fvss::pipeline::tool

@@ -1,0 +1,272 @@
+#include "pipeline/truth/source_points.h"
+
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+
+#include "pipeline/ingest/crs_transforms.h"
+#include "pipeline/ingest/gdal_session.h"
+#include "pipeline/ingest/local_frame.h"
+#include "pipeline/ingest/source_files.h"
+#include "pipeline/ingest/source_georef.h"
+#include "pipeline/ingest/vertical_units.h"
+
+namespace fvss::pipeline::truth {
+namespace {
+
+// Spacings within this ratio count as equal, and the order given decides (open_surface.h).
+const double kSameSpacing = std::exp2(1.0 / 40.0);
+// Rows of a source window read at once: bounds memory whatever the window's size.
+constexpr int kStripRows = 128;
+// Points per frame-rectangle side transformed into a source's CRS to find its pixel window.
+constexpr int kEdgePoints = 16;
+
+using Transform = std::unique_ptr<OGRCoordinateTransformation>;
+
+// One thread's way into a source: GDAL datasets and OGR transformations are not thread-safe.
+struct Handle {
+  DatasetPtr dataset;
+  Transform to_frame, from_frame;
+};
+
+struct PixelWindow {
+  int c0 = 0, r0 = 0, c1 = 0, r1 = 0;  // half-open
+  bool empty() const { return c1 <= c0 || r1 <= r0; }
+};
+
+}  // namespace
+
+struct SourcePoints::Source {
+  SourceGeoref georef;
+  OGRSpatialReference srs;
+  OGRSpatialReference frame;
+  double spacing_m = 0;
+  double inverse[6] = {};  // source coordinates -> pixel
+  double lon_centre_deg = 0;
+
+  std::mutex mutex;
+  CrsTransforms transforms;  // guarded by mutex
+  std::vector<std::unique_ptr<Handle>> idle;
+
+  Result<std::unique_ptr<Handle>> take() {
+    std::lock_guard lock(mutex);
+    if (!idle.empty()) {
+      auto h = std::move(idle.back());
+      idle.pop_back();
+      return h;
+    }
+    auto h = std::make_unique<Handle>();
+    auto ds = open_raster(georef.path);
+    if (!ds) return ds.take_error();
+    h->dataset = std::move(*ds);
+    auto to = transforms.between(srs, frame);
+    auto from = transforms.between(frame, srs);
+    if (!to || !from) return Error{georef.path + ": no transformation between its CRS and the database frame"};
+    h->to_frame = std::move(*to);
+    h->from_frame = std::move(*from);
+    return h;
+  }
+  void give_back(std::unique_ptr<Handle> h) {
+    std::lock_guard lock(mutex);
+    idle.push_back(std::move(h));
+  }
+
+  bool is_void(double raw) const {
+    if (georef.nodata && (raw == *georef.nodata || (std::isnan(raw) && std::isnan(*georef.nodata)))) return true;
+    return !plausible_height(georef.to_metres(raw));
+  }
+
+  // The pixel window whose centres may fall in `rect` (one pixel of margin), clipped.
+  PixelWindow window_of(Handle& h, const FrameRect& rect) const {
+    std::vector<double> xs, ys;
+    for (int side = 0; side < 4; ++side)
+      for (int i = 0; i <= kEdgePoints; ++i) {
+        const double t = static_cast<double>(i) / kEdgePoints;
+        const double w = rect.max_x_m - rect.min_x_m, d = rect.max_y_m - rect.min_y_m;
+        const double x[4] = {rect.min_x_m + t * w, rect.max_x_m, rect.max_x_m - t * w, rect.min_x_m};
+        const double y[4] = {rect.min_y_m, rect.min_y_m + t * d, rect.max_y_m, rect.max_y_m - t * d};
+        xs.push_back(x[side]);
+        ys.push_back(y[side]);
+      }
+    std::vector<int> ok(xs.size(), 0);
+    h.from_frame->Transform(static_cast<int>(xs.size()), xs.data(), ys.data(), nullptr, ok.data());
+    double c_lo = INFINITY, c_hi = -INFINITY, r_lo = INFINITY, r_hi = -INFINITY;
+    for (std::size_t k = 0; k < xs.size(); ++k) {
+      if (!ok[k] || !std::isfinite(xs[k]) || !std::isfinite(ys[k])) continue;
+      double x = xs[k];
+      if (georef.geographic) x -= 360.0 * std::round((x - lon_centre_deg) / 360.0);
+      const double c = inverse[0] + x * inverse[1] + ys[k] * inverse[2];
+      const double r = inverse[3] + x * inverse[4] + ys[k] * inverse[5];
+      c_lo = std::min(c_lo, c), c_hi = std::max(c_hi, c), r_lo = std::min(r_lo, r), r_hi = std::max(r_hi, r);
+    }
+    if (!std::isfinite(c_lo)) return {};
+    const auto clip = [](double v, int n) { return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(n))); };
+    return {clip(std::floor(c_lo) - 1, georef.width_px), clip(std::floor(r_lo) - 1, georef.height_px),
+            clip(std::ceil(c_hi) + 1, georef.width_px), clip(std::ceil(r_hi) + 1, georef.height_px)};
+  }
+
+  Status read_rows(Handle& h, const PixelWindow& w, std::vector<double>& raw) const {
+    const int cols = w.c1 - w.c0, rows = w.r1 - w.r0;
+    raw.resize(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows));
+    GDALRasterBand* band = h.dataset->GetRasterBand(1);
+    if (band->RasterIO(GF_Read, w.c0, w.r0, cols, rows, raw.data(), cols, rows, GDT_Float64, 0, 0) != CE_None)
+      return Error{georef.path + ": reading pixels failed (" + take_gdal_error() + ")"};
+    return Ok{};
+  }
+
+  // Per point of points[first..], 1 where this source has a real sample at the nearest pixel.
+  Result<std::vector<char>> covered_at(const std::vector<SourcePoint>& points, std::size_t first) {
+    auto taken = take();
+    if (!taken) return taken.take_error();
+    std::unique_ptr<Handle> h = std::move(*taken);
+    const std::size_t n = points.size() - first;
+    std::vector<double> xs(n), ys(n);
+    std::vector<int> ok(n, 0);
+    for (std::size_t k = 0; k < n; ++k) xs[k] = points[first + k].x_m, ys[k] = points[first + k].y_m;
+    h->from_frame->Transform(static_cast<int>(n), xs.data(), ys.data(), nullptr, ok.data());
+    std::vector<long long> cs(n, -1), rs(n, -1);
+    PixelWindow w{georef.width_px, georef.height_px, 0, 0};
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!ok[k]) continue;
+      double x = xs[k];
+      if (georef.geographic) x -= 360.0 * std::round((x - lon_centre_deg) / 360.0);
+      const double c = std::floor(inverse[0] + x * inverse[1] + ys[k] * inverse[2]);
+      const double r = std::floor(inverse[3] + x * inverse[4] + ys[k] * inverse[5]);
+      if (!(c >= 0 && r >= 0 && c < georef.width_px && r < georef.height_px)) continue;
+      cs[k] = static_cast<long long>(c), rs[k] = static_cast<long long>(r);
+      w = {std::min(w.c0, static_cast<int>(c)), std::min(w.r0, static_cast<int>(r)), std::max(w.c1, static_cast<int>(c) + 1),
+           std::max(w.r1, static_cast<int>(r) + 1)};
+    }
+    std::vector<char> covered(n, 0);
+    std::vector<double> raw;
+    // One window around every point this source holds; the caller's strips keep it small.
+    if (!w.empty()) {
+      if (Status st = read_rows(*h, w, raw); !st) {
+        give_back(std::move(h));
+        return st.take_error();
+      }
+      const std::size_t cols = static_cast<std::size_t>(w.c1 - w.c0);
+      for (std::size_t k = 0; k < n; ++k)
+        if (cs[k] >= 0) covered[k] = !is_void(raw[static_cast<std::size_t>(rs[k] - w.r0) * cols + static_cast<std::size_t>(cs[k] - w.c0)]);
+    }
+    give_back(std::move(h));
+    return covered;
+  }
+
+  // Pixel centre (column, row) in the source's CRS.
+  void centre(double c, double r, double* x, double* y) const {
+    const auto& gt = georef.geotransform;
+    *x = gt[0] + (c + 0.5) * gt[1] + (r + 0.5) * gt[2];
+    *y = gt[3] + (c + 0.5) * gt[4] + (r + 0.5) * gt[5];
+  }
+};
+
+SourcePoints::SourcePoints() = default;
+SourcePoints::~SourcePoints() = default;
+std::size_t SourcePoints::source_count() const { return sources_.size(); }
+
+namespace {
+
+// Square root of a pixel's area in the frame, at the raster's centre.
+double frame_pixel_size_m(const SourceGeoref& g, OGRCoordinateTransformation& to_frame) {
+  const auto& gt = g.geotransform;
+  const double c = 0.5 * g.width_px, r = 0.5 * g.height_px;
+  double xs[3] = {gt[0] + c * gt[1] + r * gt[2], gt[0] + (c + 1) * gt[1] + r * gt[2], gt[0] + c * gt[1] + (r + 1) * gt[2]};
+  double ys[3] = {gt[3] + c * gt[4] + r * gt[5], gt[3] + (c + 1) * gt[4] + r * gt[5], gt[3] + c * gt[4] + (r + 1) * gt[5]};
+  if (!to_frame.Transform(3, xs, ys)) return 0;
+  const double area = std::abs((xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]));
+  return std::sqrt(area);
+}
+
+}  // namespace
+
+Result<std::unique_ptr<SourcePoints>> SourcePoints::open(const SourcePointsOptions& options, const formats::Frame& frame) {
+  auto files = expand_inputs(options.inputs);
+  if (!files) return files.take_error();
+  auto frame_srs = srs_from_user(frame.proj_definition, "the database frame");
+  if (!frame_srs) return frame_srs.take_error();
+  std::unique_ptr<SourcePoints> out(new SourcePoints());
+  for (const std::string& path : *files) {
+    auto ds = open_raster(path);
+    if (!ds) return ds.take_error();
+    auto georef = describe_source(**ds, path, options.source_crs);
+    if (!georef) return georef.take_error();
+    auto s = std::make_unique<Source>();
+    s->georef = std::move(*georef);
+    if (s->srs.importFromWkt(s->georef.crs_wkt.c_str()) != OGRERR_NONE) return Error{path + ": unreadable coordinate system"};
+    s->srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    s->frame = *frame_srs;
+    if (!GDALInvGeoTransform(s->georef.geotransform.data(), s->inverse))
+      return Error{path + ": the file's geotransform cannot be inverted"};
+    const auto& gt = s->georef.geotransform;
+    s->lon_centre_deg = gt[0] + 0.5 * s->georef.width_px * gt[1] + 0.5 * s->georef.height_px * gt[2];
+    auto h = s->take();
+    if (!h) return h.take_error();
+    s->spacing_m = frame_pixel_size_m(s->georef, *(*h)->to_frame);
+    if (!(s->spacing_m > 0)) return Error{path + ": its pixels have no size in the database frame"};
+    s->give_back(std::move(*h));
+    out->sources_.push_back(std::move(s));
+  }
+  if (out->sources_.empty()) return Error{"no source files to measure against"};
+  // Mosaic priority: finest first; spacings within kSameSpacing keep the order given.
+  std::stable_sort(out->sources_.begin(), out->sources_.end(), [](const auto& a, const auto& b) {
+    return a->spacing_m * kSameSpacing < b->spacing_m;
+  });
+  return out;
+}
+
+Result<PointsInRect> SourcePoints::in_rect(const FrameRect& rect) const {
+  PointsInRect out;
+  for (std::size_t s = 0; s < sources_.size(); ++s) {
+    Source& src = *sources_[s];
+    auto taken = src.take();
+    if (!taken) return taken.take_error();
+    std::unique_ptr<Handle> h = std::move(*taken);
+    const PixelWindow window = src.window_of(*h, rect);
+    std::vector<double> raw, xs, ys;
+    std::vector<int> ok;
+    for (int r0 = window.r0; !window.empty() && r0 < window.r1; r0 += kStripRows) {
+      const PixelWindow strip{window.c0, r0, window.c1, std::min(window.r1, r0 + kStripRows)};
+      if (Status st = src.read_rows(*h, strip, raw); !st) {
+        src.give_back(std::move(h));
+        return st.take_error();
+      }
+      const int cols = strip.c1 - strip.c0;
+      xs.resize(raw.size());
+      ys.resize(raw.size());
+      ok.assign(raw.size(), 0);
+      for (std::size_t k = 0; k < raw.size(); ++k)
+        src.centre(strip.c0 + static_cast<double>(k % cols), strip.r0 + static_cast<double>(k / cols), &xs[k], &ys[k]);
+      h->to_frame->Transform(static_cast<int>(raw.size()), xs.data(), ys.data(), nullptr, ok.data());
+      const std::size_t first = out.points.size();
+      for (std::size_t k = 0; k < raw.size(); ++k) {
+        if (!ok[k] || !rect.contains(xs[k], ys[k])) continue;
+        if (src.is_void(raw[k])) {
+          ++out.voids;
+          continue;
+        }
+        out.points.push_back({xs[k], ys[k], src.georef.to_metres(raw[k])});
+      }
+      // Samples a winning source has real data at are that source's, not this one's.
+      for (std::size_t w = 0; w < s && first < out.points.size(); ++w) {
+        auto mask = sources_[w]->covered_at(out.points, first);
+        if (!mask) {
+          src.give_back(std::move(h));
+          return mask.take_error();
+        }
+        std::size_t kept = first;
+        for (std::size_t k = first; k < out.points.size(); ++k)
+          if (!(*mask)[k - first]) out.points[kept++] = out.points[k];
+        out.points.resize(kept);
+      }
+    }
+    src.give_back(std::move(h));
+  }
+  return out;
+}
+
+}  // namespace fvss::pipeline::truth
