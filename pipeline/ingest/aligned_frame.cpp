@@ -15,13 +15,6 @@ constexpr double kSquarePixels = 1e-9;
 // The rotation and scale are fitted over this distance from the origin.
 constexpr double kFitDistanceM = 1000.0;
 
-OGRSpatialReference wgs84() {
-  OGRSpatialReference s;
-  s.SetWellKnownGeogCS("WGS84");
-  s.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  return s;
-}
-
 std::optional<std::string> refusal(const std::vector<SourceGeoref>& sources, const SurfaceOptions& options) {
   if (!options.frame.empty()) return "the frame was given with --frame";
   if (options.detail.enabled) return "--detail synthesises posts finer than the samples";
@@ -52,7 +45,7 @@ std::optional<OGRSpatialReference> shifted(const OGRSpatialReference& srs, doubl
 // The frame's origin on WGS-84, and the rotation and scale from the local transverse Mercator
 // there to the frame.
 Status fit_to_local_tmerc(const OGRSpatialReference& frame_srs, formats::Frame& f, CrsTransforms& transforms) {
-  auto to_geo = transforms.between(frame_srs, wgs84());
+  auto to_geo = transforms.between(frame_srs, wgs84_srs());
   if (!to_geo) return to_geo.take_error();
   double xs[3] = {0, kFitDistanceM, 0}, ys[3] = {0, 0, kFitDistanceM};
   if (!(*to_geo)->Transform(3, xs, ys)) return Error{"the frame's origin has no geographic position"};
@@ -63,7 +56,7 @@ Status fit_to_local_tmerc(const OGRSpatialReference& frame_srs, formats::Frame& 
                 ys[0], xs[0]);
   auto tm = srs_from_user(proj, "local frame");
   if (!tm) return tm.take_error();
-  auto to_tm = transforms.between(wgs84(), *tm);
+  auto to_tm = transforms.between(wgs84_srs(), *tm);
   if (!to_tm || !(*to_tm)->Transform(3, xs, ys)) return Error{"the frame cannot be related to a local frame"};
   // Average the east and north axes' images: tm = scale R(rotation) frame.
   const double east_angle = std::atan2(ys[1] - ys[0], xs[1] - xs[0]);

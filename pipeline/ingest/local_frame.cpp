@@ -32,6 +32,13 @@ formats::Frame local_tmerc_frame(double latitude_deg, double longitude_deg) {
   return f;
 }
 
+OGRSpatialReference wgs84_srs() {
+  OGRSpatialReference s;
+  s.SetWellKnownGeogCS("WGS84");
+  s.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  return s;
+}
+
 Result<OGRSpatialReference> srs_from_user(const std::string& spec, const std::string& what) {
   ensure_gdal_ready();
   OGRSpatialReference srs;
@@ -60,9 +67,7 @@ Result<formats::Frame> frame_from_user(const std::string& spec) {
   formats::Frame f;
   f.proj_definition = proj;
   CPLFree(proj);
-  OGRSpatialReference wgs84;
-  wgs84.SetWellKnownGeogCS("WGS84");
-  wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  OGRSpatialReference wgs84 = wgs84_srs();
   std::unique_ptr<OGRCoordinateTransformation> to_geo(OGRCreateCoordinateTransformation(&srs.value(), &wgs84));
   double x = 0, y = 0;
   if (!to_geo || !to_geo->Transform(1, &x, &y))

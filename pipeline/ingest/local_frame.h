@@ -16,6 +16,9 @@ namespace fvss::pipeline {
 // the PROJ string is "+proj=tmerc +lat_0=LAT +lon_0=LON +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m".
 formats::Frame local_tmerc_frame(double latitude_deg, double longitude_deg);
 
+// WGS-84 longitude/latitude in degrees, longitude first: where frames are placed on the Earth.
+OGRSpatialReference wgs84_srs();
+
 // A user's frame: "LAT,LON" (a local transverse Mercator there) or any projected CRS in metres
 // that GDAL understands (PROJ string, EPSG:code, WKT). A CRS frame's origin is the geographic
 // position of its point (0, 0).

@@ -14,13 +14,6 @@ namespace {
 constexpr int kDensify = 21;
 constexpr int kProbeGrid = 33;
 
-OGRSpatialReference wgs84() {
-  OGRSpatialReference s;
-  s.SetWellKnownGeogCS("WGS84");
-  s.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  return s;
-}
-
 Result<OGRSpatialReference> srs_of(const SourceGeoref& g) {
   OGRSpatialReference s;
   if (s.importFromWkt(g.crs_wkt.c_str()) != OGRERR_NONE) return Error{g.path + ": unreadable coordinate system"};
@@ -102,7 +95,7 @@ FrameBox unite(const FrameBox& a, const FrameBox& b) {
 }
 
 Result<FrameBox> sources_geographic_extent(const std::vector<SourceGeoref>& sources, CrsTransforms& transforms) {
-  const OGRSpatialReference geo = wgs84();
+  const OGRSpatialReference geo = wgs84_srs();
   FrameBox all;
   for (const SourceGeoref& g : sources) {
     if (g.wraps_longitude)
@@ -137,7 +130,7 @@ Status choose_frame(const SurfaceOptions& options, const std::vector<SourceGeore
 Status finish_region(Region& r, CrsTransforms& transforms) {
   if (r.box.empty() || !std::isfinite(r.box.min_x) || !std::isfinite(r.box.max_y))
     return Error{"the region is empty in the frame"};
-  const OGRSpatialReference geo = wgs84();
+  const OGRSpatialReference geo = wgs84_srs();
   auto ct = transforms.between(r.frame_srs, geo);
   double x = 0.5 * (r.box.min_x + r.box.max_x), y = 0.5 * (r.box.min_y + r.box.max_y);
   if (!ct || !(*ct)->Transform(1, &x, &y)) return Error{"the region's centre has no geographic position"};
@@ -162,7 +155,7 @@ Result<Region> region_from_bounds(const SurfaceOptions& options, const RegionBou
     if (!bsrs) return bsrs.take_error();
     FrameBox geo_box = given;
     if (!bsrs->IsGeographic()) {
-      auto t = transform_box(transforms, *bsrs, wgs84(), given, "--bounds");
+      auto t = transform_box(transforms, *bsrs, wgs84_srs(), given, "--bounds");
       if (!t) return t.take_error();
       geo_box = *t;
     }

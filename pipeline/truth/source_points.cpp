@@ -59,10 +59,14 @@ struct SourcePoints::Source {
       idle.pop_back();
       return h;
     }
-    auto h = std::make_unique<Handle>();
     auto ds = open_raster(georef.path);
     if (!ds) return ds.take_error();
-    h->dataset = std::move(*ds);
+    return make_handle(std::move(*ds));
+  }
+  // Called with mutex held (take) or before any other thread sees the source (open).
+  Result<std::unique_ptr<Handle>> make_handle(DatasetPtr dataset) {
+    auto h = std::make_unique<Handle>();
+    h->dataset = std::move(dataset);
     auto to = transforms.between(srs, frame);
     auto from = transforms.between(frame, srs);
     if (!to || !from) return Error{georef.path + ": no transformation between its CRS and the database frame"};
@@ -204,7 +208,8 @@ Result<std::unique_ptr<SourcePoints>> SourcePoints::open(const SourcePointsOptio
       return Error{path + ": the file's geotransform cannot be inverted"};
     const auto& gt = s->georef.geotransform;
     s->lon_centre_deg = gt[0] + 0.5 * s->georef.width_px * gt[1] + 0.5 * s->georef.height_px * gt[2];
-    auto h = s->take();
+    // The dataset read to describe the source becomes its first handle.
+    auto h = s->make_handle(std::move(*ds));
     if (!h) return h.take_error();
     s->spacing_m = frame_pixel_size_m(s->georef, *(*h)->to_frame);
     if (!(s->spacing_m > 0)) return Error{path + ": its pixels have no size in the database frame"};
