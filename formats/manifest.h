@@ -63,6 +63,10 @@ struct Manifest {
   double root_origin_y_m = 0;
   double root_size_m = 0;
   std::uint16_t posts_per_side = 0;
+  // Vertex lattice units per finest post: a tile's sample_spacing_m is the finest post spacing
+  // over this (1, or a power of two up to 2^10 when source samples between the posts are
+  // vertices: pipeline/plan/quadtree_plan.h).
+  std::uint32_t vertex_units_per_post = 1;
   // Extent of real data in the frame (tiles beyond it are not written).
   double data_min_x_m = 0, data_min_y_m = 0, data_max_x_m = 0, data_max_y_m = 0;
   double min_height_m = 0, max_height_m = 0;

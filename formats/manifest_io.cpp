@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <bit>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -53,7 +54,7 @@ std::string write_manifest_json(const Manifest& m) {
     frame["grid_rotation_deg"] = m.frame.grid_rotation_deg;
     frame["grid_scale"] = m.frame.grid_scale;
   }
-  const Json json{{"format_version", m.format_version},
+  Json json{{"format_version", m.format_version},
                   {"name", m.name},
                   {"frame", frame},
                   {"root_origin_x_m", m.root_origin_x_m},
@@ -74,6 +75,7 @@ std::string write_manifest_json(const Manifest& m) {
                   {"synthetic_detail", m.synthetic_detail},
                   {"build_options", m.build_options},
                   {"created_by", m.created_by}};
+  if (m.vertex_units_per_post != 1) json["vertex_units_per_post"] = m.vertex_units_per_post;  // as for the frame's fit
   // Non-ASCII text is escaped so the file is plain ASCII; invalid UTF-8 is replaced, not thrown.
   return json.dump(2, ' ', true, Json::error_handler_t::replace) + "\n";
 }
@@ -293,6 +295,11 @@ Result<Manifest> parse_manifest_json(std::string_view text) {
   in.number("root_origin_y_m", m.root_origin_y_m);
   in.number("root_size_m", m.root_size_m);
   in.count("posts_per_side", m.posts_per_side);
+  if (json.contains("vertex_units_per_post")) {
+    in.count("vertex_units_per_post", m.vertex_units_per_post, 1u << 10);
+    if (!error && !std::has_single_bit(m.vertex_units_per_post))
+      in.fail("vertex_units_per_post", "is not a power of two from 1 to 1024");
+  }
   in.number("data_min_x_m", m.data_min_x_m);
   in.number("data_min_y_m", m.data_min_y_m);
   in.number("data_max_x_m", m.data_max_x_m);

@@ -19,6 +19,7 @@
 #include "pipeline/assembly/tile_builder.h"
 #include "pipeline/common/progress.h"
 #include "pipeline/common/worker_pool.h"
+#include "pipeline/truth/source_cache.h"
 
 namespace fvss::pipeline {
 namespace fs = std::filesystem;
@@ -32,6 +33,8 @@ struct TileOutcome {
   int rounds = 0;
   std::uint64_t samples_measured = 0;
   double cpu_seconds = 0;
+  double source_error_m = 0, border_error_m = 0;
+  std::uint64_t source_samples = 0, border_samples = 0;
 };
 
 struct Job {
@@ -74,16 +77,21 @@ std::optional<TileOutcome> existing_tile(const fs::path& file, const Job& job) {
 }
 
 Result<TileOutcome> make_tile(const QuadtreePlan& plan, const SampleGrid& grid, const Job& job, const fs::path& file,
-                              const TileVisuals& visuals) {
+                              const TileVisuals& visuals, const truth::SourceCache* sources) {
   const bool visual = visuals.texturer || visuals.culturist;
-  auto built = build_tile(plan, *job.params, grid, job.key, visual ? &visuals : nullptr);
+  auto built = build_tile(plan, *job.params, grid, job.key, visual ? &visuals : nullptr, sources);
   if (!built) return built.take_error();
   if (Status valid = formats::check_tile(built->tile); !valid)
     return Error{"internal: tile " + formats::tile_path(job.key) + " breaks the tile rules: " + valid.error()};
   const std::vector<std::uint8_t> bytes = formats::encode_tile(built->tile);
   if (Status w = formats::write_file_atomically(file, bytes); !w) return w.take_error();
-  return TileOutcome{built->tile.mesh.surface_index_count / 3, bytes.size(), built->tile.measured_error_m, false,
-                     built->verification_rounds, built->samples_measured};
+  TileOutcome outcome{built->tile.mesh.surface_index_count / 3, bytes.size(), built->tile.measured_error_m, false,
+                      built->verification_rounds, built->samples_measured};
+  outcome.source_error_m = built->source_error_m;
+  outcome.border_error_m = built->border_error_m;
+  outcome.source_samples = built->source_samples;
+  outcome.border_samples = built->border_samples;
+  return outcome;
 }
 
 formats::Manifest make_manifest(const QuadtreePlan& plan, const std::vector<LevelParams>& levels,
@@ -97,6 +105,7 @@ formats::Manifest make_manifest(const QuadtreePlan& plan, const std::vector<Leve
   m.root_origin_y_m = plan.origin_y_m;
   m.root_size_m = plan.tile_size_m(0);
   m.posts_per_side = kPostsPerSide;
+  m.vertex_units_per_post = static_cast<std::uint32_t>(plan.vertex_units);
   m.data_min_x_m = plan.surface.data_min_x_m;
   m.data_min_y_m = plan.surface.data_min_y_m;
   m.data_max_x_m = plan.surface.data_max_x_m;
@@ -133,6 +142,8 @@ formats::Manifest make_manifest(const QuadtreePlan& plan, const std::vector<Leve
 Result<BuildReport> build_database(const ElevationSurface& surface, const BuildOptions& options) {
   auto plan = make_plan(surface.info(), options.plan);
   if (!plan) return plan.take_error();
+  if (!options.sources.inputs.empty())
+    plan->vertex_units = vertex_units_for(surface.info(), plan->spacing_m, plan->finest_level);
   const fs::path root(options.output_dir);
   // A budget too small for the surface's declared height range is refused before anything is
   // written; the steps used are then those of the declared range joined with the samples'
@@ -159,6 +170,14 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
     if (!p) return p.take_error();
     levels.push_back(*p);
   }
+  std::unique_ptr<truth::SourceCache> sources;
+  if (plan->vertex_units > 1) {
+    auto points = truth::SourcePoints::open(options.sources, plan->surface.frame);
+    if (!points) return points.take_error();
+    auto made = truth::SourceCache::create(**points, *plan, (root / kBuildStateDir / "points").string(), pool);
+    if (!made) return made.take_error();
+    sources = std::move(*made);
+  }
   const double resample_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - resample_start).count();
 
   const std::vector<Job> jobs = plan_jobs(*plan, levels);
@@ -181,7 +200,7 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
       outcomes[static_cast<std::size_t>(k)] = *kept;
     } else {
       const double start = thread_cpu_seconds();
-      auto made = make_tile(*plan, *cache, job, file, options.visuals);
+      auto made = make_tile(*plan, *cache, job, file, options.visuals, sources.get());
       if (!made) return Error{formats::tile_path(job.key) + ": " + made.error()};
       outcomes[static_cast<std::size_t>(k)] = *made;
       outcomes[static_cast<std::size_t>(k)].cpu_seconds = thread_cpu_seconds() - start;
@@ -199,8 +218,16 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   report.samples_measured.assign(levels.size(), 0);
   report.level_cpu_seconds.assign(levels.size(), 0);
   report.resample_seconds = resample_seconds;
+  report.source_error_m.assign(levels.size(), 0);
+  report.border_error_m.assign(levels.size(), 0);
+  report.border_samples.assign(levels.size(), 0);
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const auto level = static_cast<std::size_t>(jobs[k].key.level);
+    report.source_error_m[level] = std::max(report.source_error_m[level], outcomes[k].source_error_m);
+    report.border_error_m[level] = std::max(report.border_error_m[level], outcomes[k].border_error_m);
+    report.border_samples[level] += outcomes[k].border_samples;
+    if (jobs[k].key.level == plan->finest_level)
+      report.finest_source_samples += outcomes[k].source_samples + outcomes[k].border_samples;
     report.verification_rounds[level] += outcomes[k].rounds;
     report.samples_measured[level] += outcomes[k].samples_measured;
     report.level_cpu_seconds[level] += outcomes[k].cpu_seconds;

@@ -17,6 +17,7 @@
 #include "formats/result.h"
 #include "pipeline/plan/quadtree_plan.h"
 #include "pipeline/surface/elevation_surface.h"
+#include "pipeline/truth/source_points.h"
 #include "pipeline/visual/tile_visuals.h"
 
 namespace fvss::pipeline {
@@ -33,6 +34,10 @@ struct BuildOptions {
   // Textures and culture (issue 7): with either, the shared models are written to DB/models/
   // before the tiles.
   TileVisuals visuals;
+  // The source files as given (empty for a surface that is not read from files): when their
+  // samples lie between the posts, they become vertices and are met at their own positions
+  // (tile_truth.h).
+  truth::SourcePointsOptions sources;
 };
 
 struct BuildReport {
@@ -47,6 +52,12 @@ struct BuildReport {
   std::vector<std::uint64_t> samples_measured;
   std::vector<double> level_cpu_seconds;  // per level, CPU seconds of the threads building its tiles
   double resample_seconds = 0;        // wall time of the sample cache pass
+  // Source samples between the posts (none when the posts are the samples): per level over the
+  // tiles built, the worst error at their own positions, and the same for those within a
+  // lattice unit of a tile border (met by the border polylines only: tile_truth.h).
+  std::uint64_t finest_source_samples = 0;  // measured by the finest tiles (inside and at borders)
+  std::vector<double> source_error_m, border_error_m;
+  std::vector<std::uint64_t> border_samples;
 };
 
 Result<BuildReport> build_database(const ElevationSurface& surface, const BuildOptions& options);

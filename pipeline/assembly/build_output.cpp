@@ -1,6 +1,7 @@
 #include "pipeline/assembly/build_output.h"
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 #include <vector>
@@ -24,6 +25,8 @@ std::string build_fingerprint(const QuadtreePlan& plan) {
   std::snprintf(numbers, sizeof numbers, "%.17g %.17g %.17g %d %.17g %lld %lld", plan.origin_x_m, plan.origin_y_m,
                 plan.spacing_m, plan.finest_level, plan.finest_error_m, static_cast<long long>(plan.last_data_column),
                 static_cast<long long>(plan.last_data_row));
+  if (plan.vertex_units != 1)  // so the fingerprints of builds on the posts keep their bytes
+    std::snprintf(numbers + std::strlen(numbers), sizeof numbers - std::strlen(numbers), " units %d", plan.vertex_units);
   const nlohmann::json j = {{"tile_format", formats::kTileFormatVersion},
                             {"manifest_format", formats::kManifestFormatVersion},
                             {"frame", plan.surface.frame.proj_definition},

@@ -20,8 +20,10 @@ void post_gradient(const TileInputs& in, std::int32_t i, std::int32_t j, double 
   gy = (static_cast<double>(in.post(i, j + 1)) - in.post(i, j - 1)) / (2 * spacing);
 }
 
-std::array<std::int8_t, 2> vertex_normal(const TileInputs& in, std::int32_t u, std::int32_t v, double spacing) {
-  const std::int32_t p = in.stride, last = in.posts - 1;
+// At a vertex (u, v) on the lattice, `unit` lattice units a finest sample.
+std::array<std::int8_t, 2> vertex_normal(const TileInputs& in, std::int32_t u, std::int32_t v, double spacing,
+                                         std::int32_t unit) {
+  const std::int32_t p = in.stride * unit, last = in.posts - 1;
   const std::int32_t i = std::min(u / p, last - (u % p != 0 ? 1 : 0)), j = std::min(v / p, last - (v % p != 0 ? 1 : 0));
   const double fu = static_cast<double>(u - i * p) / p, fv = static_cast<double>(v - j * p) / p;
   double gx = 0, gy = 0;
@@ -111,13 +113,13 @@ Result<formats::TileMesh> assemble_mesh(const mesh::DelaunayTin& tin, const Tile
     const auto q = formats::quantise_vertex_height(out, p.z);
     if (!q) return Error{"heights outside the range the elevation surface declared"};
     v.height_q = *q;
-    v.normal_oct = vertex_normal(inputs, p.u, p.v, params.post_spacing_m);
+    v.normal_oct = vertex_normal(inputs, p.u, p.v, params.post_spacing_m, params.vertex_units);
   }
   meshopt_remapIndexBuffer(indices.data(), cache_ordered.data(), cache_ordered.size(), remap.data());
   out.indices = std::move(indices);
   out.surface_vertex_count = static_cast<std::uint32_t>(out.vertices.size());
   out.surface_index_count = static_cast<std::uint32_t>(out.indices.size());
-  add_skirts(out, static_cast<std::uint32_t>(inputs.size),
+  add_skirts(out, static_cast<std::uint32_t>(inputs.size * params.vertex_units),
              static_cast<std::uint16_t>(std::nearbyint(params.skirt_depth_m / step)));
   // Each triangle starts at the corner the index codec expects: the file needs no rotation
   // stream (about 8% smaller, faster to decode); the drawn mesh is the same.

@@ -20,6 +20,7 @@ struct AssemblyParams {
   double height_step_m = 0;
   double skirt_depth_m = 0;  // a multiple of height_step_m
   double post_spacing_m = 0;
+  std::int32_t vertex_units = 1;  // lattice units per finest sample: the TIN's coordinates
 };
 
 // Precondition: every point of `tin` has a height that is a multiple of height_step_m. Fails

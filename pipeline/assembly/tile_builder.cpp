@@ -2,11 +2,15 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <map>
+#include <unordered_set>
 #include <string>
 
 #include "formats/tile_key.h"
 #include "pipeline/assembly/tile_assembly.h"
 #include "pipeline/assembly/tile_inputs.h"
+#include "pipeline/assembly/tile_truth.h"
 #include "pipeline/mesh/border_polyline.h"
 #include "pipeline/mesh/greedy_mesher.h"
 #include "pipeline/mesh/tile_verifier.h"
@@ -39,20 +43,37 @@ float float_at_least(double x) {
   return f;
 }
 
+// Border vertices on the vertex lattice (`unit` lattice units a sample).
 std::vector<mesh::Sample> edge_vertices(const std::vector<float>& line, double budget, double step,
-                                        bool along_u, std::int32_t fixed) {
+                                        bool along_u, std::int32_t fixed, std::int32_t unit) {
   const mesh::PolylineResult kept = mesh::simplify_border(line, budget - kBorderMargin_m, step);
   std::vector<mesh::Sample> out;
   for (std::size_t k = 1; k + 1 < kept.kept.size(); ++k) {
     const std::int32_t t = kept.kept[k];
-    out.push_back(along_u ? mesh::Sample{t, fixed, line[t]} : mesh::Sample{fixed, t, line[t]});
+    out.push_back(along_u ? mesh::Sample{t * unit, fixed * unit, line[t]} : mesh::Sample{fixed * unit, t * unit, line[t]});
   }
   return out;
 }
 
-mesh::BorderVertices border_vertices(const TileInputs& in, double budget, double step) {
-  return {edge_vertices(in.south_m, budget, step, true, 0), edge_vertices(in.east_m, budget, step, false, in.size),
-          edge_vertices(in.north_m, budget, step, true, in.size), edge_vertices(in.west_m, budget, step, false, 0)};
+mesh::BorderVertices border_vertices(const TileInputs& in, double budget, double step, std::int32_t unit) {
+  return {edge_vertices(in.south_m, budget, step, true, 0, unit), edge_vertices(in.east_m, budget, step, false, in.size, unit),
+          edge_vertices(in.north_m, budget, step, true, in.size, unit), edge_vertices(in.west_m, budget, step, false, 0, unit)};
+}
+
+// The tile's posts as the mesher's candidates, on the vertex lattice.
+mesh::Candidates lattice_candidates(const TileInputs& in, std::int32_t unit) {
+  mesh::Candidates c = in.candidates();
+  c.size *= unit;
+  c.stride *= unit;
+  return c;
+}
+
+std::vector<mesh::Sample> on_lattice(std::vector<mesh::Sample> samples, std::int32_t unit) {
+  for (mesh::Sample& s : samples) {
+    s.u *= unit;
+    s.v *= unit;
+  }
+  return samples;
 }
 
 // Greedy insertion, then verification until no sample is over budget. Each round inserts at
@@ -74,6 +95,47 @@ Result<double> mesh_within_budget(mesh::GreedyMesher& mesher, mesh::TileVerifier
     mesher.add_extras(samples, containing);
     if (mesher.refine(budget) == 0)
       return Error{"internal: tile meshing made no progress at budget " + std::to_string(budget) + " m"};
+  }
+}
+
+std::uint64_t lattice_key(const mesh::Sample& s) {
+  return static_cast<std::uint64_t>(static_cast<std::uint32_t>(s.u)) << 32 | static_cast<std::uint32_t>(s.v);
+}
+
+// After the posts are met: the source samples at their own positions, until a pass finds none
+// over budget. A violator is first given to the simplifier as a candidate (at the finest level
+// all are, up front); one that stays over (its lattice point across an edge from its own
+// position) is inserted outright, the worst of each triangle per round. Each round meets the
+// posts again (`post_error_m`), so both hold at the end.
+Result<SourceSamplePass> meet_source_samples(const TileTruth& truth, mesh::GreedyMesher& mesher,
+                                             mesh::TileVerifier& verifier, double budget, bool all_given,
+                                             double& post_error_m, BuiltTile& built) {
+  std::unordered_set<std::uint64_t> given;
+  for (;;) {
+    ++built.source_rounds;
+    auto pass = truth.measure(mesher.tin(), budget);
+    if (!pass) return pass.take_error();
+    if (pass->over.empty()) return pass;
+    std::vector<mesh::Sample> fresh;
+    std::map<int, std::size_t> worst_given;  // triangle -> index into over; ordered: deterministic
+    for (std::size_t k = 0; k < pass->over.size(); ++k) {
+      const mesh::Sample& s = pass->over[k];
+      if (!all_given && given.insert(lattice_key(s)).second) {
+        fresh.push_back(s);
+        continue;
+      }
+      auto [at, added] = worst_given.try_emplace(pass->over_triangle[k], k);
+      if (!added && pass->over_error_m[k] > pass->over_error_m[at->second]) at->second = k;
+    }
+    int inserted = 0;
+    for (const auto& [triangle, k] : worst_given) inserted += mesher.insert_now(pass->over[k]) ? 1 : 0;
+    if (!fresh.empty()) mesher.add_extras(fresh);
+    if (fresh.empty() && inserted == 0)
+      return Error{"a source sample stays " + std::to_string(pass->max_error_m) + " m from the surface, over the budget " +
+                   std::to_string(budget) + " m, though its lattice point is a vertex"};
+    auto posts = mesh_within_budget(mesher, verifier, budget, built.verification_rounds);
+    if (!posts) return posts.take_error();
+    post_error_m = *posts;
   }
 }
 
@@ -101,34 +163,54 @@ Result<LevelParams> level_params(const QuadtreePlan& plan, int level, double min
 }
 
 Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params, const SampleGrid& grid,
-                             const formats::TileKey& key, const TileVisuals* visuals) {
+                             const formats::TileKey& key, const TileVisuals* visuals, const truth::SourceCache* sources) {
   const std::int32_t stride = static_cast<std::int32_t>(plan.post_step(key.level));
   const std::int32_t size = static_cast<std::int32_t>(plan.tile_samples(key.level));
-  const mesh::TileSamples samples{plan.first_column(key), plan.first_row(key), size};
+  const std::int32_t unit = plan.vertex_units;
+  const mesh::TileSamples samples{plan.first_column(key), plan.first_row(key), size, unit};
   auto inputs = read_tile_inputs(grid, samples.first_column, samples.first_row, size, stride,
                                  kCandidateThresholdPerBudget * params.budget_m);
   if (!inputs) return inputs.take_error();
 
-  mesh::GreedyMesher mesher(inputs->candidates(), border_vertices(*inputs, params.budget_m, params.height_step_m),
-                            params.height_step_m);
-  mesher.add_extras(inputs->cell_extremes);
+  mesh::GreedyMesher mesher(lattice_candidates(*inputs, unit),
+                            border_vertices(*inputs, params.budget_m, params.height_step_m, unit), params.height_step_m);
+  mesher.add_extras(on_lattice(inputs->cell_extremes, unit));
   mesh::TileVerifier verifier(grid, samples, inputs->cells,
                               {inputs->south_m, inputs->east_m, inputs->north_m, inputs->west_m}, mesher);
   BuiltTile built;
+  std::optional<TileTruth> truth;
+  if (sources && unit > 1) truth.emplace(*sources, plan, key);
+  if (truth && key.level == plan.finest_level) {  // about as many samples as posts: all candidates
+    auto inside = truth->inside();
+    if (!inside) return inside.take_error();
+    mesher.add_extras(*inside);
+  }
   auto error = mesh_within_budget(mesher, verifier, params.budget_m, built.verification_rounds);
   if (!error) return error.take_error();
+  double recorded_m = *error;
+  if (truth) {
+    double post_error = *error;
+    auto pass = meet_source_samples(*truth, mesher, verifier, params.budget_m, key.level == plan.finest_level,
+                                    post_error, built);
+    if (!pass) return pass.take_error();
+    recorded_m = std::max(post_error, pass->max_error_m);
+    built.source_samples = pass->samples;
+    built.source_error_m = pass->max_error_m;
+    built.border_samples = pass->border_samples;
+    built.border_error_m = pass->border_max_error_m;
+  }
   built.samples_measured = verifier.samples_measured();
 
   formats::Tile& tile = built.tile;
   tile.key = key;
   tile.origin_x_m = plan.tile_origin_x_m(key);
   tile.origin_y_m = plan.tile_origin_y_m(key);
-  tile.sample_spacing_m = plan.spacing_m;
-  tile.post_step = static_cast<std::uint32_t>(stride);
+  tile.sample_spacing_m = plan.vertex_unit_m();
+  tile.post_step = static_cast<std::uint32_t>(stride * unit);
   tile.posts_per_side = kPostsPerSide;
   tile.error_budget_m = static_cast<float>(params.budget_m);
-  tile.measured_error_m = float_at_least(*error);
-  const AssemblyParams assembly{params.height_step_m, params.skirt_depth_m, plan.spacing_m * stride};
+  tile.measured_error_m = float_at_least(recorded_m);
+  const AssemblyParams assembly{params.height_step_m, params.skirt_depth_m, plan.spacing_m * stride, unit};
   auto mesh = assemble_mesh(mesher.tin(), *inputs, assembly);
   if (!mesh) return mesh.take_error();
   tile.mesh = std::move(*mesh);

@@ -2,7 +2,9 @@
 // border polylines locked first, greedy insertion over the tile's posts (and, on coarse
 // levels, per-cell extremes), then verification against every finest sample the tile covers
 // (tile_verifier.h); samples still over budget become candidates and the loop repeats until
-// none is. The recorded error is the exact maximum over every sample, rounded up to a float.
+// none is. With the source samples between the posts (tile_truth.h), the same loop then runs
+// against them at their own positions. The recorded error is the exact maximum over every
+// post and every source sample inside, rounded up to a float.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +12,7 @@
 #include "formats/tile.h"
 #include "pipeline/plan/quadtree_plan.h"
 #include "pipeline/plan/sample_grid.h"
+#include "pipeline/truth/source_cache.h"
 #include "pipeline/visual/tile_visuals.h"
 
 namespace fvss::pipeline {
@@ -39,11 +42,17 @@ struct BuiltTile {
   formats::Tile tile;
   int verification_rounds = 0;  // the last one found nothing over budget
   std::uint64_t samples_measured = 0;  // samples the verification read and measured
+  // Against the source samples (zero without them): the last pass, which found none over.
+  int source_rounds = 0;
+  std::uint64_t source_samples = 0, border_samples = 0;
+  double source_error_m = 0, border_error_m = 0;
 };
 
 // With `visuals`, the tile also gets its texture and (finest level) culture sections from the
-// posts it was meshed from.
+// posts it was meshed from. With `sources` (and plan.vertex_units > 1), the source samples
+// between the posts are met too.
 Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params, const SampleGrid& grid,
-                             const formats::TileKey& key, const TileVisuals* visuals = nullptr);
+                             const formats::TileKey& key, const TileVisuals* visuals = nullptr,
+                             const truth::SourceCache* sources = nullptr);
 
 }  // namespace fvss::pipeline

@@ -18,8 +18,8 @@ void check_geometry(const formats::Tile& t, const QuadtreePlan& plan, std::vecto
   const double budget = plan.error_budget_m(k.level);
   if (t.origin_x_m != plan.tile_origin_x_m(k) || t.origin_y_m != plan.tile_origin_y_m(k))
     out.push_back("origin differs from the plan's");
-  if (t.sample_spacing_m != plan.spacing_m) out.push_back("sample spacing differs from the manifest's");
-  if (t.post_step != static_cast<std::uint32_t>(plan.post_step(k.level)) || t.posts_per_side != kPostsPerSide)
+  if (t.sample_spacing_m != plan.vertex_unit_m()) out.push_back("vertex lattice spacing differs from the manifest's");
+  if (t.post_step != static_cast<std::uint64_t>(plan.post_units(k.level)) || t.posts_per_side != kPostsPerSide)
     out.push_back("post grid differs from its level's");
   if (t.error_budget_m != static_cast<float>(budget)) out.push_back("error budget differs from its level's");
   if (!(t.measured_error_m <= t.error_budget_m))
@@ -123,8 +123,9 @@ TileAudit audit_tile(const formats::Tile& t, const QuadtreePlan& plan, const Sam
     points.push_back({static_cast<std::int32_t>(v.u), static_cast<std::int32_t>(v.v), formats::vertex_height_m(t.mesh, v)});
   }
   const std::vector<std::int32_t> triangles(t.mesh.indices.begin(), t.mesh.indices.begin() + t.mesh.surface_index_count);
-  auto error = mesh::measure_mesh_error(*sources, {plan.first_column(t.key), plan.first_row(t.key), static_cast<std::int32_t>(size)},
-                                        points, triangles);
+  const mesh::TileSamples samples{plan.first_column(t.key), plan.first_row(t.key),
+                                  static_cast<std::int32_t>(plan.tile_samples(t.key.level)), plan.vertex_units};
+  auto error = mesh::measure_mesh_error(*sources, samples, points, triangles);
   if (!error) {
     a.failures.push_back("cannot re-measure: " + error.error());
     return a;

@@ -24,8 +24,9 @@ Result<MeshError> measure_mesh_error(const SampleGrid& grid, const TileSamples& 
   std::vector<Plane> planes(count);
   for (std::size_t t = 0; t < count; ++t) {
     const TinPoint &a = points[triangles[3 * t]], &b = points[triangles[3 * t + 1]], &c = points[triangles[3 * t + 2]];
-    planes[t] = plane_through(a, b, c);
-    const std::int64_t s0 = std::min({a.v, b.v, c.v}) / strip_rows, s1 = std::max({a.v, b.v, c.v}) / strip_rows;
+    planes[t] = plane_in_samples(a, b, c, tile.unit);
+    const std::int64_t s0 = std::min({a.v, b.v, c.v}) / tile.unit / strip_rows;
+    const std::int64_t s1 = (std::max({a.v, b.v, c.v}) + tile.unit - 1) / tile.unit / strip_rows;
     for (std::int64_t s = s0; s <= std::min(s1, strips - 1); ++s) by_strip[static_cast<std::size_t>(s)].push_back(static_cast<std::uint32_t>(t));
   }
   MeshError result;
@@ -44,7 +45,7 @@ Result<MeshError> measure_mesh_error(const SampleGrid& grid, const TileSamples& 
       const Plane& plane = planes[t];
       double& worst = result.triangle_error_m[t];
       Sample& at = result.triangle_worst[t];
-      for_each_row(a, b, c, v_lo, v_hi, [&](std::int64_t v, std::int64_t lo, std::int64_t hi) {
+      for_each_sample_row(a, b, c, v_lo, v_hi, tile.unit, [&](std::int64_t v, std::int64_t lo, std::int64_t hi) {
         const float* row = block.heights_m.data() + static_cast<std::size_t>(v - v_lo) * static_cast<std::size_t>(width);
         const double base = plane.row_base(v);
         for (std::int64_t u = lo; u <= hi; ++u) {

@@ -18,6 +18,7 @@ struct TileSamples {
   std::int64_t first_column = 0;  // the tile's south-west sample in the finest grid
   std::int64_t first_row = 0;
   std::int32_t size = 0;          // samples 0..size on each side
+  std::int32_t unit = 1;          // vertex lattice units per sample (plane.h); points are in these
 };
 
 struct MeshError {
@@ -27,7 +28,8 @@ struct MeshError {
   std::vector<Sample> triangle_worst;
 };
 
-// `points` are tile-local (u, v) with heights in metres; `triangles` counter-clockwise triples.
+// `points` are tile-local (u, v) on the vertex lattice with heights in metres; the per-triangle
+// worst samples are in samples; `triangles` counter-clockwise triples.
 // Precondition: the triangles tile the square [0, size]^2 (every sample lies in one).
 Result<MeshError> measure_mesh_error(const SampleGrid& grid, const TileSamples& tile,
                                      const std::vector<TinPoint>& points,

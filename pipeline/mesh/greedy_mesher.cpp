@@ -71,9 +71,15 @@ GreedyMesher::Worst GreedyMesher::scan(int t) const {
   const TinPoint &a = tin_.corner(t, 0), &b = tin_.corner(t, 1), &c = tin_.corner(t, 2);
   const Plane plane = plane_through(a, b, c);
   Worst worst;
-  auto consider = [&](std::int32_t u, std::int32_t v, float z) {
-    const double e = std::abs(static_cast<double>(z) - plane.at(u, v));
-    if (e > worst.error) worst = {e, {u, v, z}};
+  auto consider = [&](const Sample& x) {
+    const double e = std::abs(static_cast<double>(x.z) - plane.at_offset(x.u, x.v, x.du, x.dv));
+    if (e > worst.error) worst = {e, x};
+  };
+  // A source sample on a vertex's lattice point is that vertex's business already: it cannot be
+  // inserted again (a post or lattice sample there has only its quantisation error left).
+  auto taken = [&](const Sample& x) {
+    return (x.du != 0 || x.dv != 0) &&
+           ((x.u == a.u && x.v == a.v) || (x.u == b.u && x.v == b.v) || (x.u == c.u && x.v == c.v));
   };
   const std::int32_t s = c_.stride, last = c_.size - 1;
   const int shift = std::countr_zero(static_cast<std::uint32_t>(s));
@@ -109,7 +115,7 @@ GreedyMesher::Worst GreedyMesher::scan(int t) const {
     for (std::uint32_t x = cell_start_[static_cast<std::size_t>(cv) * cells + cu0]; x < end; ++x) {
       const Sample& e = extras_[x];
       const TinPoint p{e.u, e.v, 0};
-      if (orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0) consider(e.u, e.v, e.z);
+      if (orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0 && !taken(e)) consider(e);
     }
   }
   return worst;
@@ -141,6 +147,20 @@ int GreedyMesher::refine(double budget_m) {
     rescan(tin_.take_changed());
   }
   return inserted;
+}
+
+bool GreedyMesher::insert_now(const Sample& s) {
+  const TinPoint p{s.u, s.v, z_q(s.z)};
+  for (int t = 0; t < tin_.triangle_count(); ++t) {
+    const TinPoint &a = tin_.corner(t, 0), &b = tin_.corner(t, 1), &c = tin_.corner(t, 2);
+    if (orient(a, b, p) < 0 || orient(b, c, p) < 0 || orient(c, a, p) < 0) continue;
+    for (const TinPoint* q : {&a, &b, &c})
+      if (q->u == p.u && q->v == p.v) return false;
+    tin_.insert_in_triangle(t, p);
+    rescan(tin_.take_changed());
+    return true;
+  }
+  return false;
 }
 
 }  // namespace fvss::pipeline::mesh

@@ -4,9 +4,10 @@
 // the budget. Chosen over RTIN and meshoptimizer's edge collapse by measurement (the
 // simplifier bench; table in tests/bench/simplifier_bench.cpp).
 //
-// Candidates are finest-grid samples of one tile: its posts at `stride` (every sample at the
-// finest level) plus any scattered extra samples the caller adds (a coarse tile's per-cell
-// extremes and the violators its exact measurement finds). Border samples are never
+// Candidates are samples of one tile on its vertex lattice (plane.h): its posts at `stride`
+// plus any scattered extra samples the caller adds (a coarse tile's per-cell extremes, the
+// violators its exact measurement finds, the source samples between the posts). An extra that
+// already is a vertex (two samples on one lattice point) is not a candidate of that triangle. Border samples are never
 // candidates: the border is the caller's locked polyline. Vertex heights are quantised with
 // `height_step_m` as they are inserted, so the errors seen here are those of the stored tile.
 #pragma once
@@ -19,10 +20,13 @@
 
 namespace fvss::pipeline::mesh {
 
+// A height at a point of the vertex lattice (plane.h): a post, or a source sample inserted at
+// the lattice point nearest its own position, (u + du, v + dv), where its error is measured.
 struct Sample {
   std::int32_t u = 0;
   std::int32_t v = 0;
   float z = 0;  // source height, metres
+  float du = 0, dv = 0;  // lattice units, |du|, |dv| < 2; 0 for posts
 };
 
 // Locked border vertices along the 4 edges, each listing the chosen positions 0 < t < size
@@ -55,6 +59,10 @@ class GreedyMesher {
   // Inserts candidates until every candidate lies within budget_m of the mesh; returns the
   // number of vertices inserted.
   int refine(double budget_m);
+  // Inserts one sample strictly inside the tile now, whatever its error; false when its lattice
+  // point already is a vertex. For a source sample that is over budget at its own position while
+  // its lattice point, in a neighbouring triangle, is not (an edge runs between the two).
+  bool insert_now(const Sample& s);
   const DelaunayTin& tin() const { return tin_; }
   const Candidates& candidates() const { return c_; }
 

@@ -1,9 +1,17 @@
 // The plane through a mesh triangle, evaluated at finest-grid samples. The simplifier and the
 // error measurement use this one definition, so "within budget" means the same to both down to
 // the last bit (a sample the measurement flags is one the simplifier also sees as over).
+//
+// Mesh vertices lie on a lattice `unit` times finer than the finest samples (a power of two,
+// QuadtreePlan::vertex_units: 1 when the posts are the source's samples, finer when source
+// samples between the posts become vertices). The simplifier works in lattice units; the
+// measurements over finest samples use plane_in_samples, the same plane scaled by powers of two,
+// which are exact: its value at sample (u, v) is bit for bit the lattice plane's at
+// (u * unit, v * unit).
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "pipeline/mesh/delaunay_tin.h"
@@ -19,6 +27,9 @@ struct Plane {
   double row_base(std::int64_t v) const { return z0 - dz_du * u0 + dz_dv * (static_cast<double>(v) - v0); }
   double at_row(double base, std::int64_t u) const { return base + dz_du * static_cast<double>(u); }
   double at(std::int64_t u, std::int64_t v) const { return at_row(row_base(v), u); }
+  // At a point off the lattice: (u + du, v + dv), |du|, |dv| < 2 (a source sample's own
+  // position next to the lattice point it is inserted at).
+  double at_offset(std::int64_t u, std::int64_t v, double du, double dv) const { return at(u, v) + dz_du * du + dz_dv * dv; }
 };
 
 // Precondition: a, b, c counter-clockwise with positive area.
@@ -28,6 +39,17 @@ inline Plane plane_through(const TinPoint& a, const TinPoint& b, const TinPoint&
   const double bz = b.z - a.z, cz = c.z - a.z;
   return {static_cast<double>(a.u), static_cast<double>(a.v), a.z, (bz * cv - cz * bv) / area,
           (cz * bu - bz * cu) / area};
+}
+
+// The plane of a triangle given in lattice units, in finest-sample units (see the top).
+inline Plane plane_in_samples(const TinPoint& a, const TinPoint& b, const TinPoint& c, std::int32_t unit) {
+  Plane p = plane_through(a, b, c);
+  const double k = static_cast<double>(unit);
+  p.u0 /= k;
+  p.v0 /= k;
+  p.dz_du *= k;
+  p.dz_dv *= k;
+  return p;
 }
 
 // One edge's half-plane as a bound on u that is exact on every row: u <= floor(n / d) on an edge
@@ -107,6 +129,19 @@ void for_each_row(const TinPoint& a, const TinPoint& b, const TinPoint& c, std::
     }
     if (!empty && lo <= hi) row(v, lo, hi);
   }
+}
+
+// for_each_row over finest samples of a triangle given in lattice units: rows v_lo..v_hi and
+// the column spans are in samples (sample (u, v) is lattice point (u * unit, v * unit)).
+template <class RowFn>
+void for_each_sample_row(const TinPoint& a, const TinPoint& b, const TinPoint& c, std::int64_t v_lo, std::int64_t v_hi,
+                         std::int32_t unit, RowFn&& row) {
+  if (unit == 1) return for_each_row(a, b, c, v_lo, v_hi, row);
+  const int shift = std::countr_zero(static_cast<std::uint32_t>(unit));
+  for_each_row(a, b, c, v_lo << shift, v_hi << shift, [&](std::int64_t v, std::int64_t lo, std::int64_t hi) {
+    const std::int64_t s_lo = (lo + unit - 1) >> shift, s_hi = hi >> shift;  // lo, hi >= 0
+    if (s_lo <= s_hi) row(v >> shift, s_lo, s_hi);
+  }, unit);
 }
 
 }  // namespace fvss::pipeline::mesh

@@ -14,18 +14,24 @@ constexpr std::int64_t kStripFloats = 1 << 18;  // 1 MiB of samples per read
 // The u extent of the closed triangle over the rows y0..y1, rounded outward: the slab's part
 // of a triangle is a convex polygon whose corners are the triangle's corners inside the slab
 // and its edges' crossings of the slab's two lines.
-void band_extent(const TinPoint* p[3], std::int64_t y0, std::int64_t y1, std::int64_t& u_lo, std::int64_t& u_hi) {
+// Corners in samples (lattice coordinates over the unit: exact, the unit is a power of two).
+struct Corner {
+  double u = 0, v = 0;
+};
+
+void band_extent(const Corner p[3], std::int64_t y0, std::int64_t y1, std::int64_t& u_lo, std::int64_t& u_hi) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (int k = 0; k < 3; ++k) {
-    const TinPoint &a = *p[k], &b = *p[(k + 1) % 3];
-    if (a.v >= y0 && a.v <= y1) {
-      lo = std::min<double>(lo, a.u);
-      hi = std::max<double>(hi, a.u);
+    const Corner &a = p[k], &b = p[(k + 1) % 3];
+    if (a.v >= static_cast<double>(y0) && a.v <= static_cast<double>(y1)) {
+      lo = std::min(lo, a.u);
+      hi = std::max(hi, a.u);
     }
     if (a.v == b.v) continue;
     for (const std::int64_t y : {y0, y1}) {
-      if ((y - a.v) * (y - b.v) > 0) continue;
-      const double u = a.u + static_cast<double>(b.u - a.u) * static_cast<double>(y - a.v) / static_cast<double>(b.v - a.v);
+      const double yd = static_cast<double>(y);
+      if ((yd - a.v) * (yd - b.v) > 0) continue;
+      const double u = a.u + (b.u - a.u) * (yd - a.v) / (b.v - a.v);
       lo = std::min(lo, u);
       hi = std::max(hi, u);
     }
@@ -62,15 +68,19 @@ template <class Keep>
 void TileVerifier::collect_cells(int t, Keep&& keep, std::vector<Run>& runs) {
   if (cells_.cells == 0) return;
   const DelaunayTin& tin = mesher_.tin();
-  const TinPoint* p[3] = {&tin.corner(t, 0), &tin.corner(t, 1), &tin.corner(t, 2)};
+  const double unit = tile_.unit;
+  Corner p[3];
+  for (int k = 0; k < 3; ++k) p[k] = {tin.corner(t, k).u / unit, tin.corner(t, k).v / unit};
   const Plane& plane = planes_[static_cast<std::size_t>(t)];
   const double margin = margin_m(plane);
   const std::int32_t s = cells_.stride, last = tile_.size - 1;
   const Candidates& posts = mesher_.candidates();
-  const std::int64_t vmin = std::max<std::int64_t>(std::min({p[0]->v, p[1]->v, p[2]->v}), 1);
-  const std::int64_t vmax = std::min<std::int64_t>(std::max({p[0]->v, p[1]->v, p[2]->v}), last);
-  const std::int64_t umin = std::max<std::int64_t>(std::min({p[0]->u, p[1]->u, p[2]->u}), 1);
-  const std::int64_t umax = std::min<std::int64_t>(std::max({p[0]->u, p[1]->u, p[2]->u}), last);
+  auto up = [](double x) { return static_cast<std::int64_t>(std::ceil(x)); };
+  auto down = [](double x) { return static_cast<std::int64_t>(std::floor(x)); };
+  const std::int64_t vmin = std::max<std::int64_t>(up(std::min({p[0].v, p[1].v, p[2].v})), 1);
+  const std::int64_t vmax = std::min<std::int64_t>(down(std::max({p[0].v, p[1].v, p[2].v})), last);
+  const std::int64_t umin = std::max<std::int64_t>(up(std::min({p[0].u, p[1].u, p[2].u})), 1);
+  const std::int64_t umax = std::min<std::int64_t>(down(std::max({p[0].u, p[1].u, p[2].u})), last);
   for (std::int64_t cj = vmin / s; cj <= vmax / s; ++cj) {
     std::int64_t u_lo = 0, u_hi = 0;
     band_extent(p, std::max(vmin, cj * s), std::min(vmax, cj * s + s - 1), u_lo, u_hi);
@@ -126,8 +136,8 @@ Status TileVerifier::measure_runs(std::vector<Run>& runs) {
         const Run& run = runs[r];
         Record& rec = records_[static_cast<std::size_t>(run.triangle)];
         const Plane& plane = planes_[static_cast<std::size_t>(run.triangle)];
-        for_each_row(tin.corner(run.triangle, 0), tin.corner(run.triangle, 1), tin.corner(run.triangle, 2), y0, y1,
-                     [&](std::int64_t v, std::int64_t lo, std::int64_t hi) {
+        for_each_sample_row(tin.corner(run.triangle, 0), tin.corner(run.triangle, 1), tin.corner(run.triangle, 2), y0, y1,
+                            tile_.unit, [&](std::int64_t v, std::int64_t lo, std::int64_t hi) {
                        lo = std::max<std::int64_t>(lo, run.u_lo);
                        hi = std::min<std::int64_t>(hi, run.u_hi);
                        if (lo > hi) return;
@@ -137,7 +147,8 @@ Status TileVerifier::measure_runs(std::vector<Run>& runs) {
                        const RowFarthest f = farthest_in_row(z, hi - lo + 1, lo, 1, plane.row_base(v), plane.dz_du, rec.exact_m);
                        if (f.index < 0) return;
                        rec.exact_m = f.error;
-                       rec.worst = {static_cast<std::int32_t>(lo + f.index), static_cast<std::int32_t>(v), z[f.index]};
+                       rec.worst = {static_cast<std::int32_t>((lo + f.index) * tile_.unit),
+                                    static_cast<std::int32_t>(v * tile_.unit), z[f.index]};
                      });
       }
     }
@@ -159,7 +170,7 @@ Result<std::vector<Violation>> TileVerifier::violators(double budget_m) {
     if (rec.verified && rec.version == mesher_.version(ti)) continue;
     const GreedyMesher::Worst& w = mesher_.worst(ti);
     rec = {mesher_.version(ti), true, w.error, -1, w.at};
-    planes_[t] = plane_through(tin.corner(ti, 0), tin.corner(ti, 1), tin.corner(ti, 2));
+    planes_[t] = plane_in_samples(tin.corner(ti, 0), tin.corner(ti, 1), tin.corner(ti, 2), tile_.unit);
     fresh.push_back(ti);
     collect_cells(ti, [&](double bound) {
       if (bound > budget_m) return true;
@@ -192,12 +203,14 @@ Result<double> TileVerifier::max_error(double budget_m) {
 }
 
 // Border samples lie in a triangle only on its corners and on its edges along the border.
+// Border vertices are posts (source samples are inserted strictly inside), so every corner on
+// the border is a sample: lattice coordinates over the unit, in samples.
 double TileVerifier::border_error() const {
   const DelaunayTin& tin = mesher_.tin();
-  const std::int32_t size = tile_.size;
-  auto sample = [&](std::int32_t u, std::int32_t v) -> double {
+  const std::int32_t size = tile_.size * tile_.unit, unit = tile_.unit;
+  auto sample = [&](std::int32_t u, std::int32_t v) -> double {  // in samples
     if (v == 0) return borders_.south_m[static_cast<std::size_t>(u)];
-    if (v == size) return borders_.north_m[static_cast<std::size_t>(u)];
+    if (v == tile_.size) return borders_.north_m[static_cast<std::size_t>(u)];
     if (u == 0) return borders_.west_m[static_cast<std::size_t>(v)];
     return borders_.east_m[static_cast<std::size_t>(v)];
   };
@@ -208,13 +221,13 @@ double TileVerifier::border_error() const {
     for (int k = 0; k < 3; ++k) {
       const TinPoint &a = tin.corner(t, k), &b = tin.corner(t, (k + 1) % 3);
       if (!on_border(a)) continue;
-      largest = std::max(largest, std::abs(sample(a.u, a.v) - plane.at(a.u, a.v)));
+      largest = std::max(largest, std::abs(sample(a.u / unit, a.v / unit) - plane.at(a.u / unit, a.v / unit)));
       const bool along_u = a.v == b.v && (a.v == 0 || a.v == size), along_v = a.u == b.u && (a.u == 0 || a.u == size);
       if (!along_u && !along_v) continue;
-      const std::int32_t from = along_u ? std::min(a.u, b.u) : std::min(a.v, b.v);
-      const std::int32_t to = along_u ? std::max(a.u, b.u) : std::max(a.v, b.v);
+      const std::int32_t from = (along_u ? std::min(a.u, b.u) : std::min(a.v, b.v)) / unit;
+      const std::int32_t to = (along_u ? std::max(a.u, b.u) : std::max(a.v, b.v)) / unit;
       for (std::int32_t x = from + 1; x < to; ++x) {
-        const std::int32_t u = along_u ? x : a.u, v = along_u ? a.v : x;
+        const std::int32_t u = along_u ? x : a.u / unit, v = along_u ? a.v / unit : x;
         largest = std::max(largest, std::abs(sample(u, v) - plane.at(u, v)));
       }
     }

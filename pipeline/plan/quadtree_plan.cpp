@@ -92,6 +92,14 @@ std::vector<formats::TileKey> QuadtreePlan::children_with_data(const formats::Ti
   return children;
 }
 
+std::int32_t vertex_units_for(const SurfaceInfo& surface, double spacing_m, int finest_level) {
+  const bool on_samples = surface.sample_lattice_m > 0 && spacing_m == surface.sample_lattice_m;
+  if (on_samples || surface.synthetic_detail) return 1;
+  // Tile coordinates: 256 * 2^finest_level posts * units < 2^26.
+  const int shift = std::clamp(18 - finest_level - 1, 0, 10);
+  return std::int32_t{1} << shift;
+}
+
 Result<QuadtreePlan> make_plan(const SurfaceInfo& surface, const PlanOptions& options) {
   QuadtreePlan plan;
   plan.surface = surface;
@@ -152,6 +160,7 @@ Result<QuadtreePlan> plan_from_manifest(const formats::Manifest& m) {
   if (plan->level_count() != static_cast<int>(m.levels.size()) || plan->origin_x_m != m.root_origin_x_m ||
       plan->origin_y_m != m.root_origin_y_m)
     return Error{"the manifest's levels or root origin do not match its data extent and spacing"};
+  plan->vertex_units = m.vertex_units_per_post;
   if (m.format_version >= 2) {
     if (m.finest_tile_runs.empty()) return Error{"the manifest's finest_tile_runs list no tile"};
     auto coverage = TileCoverage::from_runs(plan->finest_level, plan->finest_tile_columns(), plan->finest_tile_rows(),

@@ -71,7 +71,17 @@ struct QuadtreePlan {
   // read from the manifest (check); null: every tile the data box reaches.
   std::shared_ptr<const TileCoverage> coverage;
 
+  // Vertex lattice units per finest post (a power of two; pipeline/mesh/plane.h): 1 when the
+  // posts are the source's own samples (or the surface departs from them by design), otherwise
+  // fine enough that a source sample inserted at its nearest lattice point moves by at most
+  // a 2048th of a spacing (vertex_units_for).
+  std::int32_t vertex_units = 1;
+
   int level_count() const { return finest_level + 1; }
+  double vertex_unit_m() const { return spacing_m / vertex_units; }
+  // Lattice units spanned by one tile side, and between its posts.
+  std::int64_t tile_units(int level) const { return tile_samples(level) * vertex_units; }
+  std::int64_t post_units(int level) const { return post_step(level) * vertex_units; }
   std::int64_t post_step(int level) const { return std::int64_t{1} << (finest_level - level); }
   // Finest samples spanned by one tile side at `level` (its samples are 0..tile_samples inclusive).
   std::int64_t tile_samples(int level) const { return kTileIntervals * post_step(level); }
@@ -93,6 +103,13 @@ struct QuadtreePlan {
   // Existing children, in TileKey::children() order.
   std::vector<formats::TileKey> children_with_data(const formats::TileKey& key) const;
 };
+
+// Source samples lie between the posts unless the surface says its lattice is the posts'
+// (aligned_frame.h) at this spacing, and matter unless synthetic detail replaces them. Then
+// 2^10 units a post: the largest power of two that keeps every tile's lattice coordinates
+// below 2^26 (the exact arithmetic of plane.h and delaunay_tin.h) while the finest level is at
+// most 7, fewer beyond. 1 otherwise.
+std::int32_t vertex_units_for(const SurfaceInfo& surface, double spacing_m, int finest_level);
 
 // Fails with one line on absurd or empty extents, non-positive or non-finite spacings and errors.
 Result<QuadtreePlan> make_plan(const SurfaceInfo& surface, const PlanOptions& options);

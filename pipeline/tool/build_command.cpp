@@ -1,4 +1,5 @@
 // fvss-db build INPUT... -o DB [--max-error M] [--spacing M] [surface options]: the database.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -89,6 +90,33 @@ Result<Visuals> make_visuals(const BuildCli& cli, const SurfaceInfo& info) {
   return visuals;
 }
 
+// Whether the bound the tiles record is a bound on the user's samples (aligned_frame.h,
+// tile_truth.h), in one line.
+void print_sample_bound(const SurfaceInfo& info, const BuildReport& report) {
+  const double spacing = report.manifest.levels.back().post_spacing_m;
+  if (info.sample_lattice_m > 0 && spacing == info.sample_lattice_m) {
+    std::printf("posts on the source's samples: the recorded errors are against them\n");
+    return;
+  }
+  if (info.synthetic_detail) {
+    std::printf("synthetic detail: the surface departs from the source samples by design\n");
+    return;
+  }
+  double worst = 0, border_worst = 0;
+  std::uint64_t border = 0;
+  for (std::size_t l = 0; l < report.source_error_m.size(); ++l) {
+    worst = std::max(worst, report.source_error_m[l] / report.manifest.levels[l].error_budget_m);
+    border_worst = std::max(border_worst, report.border_error_m[l] / report.manifest.levels[l].error_budget_m);
+    border += report.border_samples[l];
+  }
+  std::printf("source samples between the posts (%s): %llu samples are vertex candidates, met at their own positions "
+              "(worst %.3f of its level's budget); %llu measurements within a lattice unit of a tile border are met by "
+              "the border polylines only (worst %.3f of the budget)\n",
+              info.sample_lattice_m > 0 ? "--spacing differs from the source's" : info.posts_between_samples.c_str(),
+              static_cast<unsigned long long>(report.finest_source_samples), worst,
+              static_cast<unsigned long long>(border), border_worst);
+}
+
 int run_build(const BuildCli& cli) {
   const auto start = std::chrono::steady_clock::now();
   auto surface_opts = surface_options(cli.surface);
@@ -108,6 +136,7 @@ int run_build(const BuildCli& cli) {
   const SurfaceInfo& info = (*surface)->info();
   if (cli.spacing_m <= 0 && info.synthetic_detail && info.native_spacing_m > surface_opts->detail.spacing_m)
     options.plan.spacing_m = surface_opts->detail.spacing_m;
+  options.sources = {surface_opts->inputs, surface_opts->source_crs};
   options.threads = cli.threads;
   options.resume = cli.resume;
   options.progress = !cli.quiet;
@@ -129,14 +158,7 @@ int run_build(const BuildCli& cli) {
               static_cast<long long>(report->tiles_kept), static_cast<unsigned long long>(triangles),
               static_cast<double>(bytes) / (1 << 20), report->manifest.levels.back().error_budget_m, seconds,
               static_cast<double>(report->source_samples) / seconds / 1e6);
-  // Whether the bound the tiles record is a bound on the user's samples (aligned_frame.h).
-  const double spacing = report->manifest.levels.back().post_spacing_m;
-  if (info.sample_lattice_m > 0 && spacing == info.sample_lattice_m)
-    std::printf("posts on the source's samples: the recorded errors are against them\n");
-  else
-    std::printf("posts between the source's samples (%s): the recorded errors are against the resampled posts; "
-                "fvss-db check --source measures the samples\n",
-                info.sample_lattice_m > 0 ? "--spacing differs from the source's" : info.posts_between_samples.c_str());
+  print_sample_bound(info, *report);
   return 0;
 }
 

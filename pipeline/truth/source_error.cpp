@@ -19,13 +19,20 @@ struct TileTruth {
   SampleMiss worst;
 };
 
+// The tile's square within the data box: beyond the box a tile that hangs over the data's
+// edge holds the posts' clamped edge, not data, whatever samples a source has there.
+FrameRect measured_area(const formats::Manifest& m, double x0, double y0, double size) {
+  return {std::max(x0, m.data_min_x_m), std::max(y0, m.data_min_y_m), std::min(x0 + size, m.data_max_x_m),
+          std::min(y0 + size, m.data_max_y_m)};
+}
+
 Result<TileTruth> measure_tile(const formats::Database& db, const formats::TileKey& key, const SourcePoints& points,
                                double limit_m) {
   auto tile = db.read_tile(key);
   if (!tile) return tile.take_error();
   const TileSurface surface(*tile);
   const double size = tile->size_m();
-  auto in = points.in_rect({tile->origin_x_m, tile->origin_y_m, tile->origin_x_m + size, tile->origin_y_m + size});
+  auto in = points.in_rect(measured_area(db.manifest(), tile->origin_x_m, tile->origin_y_m, size));
   if (!in) return in.take_error();
   TileTruth t;
   t.recorded_m = tile->measured_error_m;

@@ -1,6 +1,7 @@
 // The error of a database against its sources' own samples, tile by tile and level by level:
 // for every tile, the vertical distance between its surface (tile_surface.h) and every source
-// sample whose position falls in its square (source_points.h). What `fvss-db check --source`
+// sample whose position falls in its square and in the data box (source_points.h; beyond the
+// box, a tile hanging over the data's edge holds the posts' clamped edge, not data). What `fvss-db check --source`
 // proves against the level budgets and what `fvss-db info` shows; it reads the tiles as any
 // client does and the samples from the source files, nothing the build kept.
 //

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "formats/vertex_attributes.h"
+#include "pipeline/truth/source_points.h"
 
 namespace fvss::pipeline::truth {
 namespace {
@@ -67,9 +68,12 @@ std::optional<double> TileSurface::in_triangle(std::uint32_t t, double x, double
 }
 
 std::optional<double> TileSurface::height_at(double x_m, double y_m) const {
-  const double x = x_m - origin_x_m_, y = y_m - origin_y_m_;
-  const double slack = 1e-9 * size_m_;
+  double x = x_m - origin_x_m_, y = y_m - origin_y_m_;
+  // A sample on the tile's edge belongs to it (FrameRect's slack): measured where the edge is.
+  const double slack = std::max(kEdgeSlackM, 1e-9 * size_m_);
   if (x < -slack || y < -slack || x > size_m_ + slack || y > size_m_ + slack || ids_.empty()) return std::nullopt;
+  x = std::clamp(x, 0.0, size_m_);
+  y = std::clamp(y, 0.0, size_m_);
   const double cell = size_m_ / buckets_;
   const int i = std::clamp(static_cast<int>(std::floor(x / cell)), 0, buckets_ - 1);
   const int j = std::clamp(static_cast<int>(std::floor(y / cell)), 0, buckets_ - 1);

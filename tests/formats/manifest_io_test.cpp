@@ -180,3 +180,21 @@ TEST(ManifestIo, AlignedFrameFitRoundTripsAndIsChecked) {
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error(), "manifest field frame.grid_scale is outside 0.9..1.1");
 }
+
+// A database whose source samples between the posts are vertices records its lattice (a
+// tile's u/v unit is the finest spacing over it); the others keep their manifests' bytes.
+TEST(ManifestIo, VertexLatticeRoundTripsAndIsChecked) {
+  Manifest manifest = sample_manifest();
+  EXPECT_EQ(write_manifest_json(manifest).find("vertex_units_per_post"), std::string::npos);
+  manifest.vertex_units_per_post = 1024;
+  const auto parsed = parse_manifest_json(write_manifest_json(manifest));
+  ASSERT_TRUE(parsed.ok()) << parsed.error();
+  EXPECT_EQ(parsed->vertex_units_per_post, 1024u);
+  auto json = nlohmann::json::parse(write_manifest_json(manifest));
+  json["vertex_units_per_post"] = 1000;
+  const auto bad = parse_manifest_json(json.dump());
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("vertex_units_per_post is not a power of two"), std::string::npos) << bad.error();
+  json["vertex_units_per_post"] = 4096;
+  EXPECT_FALSE(parse_manifest_json(json.dump()).ok());
+}

@@ -15,6 +15,8 @@
 #include <thread>
 
 #include "formats/manifest_io.h"
+#include "pipeline/assembly/build_driver.h"
+#include "pipeline/ingest/open_surface.h"
 #include "tests/pipeline/db_files.h"
 #include "tests/pipeline/test_rasters.h"
 #include "tests/support/process.h"
@@ -89,25 +91,51 @@ TEST(DbCli, SaintHelensUsgsDem) {
   EXPECT_NEAR(m.frame.grid_rotation_deg, -0.586, 0.01) << "UTM zone 10's grid against true north there";
 }
 
-// The error bound is against the user's samples: St Helens in a local transverse Mercator
-// (the rule before posts were put on the samples: posts 0.6 degrees turned against the UTM
-// grid, each a blend of four samples) is within its budget of the resampled posts, but a
-// 2125 m crest between neighbours at 2087 and 2084 m is 21 m above its surface, and check
-// --source refuses it, naming the tile and the sample.
+// The error bound is against the user's samples: St Helens meshed from its posts alone in a
+// local transverse Mercator (what a build did before source samples between the posts became
+// vertices, and what the library still does for a surface given without its files: posts 0.6
+// degrees turned against the UTM grid, each a blend of four samples) is within its budget of
+// the resampled posts, but a 2125 m crest between neighbours at 2087 and 2084 m is 21 m above
+// its surface, and check --source refuses it, naming the tile and the sample.
 TEST(DbCli, CheckRefusesADatabaseInBoundOfItsPostsButNotOfItsSamples) {
   FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
   const fs::path dir = fvss::test::scratch_dir("cli_posts_not_samples") / "db";
-  const auto built = run_process(kDb, {"build", dem.string(), "-o", dir.string(), "-q", "--max-error", "1", "--frame",
-                                       "46.187,-122.189"});
-  ASSERT_EQ(built.exit_code, 0) << built.err;
-  EXPECT_NE(built.out.find("posts between the source's samples (the frame was given with --frame)"), std::string::npos)
-      << built.out;
+  fvss::pipeline::SurfaceOptions surface_options;
+  surface_options.inputs = {dem.string()};
+  surface_options.frame = "46.187,-122.189";
+  auto surface = fvss::pipeline::open_surface(surface_options);
+  ASSERT_TRUE(surface.ok()) << surface.error();
+  fvss::pipeline::BuildOptions options;
+  options.output_dir = dir.string();
+  options.plan.max_error_m = 1;
+  options.progress = false;
+  auto built = fvss::pipeline::build_database(**surface, options);
+  ASSERT_TRUE(built.ok()) << built.error();
   const auto posts = run_process(kDb, {"check", dir.string(), "-q", "--source", dem.string(), "--against", "posts"});
   EXPECT_EQ(posts.exit_code, 0) << posts.err;
   const auto samples = run_process(kDb, {"check", dir.string(), "-q", "--source", dem.string()});
   EXPECT_NE(samples.exit_code, 0);
   EXPECT_NE(samples.err.find("tiles break their error budget against the source samples"), std::string::npos) << samples.err;
   EXPECT_NE(samples.err.find("sample 2125.000 m"), std::string::npos) << samples.err;
+}
+
+// The same St Helens frame built by fvss-db from the file: the samples between the posts are
+// vertex candidates, and the 2125 m crest is now within the 1 m budget at its own position
+// (the finest level's worst inside a tile is the budget itself; the two samples within 3 cm
+// of a tile border are not yet inserted: issue 14's open part).
+TEST(DbCli, SourceSamplesBetweenThePostsAreMetAtTheirOwnPositions) {
+  FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
+  const fs::path dir = fvss::test::scratch_dir("cli_samples_between_posts") / "db";
+  const auto built = run_process(kDb, {"build", dem.string(), "-o", dir.string(), "-q", "--max-error", "1", "--frame",
+                                       "46.187,-122.189"});
+  ASSERT_EQ(built.exit_code, 0) << built.err;
+  EXPECT_NE(built.out.find("source samples between the posts (the frame was given with --frame)"), std::string::npos)
+      << built.out;
+  const auto samples = run_process(kDb, {"check", dir.string(), "-q", "--source", dem.string()});
+  EXPECT_EQ(samples.err.find("sample 2125.000 m"), std::string::npos) << samples.err;
+  // Level 0 (budget 2 m) holds every sample; level 1 (1 m) every sample but one on a border.
+  EXPECT_NE(samples.out.find("    0       1      148885     2.0000     2.0000"), std::string::npos) << samples.out;
+  EXPECT_NE(samples.out.find("    1       4      148885     1.0000"), std::string::npos) << samples.out;
 }
 
 // Single-sample spikes and pits (80 m over gentle hills) in a projected source: the posts are
@@ -134,7 +162,9 @@ TEST(DbCli, SingleSampleSpikesAndPitsAreMetWithinBudget) {
 TEST(DbCli, ShenyangHfaAndUsgsDemCrops) {
   FVSS_SHARED_FILE_OR_SKIP(img, "dem/shenyang/etopo5_shenyang_40-44N_120-126E.img");
   FVSS_SHARED_FILE_OR_SKIP(dem, "dem/shenyang/etopo5_shenyang_40-44N_120-126E.dem");
-  build_and_check("shenyang_img", {img.string()}, {});
+  // ETOPO5 on a geographic grid: its samples lie between the posts and are met at their own
+  // positions (the Shenyang crop was 427 m from its 266 m budget before they were vertices).
+  build_and_check("shenyang_img", {img.string()}, {}, nullptr, Against::kSamples);
   build_and_check("shenyang_dem", {dem.string()}, {"--max-error", "20"});
 }
 
@@ -148,13 +178,13 @@ TEST(DbCli, GeoTiffs) {
   FVSS_SHARED_FILE_OR_SKIP(lux, "dem/geotiff/terra_elev_luxembourg.tif");
   FVSS_SHARED_FILE_OR_SKIP(olinda, "dem/geotiff/olinda_dem_utm25s.tif");
   build_and_check("elev16", {elev.string()}, {"--max-error", "8"});
-  build_and_check("luxembourg", {lux.string()}, {});
+  build_and_check("luxembourg", {lux.string()}, {}, nullptr, Against::kSamples);
   build_and_check("olinda", {olinda.string()}, {"--max-error", "0.5"}, nullptr, Against::kSamples);
 }
 
 TEST(DbCli, Etopo5ShenyangRegionWithExplicitCrs) {
   build_and_check("etopo5", {fvss::test::etopo5_path().string()},
-                  {"--source-crs", "EPSG:4326", "--bounds", "120,40,126,44", "--max-error", "25"});
+                  {"--source-crs", "EPSG:4326", "--bounds", "120,40,126,44", "--max-error", "25"}, nullptr, Against::kSamples);
 }
 
 // With --detail the posts default to --detail-spacing (30 m), not ETOPO5's 9 km.

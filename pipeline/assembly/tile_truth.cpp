@@ -1,0 +1,135 @@
+#include "pipeline/assembly/tile_truth.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "pipeline/mesh/plane.h"
+
+namespace fvss::pipeline {
+namespace {
+
+// The triangles of a mesh by square buckets of the tile, to find the one holding a point that
+// lies anywhere (off the lattice). About two triangles a bucket.
+class TriangleGrid {
+ public:
+  TriangleGrid(const mesh::DelaunayTin& tin, std::int32_t size) : tin_(tin) {
+    const int count = tin.triangle_count();
+    buckets_ = std::clamp(static_cast<int>(std::sqrt(count / 2.0)), 1, 1024);
+    per_unit_ = buckets_ / static_cast<double>(size);
+    std::vector<std::uint32_t> counts(static_cast<std::size_t>(buckets_) * buckets_ + 1, 0);
+    auto each_bucket = [&](int t, auto&& fn) {
+      const mesh::TinPoint &a = tin.corner(t, 0), &b = tin.corner(t, 1), &c = tin.corner(t, 2);
+      const int i0 = index(std::min({a.u, b.u, c.u})), i1 = index(std::max({a.u, b.u, c.u}));
+      const int j0 = index(std::min({a.v, b.v, c.v})), j1 = index(std::max({a.v, b.v, c.v}));
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) fn(static_cast<std::size_t>(j) * buckets_ + i);
+    };
+    for (int t = 0; t < count; ++t) each_bucket(t, [&](std::size_t b) { ++counts[b + 1]; });
+    for (std::size_t b = 1; b < counts.size(); ++b) counts[b] += counts[b - 1];
+    start_ = counts;
+    ids_.resize(counts.back());
+    for (int t = 0; t < count; ++t) each_bucket(t, [&](std::size_t b) { ids_[counts[b]++] = static_cast<std::uint32_t>(t); });
+  }
+
+  // The triangle holding (u, v) (lattice units): the first found that holds it up to rounding,
+  // else the one it lies least outside (rounding at an edge).
+  int locate(double u, double v) const {
+    const std::size_t b = static_cast<std::size_t>(index(v)) * buckets_ + index(u);
+    int best = -1;
+    double best_outside = std::numeric_limits<double>::infinity();
+    for (std::uint32_t k = start_[b]; k < start_[b + 1]; ++k) {
+      const int t = static_cast<int>(ids_[k]);
+      double outside = 0;
+      for (int e = 0; e < 3; ++e) {
+        const mesh::TinPoint &p = tin_.corner(t, e), &q = tin_.corner(t, (e + 1) % 3);
+        const double du = q.u - p.u, dv = q.v - p.v;
+        const double side = (du * (v - p.v) - dv * (u - p.u)) / std::hypot(du, dv);  // > 0: inside
+        outside = std::max(outside, -side);
+      }
+      if (outside == 0) return t;
+      if (outside < best_outside) {
+        best_outside = outside;
+        best = t;
+      }
+    }
+    return best;
+  }
+
+ private:
+  int index(double x) const { return std::clamp(static_cast<int>(x * per_unit_), 0, buckets_ - 1); }
+
+  const mesh::DelaunayTin& tin_;
+  int buckets_ = 1;
+  double per_unit_ = 1;
+  std::vector<std::uint32_t> start_, ids_;
+};
+
+}  // namespace
+
+TileTruth::TileTruth(const truth::SourceCache& cache, const QuadtreePlan& plan, const formats::TileKey& key)
+    : cache_(cache),
+      key_(key),
+      unit_(plan.vertex_units),
+      size_(static_cast<std::int32_t>(plan.tile_units(key.level))),
+      origin_x_m_(plan.tile_origin_x_m(key)),
+      origin_y_m_(plan.tile_origin_y_m(key)),
+      unit_m_(plan.vertex_unit_m()) {}
+
+bool TileTruth::place(const truth::SourcePoint& p, mesh::Sample& s) const {
+  const double u = (p.x_m - origin_x_m_) / unit_m_, v = (p.y_m - origin_y_m_) / unit_m_;
+  const bool inside = u >= 1 && v >= 1 && u <= size_ - 1 && v <= size_ - 1;
+  const std::int32_t lo = inside ? 1 : 0, hi = inside ? size_ - 1 : size_;
+  s.u = std::clamp(static_cast<std::int32_t>(std::lround(u)), lo, hi);
+  s.v = std::clamp(static_cast<std::int32_t>(std::lround(v)), lo, hi);
+  if (inside && s.u % unit_ == 0 && s.v % unit_ == 0) s.u += s.u + 1 < size_ ? 1 : -1;  // off the posts' points
+  s.z = static_cast<float>(p.z_m);
+  s.du = static_cast<float>(u - s.u);
+  s.dv = static_cast<float>(v - s.v);
+  return inside;
+}
+
+Result<std::vector<mesh::Sample>> TileTruth::inside() const {
+  std::vector<mesh::Sample> out;
+  Status read = cache_.for_each_in_tile(key_, [&](std::span<const truth::SourcePoint> points) -> Status {
+    mesh::Sample s;
+    for (const truth::SourcePoint& p : points)
+      if (place(p, s)) out.push_back(s);
+    return Ok{};
+  });
+  if (!read) return read.take_error();
+  return out;
+}
+
+Result<SourceSamplePass> TileTruth::measure(const mesh::DelaunayTin& tin, double budget_m) const {
+  const TriangleGrid grid(tin, size_);
+  std::vector<mesh::Plane> planes(static_cast<std::size_t>(tin.triangle_count()));
+  for (int t = 0; t < tin.triangle_count(); ++t) planes[t] = mesh::plane_through(tin.corner(t, 0), tin.corner(t, 1), tin.corner(t, 2));
+  SourceSamplePass pass;
+  Status read = cache_.for_each_in_tile(key_, [&](std::span<const truth::SourcePoint> points) -> Status {
+    mesh::Sample s;
+    for (const truth::SourcePoint& p : points) {
+      const bool inside = place(p, s);
+      const int t = grid.locate(s.u + static_cast<double>(s.du), s.v + static_cast<double>(s.dv));
+      if (t < 0) return Error{"internal: a source sample lies on no triangle of its tile"};
+      const double e = std::abs(p.z_m - planes[t].at_offset(s.u, s.v, s.du, s.dv));
+      if (!inside) {
+        ++pass.border_samples;
+        pass.border_max_error_m = std::max(pass.border_max_error_m, e);
+        continue;
+      }
+      ++pass.samples;
+      pass.max_error_m = std::max(pass.max_error_m, e);
+      if (e > budget_m) {
+        pass.over.push_back(s);
+        pass.over_triangle.push_back(t);
+        pass.over_error_m.push_back(e);
+      }
+    }
+    return Ok{};
+  });
+  if (!read) return read.take_error();
+  return pass;
+}
+
+}  // namespace fvss::pipeline

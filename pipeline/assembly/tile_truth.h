@@ -1,0 +1,64 @@
+// A tile's mesh against the user's own source samples, each at its own position (what the
+// error bound promises: DESIGN.md, "Error"), when those samples lie between the posts
+// (QuadtreePlan::vertex_units > 1; where the posts are the samples, the post measurement of
+// tile_verifier.h is already this one).
+//
+// Why the samples are inserted, not only measured: a post between samples is a blend of its
+// neighbours, so a one-sample crest or pit is clipped before the simplifier sees it; on St
+// Helens (30 m, NAD27 UTM into a local TM) the full post grid alone is 20 m from the crests, and
+// no mesh of the posts can be within a 1 m budget of them. So the samples are candidates of the
+// simplifier at the lattice point nearest their own position (at most a 2048th of a spacing
+// away: pipeline/mesh/plane.h), and their error is measured where they are.
+//
+// Placement on the lattice: strictly inside the tile (a vertex on the border would have to be
+// in the neighbour's border too), never on a finest post's lattice point (a post may become a
+// vertex there). Samples within one lattice unit of the tile's border are the border
+// polylines' business, which are made of posts: they are measured and reported apart
+// (border_*), not inserted; see the closing note of issue 14 for how often they matter.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "formats/result.h"
+#include "formats/tile_key.h"
+#include "pipeline/mesh/delaunay_tin.h"
+#include "pipeline/mesh/greedy_mesher.h"
+#include "pipeline/plan/quadtree_plan.h"
+#include "pipeline/truth/source_cache.h"
+
+namespace fvss::pipeline {
+
+struct SourceSamplePass {
+  std::uint64_t samples = 0;         // inside, measured
+  double max_error_m = 0;            // over them, at their own positions
+  std::uint64_t border_samples = 0;  // within a lattice unit of the border
+  double border_max_error_m = 0;
+  std::vector<mesh::Sample> over;    // inside and over the budget, on the lattice
+  std::vector<int> over_triangle;    // the triangle holding each one's own position
+  std::vector<double> over_error_m;  // each one's error there
+};
+
+class TileTruth {
+ public:
+  TileTruth(const truth::SourceCache& cache, const QuadtreePlan& plan, const formats::TileKey& key);
+
+  // The tile's samples inside, on the lattice (given to the simplifier up front at the finest
+  // level, where there are about as many as posts).
+  Result<std::vector<mesh::Sample>> inside() const;
+  // Every sample of the tile against the mesh at its own position.
+  Result<SourceSamplePass> measure(const mesh::DelaunayTin& tin, double budget_m) const;
+
+ private:
+  // On the lattice; false for a sample within one unit of the border (then placed, clamped,
+  // only to be measured).
+  bool place(const truth::SourcePoint& p, mesh::Sample& s) const;
+
+  const truth::SourceCache& cache_;
+  formats::TileKey key_;
+  std::int32_t unit_ = 1;   // lattice units per finest sample
+  std::int32_t size_ = 0;   // lattice units per tile side
+  double origin_x_m_ = 0, origin_y_m_ = 0, unit_m_ = 0;
+};
+
+}  // namespace fvss::pipeline
