@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <limits>
+#include <iterator>
 #include <optional>
+#include <set>
 #include <map>
 #include <unordered_set>
 #include <string>
@@ -58,6 +60,29 @@ std::vector<mesh::Sample> edge_vertices(const std::vector<float>& line, double b
 mesh::BorderVertices border_vertices(const TileInputs& in, double budget, double step, std::int32_t unit) {
   return {edge_vertices(in.south_m, budget, step, true, 0, unit), edge_vertices(in.east_m, budget, step, false, in.size, unit),
           edge_vertices(in.north_m, budget, step, true, in.size, unit), edge_vertices(in.west_m, budget, step, false, 0, unit)};
+}
+
+// An edge's posts (`unit` lattice units apart) merged with the source samples along it, by
+// position; one point a lattice point (the first; a sample is never on a post's point).
+std::vector<mesh::Sample> merged_edge_vertices(const std::vector<float>& line, std::vector<mesh::BorderPoint> extra,
+                                               double budget, double step, bool along_u, std::int32_t fixed,
+                                               std::int32_t unit) {
+  std::vector<mesh::BorderPoint> points;
+  for (std::size_t k = 0; k < line.size(); ++k)
+    points.push_back({static_cast<double>(k) * unit, line[k], static_cast<std::int32_t>(k) * unit});
+  std::stable_sort(extra.begin(), extra.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
+  std::vector<mesh::BorderPoint> merged;
+  std::merge(points.begin(), points.end(), extra.begin(), extra.end(), std::back_inserter(merged),
+             [](const auto& a, const auto& b) { return a.t < b.t; });
+  std::set<std::int32_t> seen;
+  std::erase_if(merged, [&](const mesh::BorderPoint& p) { return !seen.insert(p.at).second; });
+  const mesh::PolylineResult kept = mesh::simplify_border(merged, budget - kBorderMargin_m, step);
+  std::vector<mesh::Sample> out;
+  for (std::size_t k = 1; k + 1 < kept.kept.size(); ++k) {
+    const mesh::BorderPoint& p = merged[static_cast<std::size_t>(kept.kept[k])];
+    out.push_back(along_u ? mesh::Sample{p.at, fixed * unit, p.z} : mesh::Sample{fixed * unit, p.at, p.z});
+  }
+  return out;
 }
 
 // The tile's posts as the mesher's candidates, on the vertex lattice.
@@ -172,14 +197,25 @@ Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params
                                  kCandidateThresholdPerBudget * params.budget_m);
   if (!inputs) return inputs.take_error();
 
-  mesh::GreedyMesher mesher(lattice_candidates(*inputs, unit),
-                            border_vertices(*inputs, params.budget_m, params.height_step_m, unit), params.height_step_m);
+  std::optional<TileTruth> truth;
+  if (sources && unit > 1) truth.emplace(*sources, plan, key);
+  mesh::BorderVertices border;
+  if (truth) {  // the source samples along the edges join the polylines (tile_truth.h)
+    auto edges = truth->edge_samples();
+    if (!edges) return edges.take_error();
+    const double b = params.budget_m, q = params.height_step_m;
+    border = {merged_edge_vertices(inputs->south_m, (*edges)[0], b, q, true, 0, unit),
+              merged_edge_vertices(inputs->east_m, (*edges)[1], b, q, false, size, unit),
+              merged_edge_vertices(inputs->north_m, (*edges)[2], b, q, true, size, unit),
+              merged_edge_vertices(inputs->west_m, (*edges)[3], b, q, false, 0, unit)};
+  } else {
+    border = border_vertices(*inputs, params.budget_m, params.height_step_m, unit);
+  }
+  mesh::GreedyMesher mesher(lattice_candidates(*inputs, unit), border, params.height_step_m);
   mesher.add_extras(on_lattice(inputs->cell_extremes, unit));
   mesh::TileVerifier verifier(grid, samples, inputs->cells,
                               {inputs->south_m, inputs->east_m, inputs->north_m, inputs->west_m}, mesher);
   BuiltTile built;
-  std::optional<TileTruth> truth;
-  if (sources && unit > 1) truth.emplace(*sources, plan, key);
   if (truth && key.level == plan.finest_level) {  // about as many samples as posts: all candidates
     auto inside = truth->inside();
     if (!inside) return inside.take_error();

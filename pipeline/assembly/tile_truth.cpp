@@ -74,7 +74,41 @@ TileTruth::TileTruth(const truth::SourceCache& cache, const QuadtreePlan& plan, 
       size_(static_cast<std::int32_t>(plan.tile_units(key.level))),
       origin_x_m_(plan.tile_origin_x_m(key)),
       origin_y_m_(plan.tile_origin_y_m(key)),
-      unit_m_(plan.vertex_unit_m()) {}
+      unit_m_(plan.vertex_unit_m()),
+      plan_x_m_(plan.origin_x_m),
+      plan_y_m_(plan.origin_y_m),
+      first_u_(plan.first_column(key) * plan.vertex_units),
+      first_v_(plan.first_row(key) * plan.vertex_units) {}
+
+Result<std::array<std::vector<mesh::BorderPoint>, 4>> TileTruth::edge_samples() const {
+  std::array<std::vector<mesh::BorderPoint>, 4> edges;  // south, east, north, west
+  const double west = static_cast<double>(first_u_), east = static_cast<double>(first_u_ + size_);
+  const double south = static_cast<double>(first_v_), north = static_cast<double>(first_v_ + size_);
+  auto along = [&](double t_local, std::vector<mesh::BorderPoint>& edge, float z) {
+    std::int32_t at = std::clamp(static_cast<std::int32_t>(std::lround(t_local)), 1, size_ - 1);
+    if (at % unit_ == 0) at += at + 1 < size_ ? 1 : -1;  // off the posts
+    edge.push_back({t_local, z, at});
+  };
+  Status read = cache_.for_each_in_tile(key_, [&](std::span<const truth::SourcePoint> points) -> Status {
+    for (const truth::SourcePoint& p : points) {
+      // Global lattice coordinates: the same doubles in every tile.
+      const double gu = (p.x_m - plan_x_m_) / unit_m_, gv = (p.y_m - plan_y_m_) / unit_m_;
+      const float z = static_cast<float>(p.z_m);
+      // The nearest vertical and horizontal tile lines (multiples of the tile's own size are
+      // lines of every finer level too); a sample within a unit of both joins the nearer.
+      const double dv_line = std::min(std::abs(gu - west), std::abs(gu - east));
+      const double dh_line = std::min(std::abs(gv - south), std::abs(gv - north));
+      const bool on_vertical = dv_line < 1 && dv_line <= dh_line, on_horizontal = dh_line < 1 && dh_line < dv_line;
+      if (on_vertical && gv >= south && gv <= north)
+        along(gv - south, edges[std::abs(gu - west) < std::abs(gu - east) ? 3 : 1], z);
+      else if (on_horizontal && gu >= west && gu <= east)
+        along(gu - west, edges[std::abs(gv - south) < std::abs(gv - north) ? 0 : 2], z);
+    }
+    return Ok{};
+  }, unit_m_);
+  if (!read) return read.take_error();
+  return edges;
+}
 
 bool TileTruth::place(const truth::SourcePoint& p, mesh::Sample& s) const {
   const double u = (p.x_m - origin_x_m_) / unit_m_, v = (p.y_m - origin_y_m_) / unit_m_;

@@ -10,18 +10,19 @@
 // simplifier at the lattice point nearest their own position (at most a 2048th of a spacing
 // away: pipeline/mesh/plane.h), and their error is measured where they are.
 //
-// Placement on the lattice: strictly inside the tile (a vertex on the border would have to be
-// in the neighbour's border too), never on a finest post's lattice point (a post may become a
-// vertex there). Samples within one lattice unit of the tile's border are the border
-// polylines' business, which are made of posts: they are measured and reported apart
-// (border_*), not inserted; see the closing note of issue 14 for how often they matter.
+// Placement on the lattice: strictly inside the tile, never on a finest post's lattice point
+// (a post may become a vertex there). Samples within one lattice unit of an edge join that
+// edge's polyline instead (edge_samples), which both tiles along it build alike; they are
+// measured at their own positions like the others and reported apart (border_*).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "formats/result.h"
 #include "formats/tile_key.h"
+#include "pipeline/mesh/border_polyline.h"
 #include "pipeline/mesh/delaunay_tin.h"
 #include "pipeline/mesh/greedy_mesher.h"
 #include "pipeline/plan/quadtree_plan.h"
@@ -46,6 +47,11 @@ class TileTruth {
   // The tile's samples inside, on the lattice (given to the simplifier up front at the finest
   // level, where there are about as many as posts).
   Result<std::vector<mesh::Sample>> inside() const;
+  // The samples within one lattice unit of each of the tile's edges (south, east, north, west),
+  // along the edge (t from its west or south end) on the lattice strictly between its corners
+  // and off the posts' points: what both tiles that share the edge merge into its polyline.
+  // Decided on frame coordinates alone, so both tiles find the same points.
+  Result<std::array<std::vector<mesh::BorderPoint>, 4>> edge_samples() const;
   // Every sample of the tile against the mesh at its own position.
   Result<SourceSamplePass> measure(const mesh::DelaunayTin& tin, double budget_m) const;
 
@@ -59,6 +65,8 @@ class TileTruth {
   std::int32_t unit_ = 1;   // lattice units per finest sample
   std::int32_t size_ = 0;   // lattice units per tile side
   double origin_x_m_ = 0, origin_y_m_ = 0, unit_m_ = 0;
+  double plan_x_m_ = 0, plan_y_m_ = 0;        // the plan's origin: global lattice coordinates
+  std::int64_t first_u_ = 0, first_v_ = 0;    // the tile's south-west corner on the global lattice
 };
 
 }  // namespace fvss::pipeline

@@ -4,6 +4,7 @@
 // segments of a polyline are independent) against the quantised heights the tile will store.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 namespace fvss::pipeline::mesh {
@@ -15,5 +16,14 @@ struct PolylineResult {
 
 // Precondition: samples.size() >= 2.
 PolylineResult simplify_border(const std::vector<float>& samples_m, double budget_m, double height_step_m);
+
+// The same over points anywhere along the edge (posts, and source samples between them: their
+// error is taken at `t`, their own position along the edge). Ascending t, at least 2 points.
+struct BorderPoint {
+  double t = 0;          // own position, lattice units from the edge's start
+  float z = 0;
+  std::int32_t at = 0;   // lattice point a kept point becomes a vertex at (= t for posts)
+};
+PolylineResult simplify_border(const std::vector<BorderPoint>& points, double budget_m, double height_step_m);
 
 }  // namespace fvss::pipeline::mesh

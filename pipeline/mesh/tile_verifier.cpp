@@ -203,8 +203,8 @@ Result<double> TileVerifier::max_error(double budget_m) {
 }
 
 // Border samples lie in a triangle only on its corners and on its edges along the border.
-// Border vertices are posts (source samples are inserted strictly inside), so every corner on
-// the border is a sample: lattice coordinates over the unit, in samples.
+// Border vertices are posts, or source samples along the edge (whose error tile_truth.h
+// measures); posts are lattice coordinates over the unit, in samples.
 double TileVerifier::border_error() const {
   const DelaunayTin& tin = mesher_.tin();
   const std::int32_t size = tile_.size * tile_.unit, unit = tile_.unit;
@@ -221,12 +221,14 @@ double TileVerifier::border_error() const {
     for (int k = 0; k < 3; ++k) {
       const TinPoint &a = tin.corner(t, k), &b = tin.corner(t, (k + 1) % 3);
       if (!on_border(a)) continue;
-      largest = std::max(largest, std::abs(sample(a.u / unit, a.v / unit) - plane.at(a.u / unit, a.v / unit)));
+      const bool post = a.u % unit == 0 && a.v % unit == 0;  // else a source sample (tile_truth.h measures it)
+      if (post) largest = std::max(largest, std::abs(sample(a.u / unit, a.v / unit) - plane.at(a.u / unit, a.v / unit)));
       const bool along_u = a.v == b.v && (a.v == 0 || a.v == size), along_v = a.u == b.u && (a.u == 0 || a.u == size);
       if (!along_u && !along_v) continue;
-      const std::int32_t from = (along_u ? std::min(a.u, b.u) : std::min(a.v, b.v)) / unit;
-      const std::int32_t to = (along_u ? std::max(a.u, b.u) : std::max(a.v, b.v)) / unit;
-      for (std::int32_t x = from + 1; x < to; ++x) {
+      // The posts strictly between the edge's ends (which are posts or samples along it).
+      const std::int32_t lo = along_u ? std::min(a.u, b.u) : std::min(a.v, b.v);
+      const std::int32_t hi = along_u ? std::max(a.u, b.u) : std::max(a.v, b.v);
+      for (std::int32_t x = lo / unit + 1; x * unit < hi; ++x) {
         const std::int32_t u = along_u ? x : a.u / unit, v = along_u ? a.v / unit : x;
         largest = std::max(largest, std::abs(sample(u, v) - plane.at(u, v)));
       }

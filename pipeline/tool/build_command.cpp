@@ -110,8 +110,8 @@ void print_sample_bound(const SurfaceInfo& info, const BuildReport& report) {
     border += report.border_samples[l];
   }
   std::printf("source samples between the posts (%s): %llu samples are vertex candidates, met at their own positions "
-              "(worst %.3f of its level's budget); %llu measurements within a lattice unit of a tile border are met by "
-              "the border polylines only (worst %.3f of the budget)\n",
+              "(worst %.3f of its level's budget); %llu measurements within a lattice unit of a tile edge join the edge's "
+              "polyline (worst %.3f of the budget)\n",
               info.sample_lattice_m > 0 ? "--spacing differs from the source's" : info.posts_between_samples.c_str(),
               static_cast<unsigned long long>(report.finest_source_samples), worst,
               static_cast<unsigned long long>(border), border_worst);

@@ -68,7 +68,7 @@ Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& poi
   return cache;
 }
 
-Status SourceCache::for_each_in_tile(const formats::TileKey& key, const Chunk& chunk) const {
+Status SourceCache::for_each_in_tile(const formats::TileKey& key, const Chunk& chunk, double margin_m) const {
   const std::int64_t span = std::int64_t{1} << (plan_.finest_level - key.level);
   const std::int64_t columns = plan_.finest_tile_columns(), rows = plan_.finest_tile_rows();
   const std::int64_t c0 = std::max<std::int64_t>(key.x * span - 1, 0), c1 = std::min((key.x + 1) * span, columns - 1);
@@ -76,10 +76,10 @@ Status SourceCache::for_each_in_tile(const formats::TileKey& key, const Chunk& c
   const double size_m = plan_.tile_size_m(key.level);
   // Within the data box: beyond it the tile holds the posts' clamped edge (as check measures).
   const SurfaceInfo& box = plan_.surface;
-  const FrameRect square{std::max(plan_.tile_origin_x_m(key), box.data_min_x_m),
-                         std::max(plan_.tile_origin_y_m(key), box.data_min_y_m),
-                         std::min(plan_.tile_origin_x_m(key) + size_m, box.data_max_x_m),
-                         std::min(plan_.tile_origin_y_m(key) + size_m, box.data_max_y_m)};
+  const FrameRect square{std::max(plan_.tile_origin_x_m(key) - margin_m, box.data_min_x_m),
+                         std::max(plan_.tile_origin_y_m(key) - margin_m, box.data_min_y_m),
+                         std::min(plan_.tile_origin_x_m(key) + size_m + margin_m, box.data_max_x_m),
+                         std::min(plan_.tile_origin_y_m(key) + size_m + margin_m, box.data_max_y_m)};
   std::vector<std::uint64_t> offsets(static_cast<std::size_t>(columns + 1));
   std::vector<SourcePoint> samples;
   for (std::int64_t row = r0; row <= r1; ++row) {

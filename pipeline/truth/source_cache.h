@@ -34,7 +34,8 @@ class SourceCache {
   // not data), one row
   // of finest tiles at a time, in an order fixed by the plan. Thread-safe.
   using Chunk = std::function<Status(std::span<const SourcePoint>)>;
-  Status for_each_in_tile(const formats::TileKey& key, const Chunk& chunk) const;
+  // `margin_m` widens the square on every side (border samples of the neighbours' edges).
+  Status for_each_in_tile(const formats::TileKey& key, const Chunk& chunk, double margin_m = 0) const;
 
   std::uint64_t sample_count() const { return samples_; }
 

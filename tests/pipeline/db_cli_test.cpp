@@ -120,9 +120,8 @@ TEST(DbCli, CheckRefusesADatabaseInBoundOfItsPostsButNotOfItsSamples) {
 }
 
 // The same St Helens frame built by fvss-db from the file: the samples between the posts are
-// vertex candidates, and the 2125 m crest is now within the 1 m budget at its own position
-// (the finest level's worst inside a tile is the budget itself; the two samples within 3 cm
-// of a tile border are not yet inserted: issue 14's open part).
+// vertex candidates (those within a lattice unit of a tile edge join the edge's polyline), and
+// every sample, the 2125 m crest included, is within its level's budget at its own position.
 TEST(DbCli, SourceSamplesBetweenThePostsAreMetAtTheirOwnPositions) {
   FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
   const fs::path dir = fvss::test::scratch_dir("cli_samples_between_posts") / "db";
@@ -132,10 +131,8 @@ TEST(DbCli, SourceSamplesBetweenThePostsAreMetAtTheirOwnPositions) {
   EXPECT_NE(built.out.find("source samples between the posts (the frame was given with --frame)"), std::string::npos)
       << built.out;
   const auto samples = run_process(kDb, {"check", dir.string(), "-q", "--source", dem.string()});
-  EXPECT_EQ(samples.err.find("sample 2125.000 m"), std::string::npos) << samples.err;
-  // Level 0 (budget 2 m) holds every sample; level 1 (1 m) every sample but one on a border.
-  EXPECT_NE(samples.out.find("    0       1      148885     2.0000     2.0000"), std::string::npos) << samples.out;
-  EXPECT_NE(samples.out.find("    1       4      148885     1.0000"), std::string::npos) << samples.out;
+  EXPECT_EQ(samples.exit_code, 0) << samples.err;
+  EXPECT_NE(samples.out.find("every tile within its budget of the source samples"), std::string::npos) << samples.out;
 }
 
 // Single-sample spikes and pits (80 m over gentle hills) in a projected source: the posts are
