@@ -132,7 +132,7 @@ std::uint64_t lattice_key(const mesh::Sample& s) {
 // all are, up front); one that stays over (its lattice point across an edge from its own
 // position) is inserted outright, the worst of each triangle per round. Each round meets the
 // posts again (`post_error_m`), so both hold at the end.
-Result<SourceSamplePass> meet_source_samples(const TileTruth& truth, mesh::GreedyMesher& mesher,
+Result<SourceSamplePass> meet_source_samples(TileTruth& truth, mesh::GreedyMesher& mesher,
                                              mesh::TileVerifier& verifier, double budget, bool all_given,
                                              double& post_error_m, BuiltTile& built) {
   std::unordered_set<std::uint64_t> given;
@@ -142,19 +142,23 @@ Result<SourceSamplePass> meet_source_samples(const TileTruth& truth, mesh::Greed
     if (!pass) return pass.take_error();
     if (pass->over.empty()) return pass;
     std::vector<mesh::Sample> fresh;
+    std::set<int> holding;  // the triangles holding the fresh ones' own positions, to rescan
     std::map<int, std::size_t> worst_given;  // triangle -> index into over; ordered: deterministic
     for (std::size_t k = 0; k < pass->over.size(); ++k) {
       const mesh::Sample& s = pass->over[k];
       if (!all_given && given.insert(lattice_key(s)).second) {
         fresh.push_back(s);
+        holding.insert(pass->over_triangle[k]);
         continue;
       }
       auto [at, added] = worst_given.try_emplace(pass->over_triangle[k], k);
       if (!added && pass->over_error_m[k] > pass->over_error_m[at->second]) at->second = k;
     }
+    // The candidates first (their lattice point may lie in a neighbour of the triangle rescanned:
+    // then it stays over and is inserted outright next round), then the outright insertions.
+    if (!fresh.empty()) mesher.add_extras(fresh, std::vector<int>(holding.begin(), holding.end()));
     int inserted = 0;
     for (const auto& [triangle, k] : worst_given) inserted += mesher.insert_now(pass->over[k]) ? 1 : 0;
-    if (!fresh.empty()) mesher.add_extras(fresh);
     if (fresh.empty() && inserted == 0)
       return Error{"a source sample stays " + std::to_string(pass->max_error_m) + " m from the surface, over the budget " +
                    std::to_string(budget) + " m, though its lattice point is a vertex"};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "pipeline/mesh/plane.h"
@@ -40,14 +41,22 @@ class TriangleGrid {
     double best_outside = std::numeric_limits<double>::infinity();
     for (std::uint32_t k = start_[b]; k < start_[b + 1]; ++k) {
       const int t = static_cast<int>(ids_[k]);
+      double side[3];
+      for (int e = 0; e < 3; ++e) {
+        const mesh::TinPoint &p = tin_.corner(t, e), &q = tin_.corner(t, (e + 1) % 3);
+        side[e] = (q.u - p.u) * (v - p.v) - (q.v - p.v) * (u - p.u);  // >= 0: inside this edge
+      }
+      if (side[0] >= 0 && side[1] >= 0 && side[2] >= 0) return t;
+    }
+    // On no triangle (rounding at an edge): the one it lies least outside, in lattice units.
+    for (std::uint32_t k = start_[b]; k < start_[b + 1]; ++k) {
+      const int t = static_cast<int>(ids_[k]);
       double outside = 0;
       for (int e = 0; e < 3; ++e) {
         const mesh::TinPoint &p = tin_.corner(t, e), &q = tin_.corner(t, (e + 1) % 3);
-        const double du = q.u - p.u, dv = q.v - p.v;
-        const double side = (du * (v - p.v) - dv * (u - p.u)) / std::hypot(du, dv);  // > 0: inside
-        outside = std::max(outside, -side);
+        const double side = (q.u - p.u) * (v - p.v) - (q.v - p.v) * (u - p.u);
+        if (side < 0) outside = std::max(outside, -side / std::hypot(q.u - p.u, q.v - p.v));
       }
-      if (outside == 0) return t;
       if (outside < best_outside) {
         best_outside = outside;
         best = t;
@@ -135,26 +144,60 @@ Result<std::vector<mesh::Sample>> TileTruth::inside() const {
   return out;
 }
 
-Result<SourceSamplePass> TileTruth::measure(const mesh::DelaunayTin& tin, double budget_m) const {
+// A cell of the tile whose triangles are all as in the last pass holds samples whose errors
+// are as then: only the others are measured again (after the first pass, the rounds change a
+// few triangles of a coarse tile's hundreds of thousands). Cells are compared by an
+// order-independent hash of the corners of the triangles their squares meet.
+Result<SourceSamplePass> TileTruth::measure(const mesh::DelaunayTin& tin, double budget_m) {
   const TriangleGrid grid(tin, size_);
   std::vector<mesh::Plane> planes(static_cast<std::size_t>(tin.triangle_count()));
   for (int t = 0; t < tin.triangle_count(); ++t) planes[t] = mesh::plane_through(tin.corner(t, 0), tin.corner(t, 1), tin.corner(t, 2));
+  const std::size_t cells = static_cast<std::size_t>(kCells) * kCells;
+  const double per_unit = kCells / static_cast<double>(size_);
+  auto cell_of = [&](double x) { return std::clamp(static_cast<int>(x * per_unit), 0, kCells - 1); };
+  std::vector<std::uint64_t> hash(cells, 0);
+  for (int t = 0; t < tin.triangle_count(); ++t) {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (int k = 0; k < 3; ++k) {
+      const mesh::TinPoint& q = tin.corner(t, k);
+      std::uint64_t z;
+      std::memcpy(&z, &q.z, sizeof z);
+      const std::uint64_t x = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(q.u)) << 32 | static_cast<std::uint32_t>(q.v)) ^ z;
+      h += (x ^ (x >> 31)) * 0xbf58476d1ce4e5b9ull;  // a sum over corners: the triangle's rotation does not matter
+    }
+    h ^= h >> 29;
+    const mesh::TinPoint &a = tin.corner(t, 0), &b = tin.corner(t, 1), &c = tin.corner(t, 2);
+    const int i0 = cell_of(std::min({a.u, b.u, c.u})), i1 = cell_of(std::max({a.u, b.u, c.u}));
+    const int j0 = cell_of(std::min({a.v, b.v, c.v})), j1 = cell_of(std::max({a.v, b.v, c.v}));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) hash[static_cast<std::size_t>(j) * kCells + i] += h;
+  }
+  if (cells_.size() != cells) cells_.assign(cells, {});
+  std::vector<char> dirty(cells);
+  for (std::size_t k = 0; k < cells; ++k) {
+    dirty[k] = !cells_[k].measured || cells_[k].over || cells_[k].hash != hash[k];
+    if (dirty[k]) cells_[k] = {true, false, hash[k], 0, 0, 0, 0};
+  }
   SourceSamplePass pass;
   Status read = cache_.for_each_in_tile(key_, [&](std::span<const truth::SourcePoint> points) -> Status {
     mesh::Sample s;
     for (const truth::SourcePoint& p : points) {
       const bool inside = place(p, s);
-      const int t = grid.locate(s.u + static_cast<double>(s.du), s.v + static_cast<double>(s.dv));
+      const double u = s.u + static_cast<double>(s.du), v = s.v + static_cast<double>(s.dv);
+      CellState& cell = cells_[static_cast<std::size_t>(cell_of(v)) * kCells + cell_of(u)];
+      if (!dirty[static_cast<std::size_t>(&cell - cells_.data())]) continue;
+      const int t = grid.locate(u, v);
       if (t < 0) return Error{"internal: a source sample lies on no triangle of its tile"};
       const double e = std::abs(p.z_m - planes[t].at_offset(s.u, s.v, s.du, s.dv));
       if (!inside) {
-        ++pass.border_samples;
-        pass.border_max_error_m = std::max(pass.border_max_error_m, e);
+        ++cell.border_samples;
+        cell.border_max_m = std::max(cell.border_max_m, e);
         continue;
       }
-      ++pass.samples;
-      pass.max_error_m = std::max(pass.max_error_m, e);
+      ++cell.samples;
+      cell.max_m = std::max(cell.max_m, e);
       if (e > budget_m) {
+        cell.over = true;
         pass.over.push_back(s);
         pass.over_triangle.push_back(t);
         pass.over_error_m.push_back(e);
@@ -163,6 +206,12 @@ Result<SourceSamplePass> TileTruth::measure(const mesh::DelaunayTin& tin, double
     return Ok{};
   });
   if (!read) return read.take_error();
+  for (const CellState& c : cells_) {
+    pass.samples += c.samples;
+    pass.border_samples += c.border_samples;
+    pass.max_error_m = std::max(pass.max_error_m, c.max_m);
+    pass.border_max_error_m = std::max(pass.border_max_error_m, c.border_max_m);
+  }
   return pass;
 }
 

@@ -52,15 +52,26 @@ class TileTruth {
   // and off the posts' points: what both tiles that share the edge merge into its polyline.
   // Decided on frame coordinates alone, so both tiles find the same points.
   Result<std::array<std::vector<mesh::BorderPoint>, 4>> edge_samples() const;
-  // Every sample of the tile against the mesh at its own position.
-  Result<SourceSamplePass> measure(const mesh::DelaunayTin& tin, double budget_m) const;
+  // Every sample of the tile against the mesh at its own position (again only where the mesh
+  // changed since the last call: the samples elsewhere keep their errors).
+  Result<SourceSamplePass> measure(const mesh::DelaunayTin& tin, double budget_m);
 
  private:
   // On the lattice; false for a sample within one unit of the border (then placed, clamped,
   // only to be measured).
   bool place(const truth::SourcePoint& p, mesh::Sample& s) const;
 
+  static constexpr int kCells = 64;  // per side, for measure's change tracking
+  struct CellState {
+    bool measured = false;
+    bool over = false;  // held a sample over budget: measured again whatever changed
+    std::uint64_t hash = 0;
+    std::uint64_t samples = 0, border_samples = 0;
+    double max_m = 0, border_max_m = 0;
+  };
+
   const truth::SourceCache& cache_;
+  std::vector<CellState> cells_;
   formats::TileKey key_;
   std::int32_t unit_ = 1;   // lattice units per finest sample
   std::int32_t size_ = 0;   // lattice units per tile side
