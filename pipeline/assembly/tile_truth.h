@@ -10,6 +10,16 @@
 // simplifier at the lattice point nearest their own position (at most a 2048th of a spacing
 // away: pipeline/mesh/plane.h), and their error is measured where they are.
 //
+// Which samples, by measurement (fvss-db build + check --source, 2-core reference machine):
+//  - finest tiles: all of them up front. There are about as many as posts, and 36 % of St
+//    Helens' are over a 1 m budget of the posts' mesh: found by passes alone they would take
+//    dozens of rounds. With all given, one pass usually finds none left.
+//  - coarser tiles: only the violators each pass finds (a coarse tile covers up to every
+//    sample of the input, too many to hold as candidates); passes measure again only the
+//    cells whose triangles changed. On the 4096^2 bench input this is 36 s against 14 s for
+//    posts alone (69.6 s when every pass measured every sample), 9.25 M triangles against
+//    8.97 M, and every level within budget of all 16.8 M samples (533,595 over before).
+//
 // Placement on the lattice: strictly inside the tile, never on a finest post's lattice point
 // (a post may become a vertex there). Samples within one lattice unit of an edge join that
 // edge's polyline instead (edge_samples), which both tiles along it build alike; they are

@@ -53,7 +53,11 @@ Result<std::unique_ptr<ElevationSurface>> open_sources(const CheckCli& cli) {
 bool check_against_samples(const CheckCli& cli, std::uint64_t* failures, bool* held) {
   auto db = formats::Database::open(cli.database);
   if (!db) return fail(db.error()), false;
-  auto report = measure_source_truth(*db, {cli.sources.inputs, cli.sources.source_crs, cli.threads, !cli.quiet, cli.max_failures});
+  // The fill at the voids comes from the sources resampled as the build did (not the tiles).
+  auto fill = open_sources(cli);
+  if (!fill) return fail(fill.error()), false;
+  auto report = measure_source_truth(*db, {cli.sources.inputs, cli.sources.source_crs, cli.threads, !cli.quiet,
+                                           cli.max_failures, fill->get()});
   if (!report) return fail(report.error()), false;
   print_source_truth(*report);
   if (db->manifest().synthetic_detail) {

@@ -1,16 +1,35 @@
-// fvss-db info DB: what a database holds, per level, from its manifest.
+// fvss-db info DB [--source DEM...]: what a database holds, per level, from its manifest; what
+// its recorded errors are measured against; with the sources, the error against their samples
+// per level (the measurement of check, pipeline/truth).
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "formats/database.h"
 #include "pipeline/plan/quadtree_plan.h"
 #include "pipeline/tool/commands.h"
+#include "pipeline/tool/source_truth_cli.h"
 
 namespace fvss::pipeline::tool {
 namespace {
 
-int run_info(const std::string& dir) {
+struct InfoCli {
+  std::string database;
+  std::vector<std::string> sources;
+  std::string source_crs;
+};
+
+// What a level's error_m is the maximum over, as the build recorded it (tile_builder.h).
+const char* recorded_against(const formats::Manifest& m) {
+  if (m.synthetic_detail) return "the posts (synthetic detail departs from the source samples by design)";
+  if (m.vertex_units_per_post > 1) return "the posts and every source sample at its own position";
+  if (m.frame.grid_rotation_deg != 0 || m.frame.grid_scale != 1) return "the posts, which are the source's samples";
+  return "the posts (check --source measures the source samples)";
+}
+
+int run_info(const InfoCli& cli) {
+  const std::string& dir = cli.database;
   auto db = formats::Database::open(dir);
   if (!db) {
     std::fprintf(stderr, "fvss-db: error: %s\n", db.error().c_str());
@@ -37,21 +56,32 @@ int run_info(const std::string& dir) {
   }
   std::printf("%5s %7llu %11llu %12llu\n", "all", static_cast<unsigned long long>(tiles),
               static_cast<unsigned long long>(triangles), static_cast<unsigned long long>(bytes));
+  std::printf("error_m: the largest vertical distance of a level's tiles from %s\n", recorded_against(*m));
   auto plan = plan_from_manifest(*m);
   if (plan && plan->coverage)
     std::printf("coverage: %llu of the data box's %u x %u finest tiles (none where no source reaches)\n",
                 static_cast<unsigned long long>(plan->coverage->finest_count()), plan->finest_tile_columns(),
                 plan->finest_tile_rows());
+  if (!cli.sources.empty()) {
+    auto truth = measure_source_truth(*db, {cli.sources, cli.source_crs, 0, false, 0, nullptr});
+    if (!truth) {
+      std::fprintf(stderr, "fvss-db: error: %s\n", truth.error().c_str());
+      return 1;
+    }
+    print_source_truth(*truth);
+  }
   return 0;
 }
 
 }  // namespace
 
 void add_info_command(CLI::App& app, int& exit_code) {
-  auto dir = std::make_shared<std::string>();
+  auto cli = std::make_shared<InfoCli>();
   CLI::App* cmd = app.add_subcommand("info", "Show a database's levels: tiles, triangles, bytes and error");
-  cmd->add_option("database", *dir, "Database directory")->required();
-  cmd->callback([dir, &exit_code] { exit_code = run_info(*dir); });
+  cmd->add_option("database", cli->database, "Database directory")->required();
+  cmd->add_option("--source", cli->sources, "Also measure every level against these sources' own samples");
+  cmd->add_option("--source-crs", cli->source_crs, "CRS of sources that declare none (as given to build)");
+  cmd->callback([cli, &exit_code] { exit_code = run_info(*cli); });
 }
 
 }  // namespace fvss::pipeline::tool

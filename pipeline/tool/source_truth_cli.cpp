@@ -9,7 +9,17 @@ namespace fvss::pipeline::tool {
 Result<truth::TruthReport> measure_source_truth(const formats::Database& db, const SourceTruthCli& cli) {
   auto points = truth::SourcePoints::open({cli.inputs, cli.source_crs}, db.manifest().frame);
   if (!points) return points.take_error();
-  return truth::measure_against_sources(db, **points, {cli.threads, cli.progress, cli.max_listed});
+  truth::TruthOptions options{cli.threads, cli.progress, cli.max_listed, {}};
+  if (cli.fill) {
+    const ElevationSurface& surface = *cli.fill;
+    const double spacing = db.manifest().levels.back().post_spacing_m;
+    options.fill_at = [&surface, spacing](double x, double y) -> Result<double> {
+      auto grid = surface.sample({x, y, spacing, 1, 1});
+      if (!grid) return grid.take_error();
+      return static_cast<double>(grid->heights_m.front());
+    };
+  }
+  return truth::measure_against_sources(db, **points, options);
 }
 
 void print_source_truth(const truth::TruthReport& report) {
@@ -22,6 +32,10 @@ void print_source_truth(const truth::TruthReport& report) {
                 l.max_error_m, l.p99_error_m, l.median_error_m, l.max_recorded_m,
                 static_cast<unsigned long long>(l.over_budget));
   std::printf("void pixels (filled, not samples): %llu\n", static_cast<unsigned long long>(report.void_pixels));
+  for (const auto& l : report.levels)
+    if (l.void_positions > 0)
+      std::printf("  level %d: %llu void positions, the surface within %.4f m of the fill there\n", l.level,
+                  static_cast<unsigned long long>(l.void_positions), l.max_fill_deviation_m);
 }
 
 std::vector<std::string> source_truth_failures(const truth::TruthReport& report) {

@@ -7,6 +7,7 @@
 
 #include "formats/database.h"
 #include "formats/result.h"
+#include "pipeline/surface/elevation_surface.h"
 #include "pipeline/truth/source_error.h"
 
 namespace fvss::pipeline::tool {
@@ -17,6 +18,7 @@ struct SourceTruthCli {
   int threads = 0;
   bool progress = false;
   std::size_t max_listed = 20;
+  const ElevationSurface* fill = nullptr;  // the sources as the build resampled them: voids' fill
 };
 
 // Opens the sources in the database's frame and measures every tile against their samples.

@@ -16,6 +16,7 @@ struct TileTruth {
   std::vector<float> errors_m;
   std::uint64_t voids = 0, unplaced = 0, over = 0;
   double recorded_m = 0;
+  double fill_deviation_m = 0;  // at the void positions, with TruthOptions::fill_at
   SampleMiss worst;
 };
 
@@ -27,7 +28,7 @@ FrameRect measured_area(const formats::Manifest& m, double x0, double y0, double
 }
 
 Result<TileTruth> measure_tile(const formats::Database& db, const formats::TileKey& key, const SourcePoints& points,
-                               double limit_m) {
+                               double limit_m, const TruthOptions& options) {
   auto tile = db.read_tile(key);
   if (!tile) return tile.take_error();
   const TileSurface surface(*tile);
@@ -36,7 +37,14 @@ Result<TileTruth> measure_tile(const formats::Database& db, const formats::TileK
   if (!in) return in.take_error();
   TileTruth t;
   t.recorded_m = tile->measured_error_m;
-  t.voids = in->voids;
+  t.voids = in->void_points.size();
+  if (options.fill_at)
+    for (const SourcePoint& p : in->void_points) {
+      const auto z = surface.height_at(p.x_m, p.y_m);
+      auto fill = options.fill_at(p.x_m, p.y_m);
+      if (!fill) return fill.take_error();
+      if (z) t.fill_deviation_m = std::max(t.fill_deviation_m, std::abs(*z - *fill));
+    }
   t.worst.key = key;
   t.errors_m.reserve(in->points.size());
   for (const SourcePoint& p : in->points) {
@@ -89,7 +97,7 @@ Result<TruthReport> measure_against_sources(const formats::Database& db, const S
     const double limit = budget + tolerance;
     std::vector<TileTruth> tiles(level_keys.size());
     Status ran = pool.run(static_cast<std::int64_t>(level_keys.size()), [&](std::int64_t k) -> Status {
-      auto t = measure_tile(db, level_keys[static_cast<std::size_t>(k)], points, limit);
+      auto t = measure_tile(db, level_keys[static_cast<std::size_t>(k)], points, limit, options);
       if (!t) return Error{formats::tile_path(level_keys[static_cast<std::size_t>(k)]) + ": " + t.error()};
       tiles[static_cast<std::size_t>(k)] = std::move(*t);
       progress.update(++done);
@@ -107,6 +115,8 @@ Result<TruthReport> measure_against_sources(const formats::Database& db, const S
       l.max_recorded_m = std::max(l.max_recorded_m, t.recorded_m);
       report.unplaced += t.unplaced;
       if (level == plan->finest_level) report.void_pixels += t.voids;
+      l.void_positions += t.voids;
+      l.max_fill_deviation_m = std::max(l.max_fill_deviation_m, t.fill_deviation_m);
       if (t.worst.error_m > l.worst.error_m) l.worst = t.worst;
       if (t.worst.error_m > limit) {
         ++l.tiles_over;

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "formats/database.h"
@@ -37,6 +38,10 @@ struct LevelTruth {
   double median_error_m = 0;
   double max_recorded_m = 0;       // what the level's tiles record (their measured_error_m)
   SampleMiss worst;
+  // Void pixels are not samples: with TruthOptions::fill_at, the surface at their positions
+  // against the build's fill there, reported apart and held to nothing.
+  std::uint64_t void_positions = 0;
+  double max_fill_deviation_m = 0;
 };
 
 struct TruthReport {
@@ -51,6 +56,9 @@ struct TruthOptions {
   int threads = 0;
   bool progress = false;
   std::size_t max_listed = 20;
+  // The fill's height at a frame position (the elevation surface the build resampled); empty:
+  // voids are only counted. Thread-safe.
+  std::function<Result<double>(double x_m, double y_m)> fill_at;
 };
 
 Result<TruthReport> measure_against_sources(const formats::Database& db, const SourcePoints& points,

@@ -247,27 +247,25 @@ Result<PointsInRect> SourcePoints::in_rect(const FrameRect& rect) const {
       for (std::size_t k = 0; k < raw.size(); ++k)
         src.centre(strip.c0 + static_cast<double>(k % cols), strip.r0 + static_cast<double>(k / cols), &xs[k], &ys[k]);
       h->to_frame->Transform(static_cast<int>(raw.size()), xs.data(), ys.data(), nullptr, ok.data());
-      const std::size_t first = out.points.size();
+      const std::size_t first = out.points.size(), first_void = out.void_points.size();
       for (std::size_t k = 0; k < raw.size(); ++k) {
         if (!ok[k] || !rect.contains(xs[k], ys[k])) continue;
-        if (src.is_void(raw[k])) {
-          ++out.voids;
-          continue;
-        }
-        out.points.push_back({xs[k], ys[k], src.georef.to_metres(raw[k])});
+        if (src.is_void(raw[k])) out.void_points.push_back({xs[k], ys[k], 0});
+        else out.points.push_back({xs[k], ys[k], src.georef.to_metres(raw[k])});
       }
-      // Samples a winning source has real data at are that source's, not this one's.
-      for (std::size_t w = 0; w < s && first < out.points.size(); ++w) {
-        auto mask = sources_[w]->covered_at(out.points, first);
-        if (!mask) {
-          src.give_back(std::move(h));
-          return mask.take_error();
+      // Samples (and voids) where a winning source has real data are that source's, not this one's.
+      for (auto [list, from] : {std::pair{&out.points, first}, std::pair{&out.void_points, first_void}})
+        for (std::size_t w = 0; w < s && from < list->size(); ++w) {
+          auto mask = sources_[w]->covered_at(*list, from);
+          if (!mask) {
+            src.give_back(std::move(h));
+            return mask.take_error();
+          }
+          std::size_t kept = from;
+          for (std::size_t k = from; k < list->size(); ++k)
+            if (!(*mask)[k - from]) (*list)[kept++] = (*list)[k];
+          list->resize(kept);
         }
-        std::size_t kept = first;
-        for (std::size_t k = first; k < out.points.size(); ++k)
-          if (!(*mask)[k - first]) out.points[kept++] = out.points[k];
-        out.points.resize(kept);
-      }
     }
     src.give_back(std::move(h));
   }

@@ -42,8 +42,9 @@ struct FrameRect {
 };
 
 struct PointsInRect {
-  std::vector<SourcePoint> points;  // source by source in mosaic priority, row by row
-  std::uint64_t voids = 0;          // void pixels whose centres fall in the rectangle
+  std::vector<SourcePoint> points;       // source by source in mosaic priority, row by row
+  std::vector<SourcePoint> void_points;  // void pixels' centres in the rectangle (z = 0), where no
+                                         // winning source has data: the positions the build fills
 };
 
 struct SourcePointsOptions {

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -89,6 +90,22 @@ TEST(DbCli, SaintHelensUsgsDem) {
   EXPECT_EQ(m.levels.back().post_spacing_m, 30.0);
   EXPECT_NE(m.frame.proj_definition.find("+datum=NAD27"), std::string::npos) << m.frame.proj_definition;
   EXPECT_NEAR(m.frame.grid_rotation_deg, -0.586, 0.01) << "UTM zone 10's grid against true north there";
+  // The file's voids (the crater's rim) are not samples: check reports the surface against the
+  // build's fill there apart. With posts on the pixels, the filled posts are vertex candidates
+  // like the others, so the finest surface is within the budget of the fill too.
+  const fs::path db = fs::path(FVSS_TEST_SCRATCH_DIR) / "cli_sainthelens" / "db";
+  const auto checked = run_process(kDb, {"check", db.string(), "-q", "--source", dem.string()});
+  ASSERT_EQ(checked.exit_code, 0) << checked.err;
+  const auto at = checked.out.find("  level 1: ");
+  ASSERT_NE(at, std::string::npos) << checked.out;
+  unsigned long long voids = 0;
+  double deviation = -1;
+  ASSERT_EQ(std::sscanf(checked.out.c_str() + at, "  level 1: %llu void positions, the surface within %lf m", &voids,
+                        &deviation), 2)
+      << checked.out;
+  EXPECT_GT(voids, 4000u);
+  EXPECT_GE(deviation, 0.0);
+  EXPECT_LE(deviation, 2.0 + 1e-6);
 }
 
 // The error bound is against the user's samples: St Helens meshed from its posts alone in a
@@ -133,6 +150,12 @@ TEST(DbCli, SourceSamplesBetweenThePostsAreMetAtTheirOwnPositions) {
   const auto samples = run_process(kDb, {"check", dir.string(), "-q", "--source", dem.string()});
   EXPECT_EQ(samples.exit_code, 0) << samples.err;
   EXPECT_NE(samples.out.find("every tile within its budget of the source samples"), std::string::npos) << samples.out;
+  // info says what the recorded errors are over, and with the sources shows the same table.
+  const auto info = run_process(kDb, {"info", dir.string(), "--source", dem.string()});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("from the posts and every source sample at its own position"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("error against the source samples"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("    1       4      148885     1.0000"), std::string::npos) << info.out;
 }
 
 // Single-sample spikes and pits (80 m over gentle hills) in a projected source: the posts are

@@ -1,0 +1,204 @@
+// The error bound against the user's own samples, measured by this test's own sampler and not
+// by the code that makes or checks the promise: every pixel of the source file read with GDAL
+// (band scale and offset, no-data, a declared unit of feet), its centre transformed into the
+// database's frame with OGR, and the database's surface there from formats::TileHeightField
+// (the runtime's ground query, what a client sees), at every level. Nothing of pipeline/truth
+// or the build's caches is used. A sample must be within its tile's recorded error.
+#include <gdal_priv.h>
+#include <gtest/gtest.h>
+#include <ogr_spatialref.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "formats/database.h"
+#include "formats/height_query.h"
+#include "formats/tile_key.h"
+#include "pipeline/assembly/build_driver.h"
+#include "pipeline/ingest/open_surface.h"
+#include "tests/support/process.h"
+#include "tests/support/shared_data.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kDb = FVSS_DB_EXE;
+
+struct Sample {
+  double x = 0, y = 0, z = 0;
+};
+
+// Every real pixel of band 1, at its centre, in the frame of `proj_definition`.
+std::vector<Sample> read_source(const std::string& path, const std::string& proj_definition) {
+  GDALAllRegister();
+  std::unique_ptr<GDALDataset> ds(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+  EXPECT_NE(ds, nullptr) << path;
+  if (!ds) return {};
+  GDALRasterBand* band = ds->GetRasterBand(1);
+  int has_nodata = 0, has_scale = 0, has_offset = 0;
+  const double nodata = band->GetNoDataValue(&has_nodata);
+  const double scale = band->GetScale(&has_scale), offset = band->GetOffset(&has_offset);
+  const std::string unit = band->GetUnitType();
+  const double to_metres = unit == "ft" || unit == "foot" || unit == "feet" ? 0.3048
+                           : unit == "US survey foot"                      ? 1200.0 / 3937.0
+                                                                           : 1.0;
+  double gt[6];
+  EXPECT_EQ(ds->GetGeoTransform(gt), CE_None);
+  OGRSpatialReference source, frame;
+  EXPECT_NE(ds->GetSpatialRef(), nullptr) << path << " declares no CRS";
+  if (!ds->GetSpatialRef()) return {};
+  source = *ds->GetSpatialRef();
+  EXPECT_EQ(frame.SetFromUserInput(proj_definition.c_str()), OGRERR_NONE) << proj_definition;
+  source.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  frame.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  std::unique_ptr<OGRCoordinateTransformation> ct(OGRCreateCoordinateTransformation(&source, &frame));
+  EXPECT_NE(ct, nullptr);
+  if (!ct) return {};
+  const int w = ds->GetRasterXSize(), h = ds->GetRasterYSize();
+  std::vector<double> row(static_cast<std::size_t>(w)), xs(row.size()), ys(row.size());
+  std::vector<Sample> out;
+  for (int r = 0; r < h; ++r) {
+    EXPECT_EQ(band->RasterIO(GF_Read, 0, r, w, 1, row.data(), w, 1, GDT_Float64, 0, 0), CE_None);
+    for (int c = 0; c < w; ++c) {
+      xs[c] = gt[0] + (c + 0.5) * gt[1] + (r + 0.5) * gt[2];
+      ys[c] = gt[3] + (c + 0.5) * gt[4] + (r + 0.5) * gt[5];
+    }
+    EXPECT_TRUE(ct->Transform(w, xs.data(), ys.data()));
+    for (int c = 0; c < w; ++c) {
+      if ((has_nodata && row[c] == nodata) || !std::isfinite(row[c])) continue;
+      const double z = (row[c] * (has_scale ? scale : 1.0) + (has_offset ? offset : 0.0)) * to_metres;
+      if (z < -12000 || z > 9500) continue;  // no ground is there (a void by another name)
+      out.push_back({xs[c], ys[c], z});
+    }
+  }
+  return out;
+}
+
+struct LevelResult {
+  std::uint64_t measured = 0, over = 0;
+  double worst_excess_m = -1e9;  // largest error minus the tile's recorded error
+};
+
+// Every sample inside the data box against the tile of each level that holds it.
+std::vector<LevelResult> measure(const fvss::formats::Database& db, const std::vector<Sample>& samples) {
+  const auto& m = db.manifest();
+  const double tolerance = 1e-6 + std::ldexp(std::max(std::abs(m.min_height_m), std::abs(m.max_height_m)), -22);
+  std::vector<LevelResult> levels;
+  for (const auto& level : m.levels) {
+    LevelResult result;
+    std::map<std::pair<long, long>, std::unique_ptr<std::pair<fvss::formats::TileHeightField, float>>> tiles;
+    const long side = 1L << level.level;
+    for (const Sample& s : samples) {
+      if (s.x < m.data_min_x_m || s.x > m.data_max_x_m || s.y < m.data_min_y_m || s.y > m.data_max_y_m) continue;
+      const long i0 = std::clamp(static_cast<long>(std::floor((s.x - m.root_origin_x_m) / level.tile_size_m)), 0L, side - 1);
+      const long j0 = std::clamp(static_cast<long>(std::floor((s.y - m.root_origin_y_m) / level.tile_size_m)), 0L, side - 1);
+      std::optional<double> h;
+      float recorded = 0;
+      // The tile the sample falls in, or on an edge (rounding) the neighbour that holds it.
+      for (long k = 0; k < 9 && !h; ++k) {
+        const long i = i0 + (k % 3 == 2 ? -1 : k % 3), j = j0 + (k / 3 == 2 ? -1 : k / 3);
+        if (i < 0 || j < 0 || i >= side || j >= side) continue;
+        auto& entry = tiles[{i, j}];
+        if (!entry) {
+          auto tile = db.read_tile(fvss::formats::TileKey{level.level, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
+          if (!tile) continue;  // no source reaches there
+          entry = std::make_unique<std::pair<fvss::formats::TileHeightField, float>>(fvss::formats::TileHeightField(*tile),
+                                                                                   tile->measured_error_m);
+        }
+        h = entry->first.height_at(s.x, s.y);
+        recorded = entry->second;
+      }
+      if (!h) continue;  // beyond every tile: not in the database
+      ++result.measured;
+      const double excess = std::abs(*h - s.z) - recorded;
+      result.worst_excess_m = std::max(result.worst_excess_m, excess);
+      if (excess > tolerance) ++result.over;
+    }
+    levels.push_back(result);
+  }
+  return levels;
+}
+
+void expect_within_recorded_error(const std::string& name, const fs::path& source, const std::vector<std::string>& options) {
+  const fs::path dir = fvss::test::scratch_dir("truth_" + name) / "db";
+  std::vector<std::string> args{"build", source.string(), "-o", dir.string(), "-q"};
+  args.insert(args.end(), options.begin(), options.end());
+  const auto built = fvss::test::run_process(kDb, args);
+  ASSERT_EQ(built.exit_code, 0) << built.err;
+  auto db = fvss::formats::Database::open(dir);
+  ASSERT_TRUE(db.ok()) << db.error();
+  const auto samples = read_source(source.string(), db->manifest().frame.proj_definition);
+  ASSERT_FALSE(samples.empty());
+  const auto levels = measure(*db, samples);
+  for (std::size_t l = 0; l < levels.size(); ++l) {
+    std::printf("%s level %zu: %llu samples measured, the worst %.4f m from the surface beyond its tile's recorded error\n",
+                name.c_str(), l, static_cast<unsigned long long>(levels[l].measured), levels[l].worst_excess_m);
+    EXPECT_GT(levels[l].measured, samples.size() / 2) << name << " level " << l;
+    EXPECT_EQ(levels[l].over, 0u) << name << " level " << l << ": worst excess " << levels[l].worst_excess_m << " m";
+  }
+}
+
+TEST(SourceTruth, SaintHelensOnItsOwnPixels) {
+  FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
+  expect_within_recorded_error("sainthelens", dem, {"--max-error", "1"});
+}
+
+TEST(SourceTruth, SaintHelensInALocalTransverseMercator) {
+  FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
+  expect_within_recorded_error("sainthelens_tm", dem, {"--max-error", "1", "--frame", "46.187,-122.189"});
+}
+
+TEST(SourceTruth, OlindaUtm) {
+  FVSS_SHARED_FILE_OR_SKIP(tif, "dem/geotiff/olinda_dem_utm25s.tif");
+  expect_within_recorded_error("olinda", tif, {"--max-error", "0.5"});
+}
+
+TEST(SourceTruth, LuxembourgGeographic) {
+  FVSS_SHARED_FILE_OR_SKIP(tif, "dem/geotiff/terra_elev_luxembourg.tif");
+  expect_within_recorded_error("luxembourg", tif, {});
+}
+
+TEST(SourceTruth, ShenyangImgAndDemCrops) {
+  FVSS_SHARED_FILE_OR_SKIP(img, "dem/shenyang/etopo5_shenyang_40-44N_120-126E.img");
+  FVSS_SHARED_FILE_OR_SKIP(dem, "dem/shenyang/etopo5_shenyang_40-44N_120-126E.dem");
+  expect_within_recorded_error("shenyang_img", img, {});
+  expect_within_recorded_error("shenyang_dem", dem, {"--max-error", "20"});
+}
+
+TEST(SourceTruth, SrtmN10W110) {
+  FVSS_SHARED_FILE_OR_SKIP(hgt, "dem/hgt/N10W110.hgt");
+  expect_within_recorded_error("srtm", hgt, {"--max-error", "1"});
+}
+
+// The sampler can fail: St Helens meshed from its posts alone in a local transverse Mercator
+// (the library's build of a surface without its files) records 1 m, and the 2125 m crest
+// between neighbours at 2087 and 2084 m is 21 m above its surface.
+TEST(SourceTruth, APostsOnlyDatabaseFailsTheSampler) {
+  FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
+  const fs::path dir = fvss::test::scratch_dir("truth_posts_only") / "db";
+  fvss::pipeline::SurfaceOptions surface_options;
+  surface_options.inputs = {dem.string()};
+  surface_options.frame = "46.187,-122.189";
+  auto surface = fvss::pipeline::open_surface(surface_options);
+  ASSERT_TRUE(surface.ok()) << surface.error();
+  fvss::pipeline::BuildOptions options;
+  options.output_dir = dir.string();
+  options.plan.max_error_m = 1;
+  options.progress = false;
+  ASSERT_TRUE(fvss::pipeline::build_database(**surface, options).ok());
+  auto db = fvss::formats::Database::open(dir);
+  ASSERT_TRUE(db.ok()) << db.error();
+  const auto levels = measure(*db, read_source(dem.string(), db->manifest().frame.proj_definition));
+  ASSERT_EQ(levels.size(), 2u);
+  EXPECT_GT(levels[1].over, 10000u);
+  EXPECT_GT(levels[1].worst_excess_m, 15.0);
+}
+
+}  // namespace
