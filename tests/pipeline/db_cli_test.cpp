@@ -16,9 +16,8 @@
 #include <thread>
 
 #include "formats/manifest_io.h"
-#include "pipeline/assembly/build_driver.h"
-#include "pipeline/ingest/open_surface.h"
 #include "tests/pipeline/db_files.h"
+#include "tests/pipeline/posts_only_build.h"
 #include "tests/pipeline/test_rasters.h"
 #include "tests/support/process.h"
 #include "tests/support/shared_data.h"
@@ -117,16 +116,7 @@ TEST(DbCli, SaintHelensUsgsDem) {
 TEST(DbCli, CheckRefusesADatabaseInBoundOfItsPostsButNotOfItsSamples) {
   FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
   const fs::path dir = fvss::test::scratch_dir("cli_posts_not_samples") / "db";
-  fvss::pipeline::SurfaceOptions surface_options;
-  surface_options.inputs = {dem.string()};
-  surface_options.frame = "46.187,-122.189";
-  auto surface = fvss::pipeline::open_surface(surface_options);
-  ASSERT_TRUE(surface.ok()) << surface.error();
-  fvss::pipeline::BuildOptions options;
-  options.output_dir = dir.string();
-  options.plan.max_error_m = 1;
-  options.progress = false;
-  auto built = fvss::pipeline::build_database(**surface, options);
+  const fvss::Status built = fvss::test::build_posts_only(dem, dir, "46.187,-122.189", 1);
   ASSERT_TRUE(built.ok()) << built.error();
   const auto posts = run_process(kDb, {"check", dir.string(), "-q", "--source", dem.string(), "--against", "posts"});
   EXPECT_EQ(posts.exit_code, 0) << posts.err;

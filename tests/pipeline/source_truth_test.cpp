@@ -21,8 +21,7 @@
 #include "formats/database.h"
 #include "formats/height_query.h"
 #include "formats/tile_key.h"
-#include "pipeline/assembly/build_driver.h"
-#include "pipeline/ingest/open_surface.h"
+#include "tests/pipeline/posts_only_build.h"
 #include "tests/support/process.h"
 #include "tests/support/shared_data.h"
 
@@ -183,16 +182,8 @@ TEST(SourceTruth, SrtmN10W110) {
 TEST(SourceTruth, APostsOnlyDatabaseFailsTheSampler) {
   FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
   const fs::path dir = fvss::test::scratch_dir("truth_posts_only") / "db";
-  fvss::pipeline::SurfaceOptions surface_options;
-  surface_options.inputs = {dem.string()};
-  surface_options.frame = "46.187,-122.189";
-  auto surface = fvss::pipeline::open_surface(surface_options);
-  ASSERT_TRUE(surface.ok()) << surface.error();
-  fvss::pipeline::BuildOptions options;
-  options.output_dir = dir.string();
-  options.plan.max_error_m = 1;
-  options.progress = false;
-  ASSERT_TRUE(fvss::pipeline::build_database(**surface, options).ok());
+  const fvss::Status built = fvss::test::build_posts_only(dem, dir, "46.187,-122.189", 1);
+  ASSERT_TRUE(built.ok()) << built.error();
   auto db = fvss::formats::Database::open(dir);
   ASSERT_TRUE(db.ok()) << db.error();
   const auto levels = measure(*db, read_source(dem.string(), db->manifest().frame.proj_definition));
