@@ -174,8 +174,11 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   if (plan->vertex_units > 1) {
     auto points = truth::SourcePoints::open(options.sources, plan->surface.frame);
     if (!points) return points.take_error();
-    auto made = truth::SourceCache::create(**points, *plan, (root / kBuildStateDir / "points").string(), pool);
+    Progress placing("placing source samples in the frame:", "tile rows", plan->finest_tile_rows(), options.progress);
+    auto made = truth::SourceCache::create(**points, *plan, (root / kBuildStateDir / "points").string(), pool,
+                                           [&](std::int64_t rows) { placing.update(rows); });
     if (!made) return made.take_error();
+    placing.finish();
     sources = std::move(*made);
   }
   const double resample_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - resample_start).count();

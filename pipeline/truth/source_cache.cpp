@@ -1,6 +1,7 @@
 #include "pipeline/truth/source_cache.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -33,7 +34,8 @@ std::int64_t bucket(double offset_m, double tile_m, std::int64_t count) {
 std::string SourceCache::row_file(std::int64_t row) const { return dir_ + "/row-" + std::to_string(row) + ".pts"; }
 
 Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& points, const QuadtreePlan& plan,
-                                                         const std::string& dir, WorkerPool& pool) {
+                                                         const std::string& dir, WorkerPool& pool,
+                                                         const std::function<void(std::int64_t)>& rows_done) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return Error{"cannot create " + dir + ": " + ec.message()};
@@ -41,6 +43,7 @@ Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& poi
   const std::int64_t columns = plan.finest_tile_columns(), rows = plan.finest_tile_rows();
   const double tile_m = plan.tile_size_m(plan.finest_level);
   std::vector<std::uint64_t> counts(static_cast<std::size_t>(rows), 0);
+  std::atomic<std::int64_t> written{0};
   Status status = pool.run(rows, [&](std::int64_t row) -> Status {
     const FrameRect rect{plan.origin_x_m, plan.origin_y_m + static_cast<double>(row) * tile_m,
                          plan.origin_x_m + static_cast<double>(columns) * tile_m,
@@ -61,6 +64,7 @@ Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& poi
     for (const auto& c : by_column) ok = ok && std::fwrite(c.data(), sizeof(SourcePoint), c.size(), out.f) == c.size();
     if (!ok || std::fflush(out.f) != 0) return Error{os_error("write", path)};
     counts[static_cast<std::size_t>(row)] = offsets.back();
+    rows_done(++written);
     return Ok{};
   });
   if (!status) return status.take_error();

@@ -26,8 +26,10 @@ namespace fvss::pipeline::truth {
 class SourceCache {
  public:
   // Reads and transforms every source sample of the plan's finest tile grid into `dir`.
+  // `rows_done` is told how many rows of finest tiles are written, from any thread.
   static Result<std::unique_ptr<SourceCache>> create(const SourcePoints& points, const QuadtreePlan& plan,
-                                                     const std::string& dir, WorkerPool& pool);
+                                                     const std::string& dir, WorkerPool& pool,
+                                                     const std::function<void(std::int64_t)>& rows_done);
 
   // Calls `chunk` with the samples that lie in the tile's closed square (kEdgeSlackM) and in the
   // data box (beyond it a tile that hangs over the data's edge holds the posts' clamped edge,
