@@ -169,6 +169,36 @@ TEST(DbCli, SingleSampleSpikesAndPitsAreMetWithinBudget) {
   EXPECT_NE(checked.out.find("void pixels (filled, not samples): 0"), std::string::npos) << checked.out;
 }
 
+// The same spikes and pits with the posts between the samples (a local transverse Mercator
+// 8 km off, turned against the UTM grid): each spike is a vertex candidate at its own position
+// and met within budget at every level; meshed from the posts alone, 1,231 samples are over
+// the 0.5 m budget, the worst 58 m (an 80 m spike blended with its neighbours).
+TEST(DbCli, SpikesAndPitsBetweenTheFramesPostsAreMetWithinBudget) {
+  const fs::path dir = fvss::test::scratch_dir("cli_spikes_between_source");
+  fvss::test::RasterSpec spec;
+  spec.width = spec.height = 400;
+  spec.geotransform = {500000.0, 30.0, 0.0, 4600000.0, 0.0, -30.0};
+  const fs::path tif = dir / "spikes.tif";
+  fvss::test::write_raster(tif.string(), spec, [](int c, int r) {
+    const double ground = 300.0 + 20.0 * std::sin(c * 0.03) * std::cos(r * 0.02);
+    if (c % 37 == 11 && r % 41 == 7) return ground + 80.0;
+    if (c % 43 == 29 && r % 31 == 13) return ground - 80.0;
+    return ground;
+  });
+  const std::vector<std::string> frame{"--frame", "41.5,123.1"};
+  std::vector<std::string> options{"--max-error", "0.5"};
+  options.insert(options.end(), frame.begin(), frame.end());
+  build_and_check("spikes_between", {tif.string()}, options, nullptr, Against::kSamples);
+
+  const fs::path posts_only = dir / "posts_only";
+  const fvss::Status built = fvss::test::build_posts_only(tif, posts_only, "41.5,123.1", 0.5);
+  ASSERT_TRUE(built.ok()) << built.error();
+  const auto refused = run_process(kDb, {"check", posts_only.string(), "-q", "--source", tif.string()});
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.err.find("tiles break their error budget against the source samples"), std::string::npos)
+      << refused.err;
+}
+
 TEST(DbCli, ShenyangHfaAndUsgsDemCrops) {
   FVSS_SHARED_FILE_OR_SKIP(img, "dem/shenyang/etopo5_shenyang_40-44N_120-126E.img");
   FVSS_SHARED_FILE_OR_SKIP(dem, "dem/shenyang/etopo5_shenyang_40-44N_120-126E.dem");
