@@ -17,6 +17,10 @@ endif()
 
 option(FVSS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FVSS_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(FVSS_TSAN "Build with ThreadSanitizer (make tsan)" OFF)
+if(FVSS_SANITIZE AND FVSS_TSAN)
+  message(FATAL_ERROR "FVSS_SANITIZE (AddressSanitizer) and FVSS_TSAN (ThreadSanitizer) cannot be combined")
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -31,6 +35,12 @@ if(FVSS_SANITIZE)
   target_compile_options(fvss_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                  -fno-sanitize-recover=undefined)
   target_link_options(fvss_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+# ThreadSanitizer: our code instrumented; data races through third-party code are reported only
+# where they reach ours (tests/tsan.supp names the third-party ones, each with its reason).
+if(FVSS_TSAN)
+  target_compile_options(fvss_warnings INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(fvss_warnings INTERFACE -fsanitize=thread)
 endif()
 # Fuzzing: our code gets libFuzzer's coverage plus ASan/UBSan; tests/fuzz links the fuzzers.
 if(FVSS_FUZZ)

@@ -2,6 +2,7 @@
 BUILD      ?= build
 SAN_BUILD  ?= build-sanitize
 FUZZ_BUILD ?= build-fuzz
+TSAN_BUILD ?= build-tsan
 FUZZ_SECONDS ?= 60
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
@@ -15,11 +16,12 @@ DEBIAN_PACKAGES := \
   libgtest-dev libgmock-dev libbenchmark-dev \
   nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev libzstd-dev libssl-dev \
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core \
-  ferret-datasets gnuplot-nox
+  ferret-datasets gnuplot-nox \
+  clang libclang-rt-14-dev
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build install test bench bench-fly sanitize fuzz demo demo-database demo-fly clean FORCE
+.PHONY: all deps build install test bench bench-fly soak sanitize tsan fuzz demo demo-database demo-fly clean FORCE
 
 all: build
 
@@ -46,9 +48,12 @@ PREFIX ?= /usr/local
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
 
+# The suite, then every fuzzer for TEST_FUZZ_SECONDS (make fuzz) so a decoder's regression shows.
+TEST_FUZZ_SECONDS ?= 20
 test: deps
 	$(MAKE) build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	$(MAKE) fuzz FUZZ_SECONDS=$(TEST_FUZZ_SECONDS)
 
 # Benchmarks run one at a time so they do not compete for the cores they measure; paging_bench
 # flies the shipped routes over the demo database, so it is built first. The viewer's
@@ -71,11 +76,33 @@ bench-fly:
 	tests/bench/fly_bench.sh $(FVSS_FLY) $(DEMO_CONFIG) $(DEMO_DB) $(BUILD)/bench-fly-route $(FLY_BENCH_RUNS) \
 	  $(FLY_BENCH_ROUTE_FRAMES) $(FLY_BENCH_ROUTE)
 
+# A soak (runtime/measure/soak_report.h): the demo database crossed back and forth at 300 m
+# above the ground for SOAK_SECONDS of flight at SOAK_SPEED times real time, real loader threads,
+# a budget that forces eviction; fails when memory grows, loads get slower, late tiles drift or
+# files leak. The figures and a row a second in $(BUILD)/soak. (make test runs a short one.)
+SOAK_SECONDS ?= 7200
+SOAK_SPEED   ?= 24
+SOAK_BUDGET  ?= 96M
+SOAK_ROUTE   ?= data/routes/soak/crossings.json
+soak: build
+	$(MAKE) demo-database
+	$(FVSS_FLY) $(DEMO_CONFIG) --database $(DEMO_DB) --headless --route $(SOAK_ROUTE) --duration $(SOAK_SECONDS) \
+	  --speed $(SOAK_SPEED) --budget $(SOAK_BUDGET) --soak --report $(BUILD)/soak
+
 sanitize: deps
 	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFVSS_SANITIZE=ON $(CMAKE_ARGS)
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=0:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS)
+
+# The suite under ThreadSanitizer: the threaded pager, the build's worker pool, the viewer's
+# loader threads. A race stops the test that found it (halt_on_error); tests/tsan.supp lists
+# the suppressions, third-party code only, each with its reason.
+tsan: deps
+	cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFVSS_TSAN=ON $(CMAKE_ARGS)
+	cmake --build $(TSAN_BUILD) -j $(JOBS)
+	TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$(CURDIR)/tests/tsan.supp" \
+	  ctest --test-dir $(TSAN_BUILD) --output-on-failure -j $(JOBS)
 
 # libFuzzer with ASan/UBSan (clang), one fuzzer per decoder and per parser of a user's file
 # (vehicle, initial state, configuration and route JSON), FUZZ_SECONDS each; the corpora grow

@@ -65,7 +65,7 @@ Result<std::unique_ptr<FlightViewer>> FlightViewer::create(const flight::AppConf
   v->config_ = config;
   v->options_ = options;
   v->start_s_ = v->last_frame_s_ = now_s();
-  auto terrain = TerrainLayer::open(config.database, config.paging, options.warn);
+  auto terrain = TerrainLayer::open(config.database, config.paging, options.warn, options.injected_faults);
   if (!terrain) return Error{"database " + config.database.string() + ": " + terrain.error()};
   v->terrain_ = std::move(*terrain);
   auto vehicle = fdm_io::load_vehicle_file(config.aircraft.vehicle);

@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "formats/result.h"
 #include "runtime/app/joystick.h"
@@ -42,6 +43,7 @@ struct ViewerOptions {
   std::optional<double> terrain_following_agl_m;
   // Called with one line per problem the flight meets (tiles that cannot be loaded).
   std::function<void(const std::string&)> warn;
+  std::vector<paging::InjectedFault> injected_faults;  // fvss-fly --inject-faults (fault_injection.h)
 };
 
 class FlightViewer {

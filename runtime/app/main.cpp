@@ -21,8 +21,10 @@
 #include "runtime/app/flight_viewer.h"
 #include "runtime/app/run_modes.h"
 #include "runtime/flight/app_config.h"
+#include "runtime/flight/process_memory.h"
 #include "runtime/measure/headless_command.h"
 #include "runtime/measure/route_file.h"
+#include "runtime/paging/fault_injection.h"
 
 namespace {
 
@@ -101,6 +103,11 @@ int run(const FlyCli& cli) {
   options.joystick_asked_for = cli.joystick_given;
   options.record_csv = !cli.csv.empty();
   options.terrain_following_agl_m = terrain_following_agl_m;
+  if (!cli.measure.inject_faults.empty()) {
+    auto faults = fvss::paging::parse_injected_faults(cli.measure.inject_faults);
+    if (!faults) return fail(faults.error());
+    options.injected_faults = std::move(*faults);
+  }
   // The pager's lines already begin with "warning: ".
   options.warn = [](const std::string& line) {
     const bool labelled = line.rfind("warning: ", 0) == 0;
@@ -133,6 +140,7 @@ int run(const FlyCli& cli) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fvss::flight::return_large_blocks_to_the_system();  // a flat resident set for hours (process_memory.h)
   CLI::App app{"fvss-fly: flies an aircraft over an FVSS terrain database", "fvss-fly"};
   app.set_version_flag("--version", std::string("fvss-fly ") + FVSS_VERSION);
   FlyCli cli;
@@ -163,6 +171,13 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--model-mb-s", m.model_mb_s, "Deterministic load model: MB/s read and decoded (default 100)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--duration", m.duration_s, "Headless: simulated seconds to fly (overrides the route's)")
+      ->check(CLI::Range(1.0, 7 * 86400.0));
+  app.add_option("--inject-faults", m.inject_faults,
+                 "Testing: faults in the tile reads, fail:L/X/Y, stall:L/X/Y:S, change:L/X/Y (rewrites the file!), comma-separated");
+  app.add_flag("--soak", m.soak, "Headless: judge the flight as a soak (memory, latency, late tiles, files: soak_report.h)");
+  app.add_option("--warm-up", m.warm_up_s, "--soak: seconds before the figures count (default 600, or a tenth of a shorter flight)")
+      ->check(CLI::Range(0.0, 86400.0));
   app.add_option("--speed", m.speed, "Headless with threads: simulated seconds per wall second (default 1; 0 unpaced)")
       ->check(CLI::NonNegativeNumber);
   const fvss::app::FdmCommand fdm(app);

@@ -10,7 +10,8 @@ namespace fvss::app {
 
 Result<std::unique_ptr<TerrainLayer>> TerrainLayer::open(const std::filesystem::path& database,
                                                          const flight::PagingConfig& paging,
-                                                         std::function<void(const std::string&)> warn) {
+                                                         std::function<void(const std::string&)> warn,
+                                                         const std::vector<paging::InjectedFault>& faults) {
   paging::PagerOptions options;
   options.policy = paging.policy == flight::PagingPolicy::kReactive ? paging::PagerPolicy::kReactive
                                                             : paging::PagerPolicy::kPredictive;
@@ -19,7 +20,7 @@ Result<std::unique_ptr<TerrainLayer>> TerrainLayer::open(const std::filesystem::
   options.selection.max_texel_pixels = paging.max_texel_pixels;
   options.workers = paging.workers;
   options.warn = std::move(warn);
-  auto scene = terrain::TerrainScene::open(database, std::move(options));
+  auto scene = terrain::TerrainScene::open(database, std::move(options), faults);
   if (!scene) return scene.take_error();
   formats::Manifest manifest = (*scene)->manifest();
   return std::unique_ptr<TerrainLayer>(new TerrainLayer(std::move(manifest), std::move(*scene), paging.prediction_horizon_s));

@@ -12,11 +12,13 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "formats/manifest.h"
 #include "formats/result.h"
 #include "runtime/fdm/simulation.h"
 #include "runtime/flight/app_config.h"
+#include "runtime/paging/fault_injection.h"
 #include "runtime/paging/view.h"
 
 namespace fvss::terrain {
@@ -42,9 +44,11 @@ struct TerrainStatus {
 
 class TerrainLayer {
  public:
-  // `warn` receives one line per tile that cannot be loaded.
+  // `warn` receives one line per tile that cannot be loaded; `faults` are injected into the
+  // reads (runtime/paging/fault_injection.h).
   static Result<std::unique_ptr<TerrainLayer>> open(const std::filesystem::path& database, const flight::PagingConfig& paging,
-                                                    std::function<void(const std::string&)> warn);
+                                                    std::function<void(const std::string&)> warn,
+                                                    const std::vector<paging::InjectedFault>& faults = {});
   ~TerrainLayer();
 
   const formats::Manifest& manifest() const { return manifest_; }

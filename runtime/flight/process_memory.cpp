@@ -1,5 +1,7 @@
 #include "runtime/flight/process_memory.h"
 
+#include <dirent.h>
+#include <malloc.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -35,6 +37,31 @@ double process_age_s() {
   timespec boot{};
   if (clock_gettime(CLOCK_BOOTTIME, &boot) != 0) return -1;
   return boot.tv_sec + boot.tv_nsec * 1e-9 - static_cast<double>(start_ticks) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+int open_file_count() {
+  DIR* dir = opendir("/proc/self/fd");
+  if (!dir) return -1;
+  int count = 0;
+  while (const dirent* e = readdir(dir))
+    if (e->d_name[0] != '.') ++count;
+  closedir(dir);
+  return count - 1;  // the directory's own descriptor, open while it was read
+}
+
+void return_large_blocks_to_the_system() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 256 * 1024);  // a fixed threshold: no dynamic raising
+#endif
+}
+
+std::uint64_t heap_in_use_bytes() {
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<std::uint64_t>(m.uordblks) + static_cast<std::uint64_t>(m.hblkhd);  // small blocks + mmapped
+#else
+  return 0;
+#endif
 }
 
 }  // namespace fvss::flight

@@ -1,4 +1,4 @@
-// The process's resident set size and age, for the flight information and the reports.
+// The process's resident set size, age and open files, for the flight information and the reports.
 #pragma once
 
 #include <cstdint>
@@ -10,5 +10,18 @@ std::uint64_t resident_set_bytes();
 // Seconds since the process started (/proc/self/stat, resolution one clock tick, 10 ms), or a
 // negative value where that cannot be read.
 double process_age_s();
+// File descriptors open now (/proc/self/fd), or -1 where that cannot be read: what a soak
+// watches for leaked handles.
+int open_file_count();
+// Bytes the C heap has handed out and not had back (glibc's mallinfo2, every arena), or 0 where
+// unknown: against the resident set it tells a leak (this grows) from memory the allocator
+// keeps after it was freed (only the resident set grows).
+std::uint64_t heap_in_use_bytes();
+// Large blocks (tile files and meshes being decoded) from their own mappings, returned to the
+// system when freed. glibc's default raises that threshold after each such free, after which
+// the blocks come from the heap arenas, which keep the pages: on a 2-hour soak over the demo
+// database the heap in use stayed at 4-19 MiB while the resident set ratcheted up with every
+// new transient peak (+3.8 MiB/h, make soak). Called once at startup.
+void return_large_blocks_to_the_system();
 
 }  // namespace fvss::flight

@@ -1,10 +1,15 @@
 #include "runtime/measure/headless_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 #include "runtime/measure/headless_report.h"
+#include "runtime/measure/headless_run.h"
 #include "runtime/measure/route_file.h"
+#include "runtime/measure/soak_report.h"
 
 namespace fvss::measure {
 
@@ -23,10 +28,44 @@ Result<std::uint64_t> parse_budget(const std::string& text) {
   return static_cast<std::uint64_t>(bytes);
 }
 
+namespace {
+
+// One row a record: what the soak's figures are fitted on.
+Status write_soak_csv(const std::vector<FrameRecord>& records, const std::filesystem::path& path) {
+  std::ofstream out(path);
+  out << "time_s,rss_bytes,rss_net_of_recorder_bytes,heap_in_use_bytes,pager_resident_bytes,open_files,late_tiles,"
+         "loads_ready,latency_max_s\n";
+  for (const FrameRecord& r : records)
+    if (r.phase == 1)
+      out << r.time_s << ',' << r.rss_bytes << ',' << (r.rss_bytes - std::min(r.rss_bytes, r.recorder_bytes)) << ','
+          << r.heap_bytes << ',' << r.resident_bytes << ',' << r.open_files << ',' << r.late_tiles << ',' << r.loads_ready << ','
+          << r.latency_max_s << '\n';
+  out.close();
+  if (!out) return Error{"cannot write " + path.string()};
+  return Ok{};
+}
+
+Status judge_soak(const HeadlessResult& result, const HeadlessCli& cli) {
+  const double warm_up = cli.warm_up_s >= 0 ? cli.warm_up_s : std::min(600.0, result.route_s / 10);
+  const SoakReport soak = soak_report(result.flight->records(), result.flight->pager().stats().load_latency_s, warm_up);
+  const std::string text = describe_soak(soak);
+  std::printf("%s\n", text.c_str());
+  if (!cli.report.empty()) {
+    std::ofstream(std::filesystem::path(cli.report) / "soak.txt") << text << "\n";
+    if (Status s = write_soak_csv(result.flight->records(), std::filesystem::path(cli.report) / "soak.csv"); !s) return s;
+  }
+  if (!soak.failures.empty()) return Error{"the soak failed: " + soak.failures.front()};
+  return Ok{};
+}
+
+}  // namespace
+
 Status run_headless_command(const flight::AppConfig& config, const HeadlessCli& cli) {
   if (cli.route.empty()) return Error{"--headless needs --route ROUTE.json"};
   auto route = load_route(config, cli.route);
   if (!route) return route.take_error();
+  if (cli.duration_s > 0) route->duration_s = cli.duration_s;
+  if (cli.soak && cli.deterministic) return Error{"--soak measures the real loader threads: not with --deterministic"};
   HeadlessOptions options;
   if (cli.pager == "predictive") options.policy = paging::PagerPolicy::kPredictive;
   else if (cli.pager == "reactive") options.policy = paging::PagerPolicy::kReactive;
@@ -41,6 +80,12 @@ Status run_headless_command(const flight::AppConfig& config, const HeadlessCli& 
   options.load_model.per_byte_s = 1.0 / (cli.model_mb_s * 1e6);
   options.speed = cli.speed;
   options.frame_step_s = cli.frame_step_s;
+  if (cli.soak) options.record_every_s = 1;
+  if (!cli.inject_faults.empty()) {
+    auto faults = paging::parse_injected_faults(cli.inject_faults);
+    if (!faults) return faults.take_error();
+    options.injected_faults = std::move(*faults);
+  }
   options.warn = [](const std::string& line) {
     const bool labelled = line.rfind("warning: ", 0) == 0;
     std::fprintf(stderr, "fvss-fly: %s%s\n", labelled ? "" : "warning: ", line.c_str());
@@ -65,6 +110,7 @@ Status run_headless_command(const flight::AppConfig& config, const HeadlessCli& 
               p["late_time_total_s"].get<double>(), p["latency_ms"]["p95"].get<double>(),
               p["peak_resident_bytes"].get<double>() / 1048576, p["evictions"].get<long>(), p["tiles_failed"].get<long>(),
               cli.report.empty() ? "" : "; report in ", cli.report.c_str());
+  if (cli.soak) return judge_soak(*result, cli);
   return Ok{};
 }
 

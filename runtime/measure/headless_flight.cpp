@@ -30,7 +30,7 @@ double far_plane(const flight::WeatherConfig& w) { return std::clamp(w.visibilit
 }  // namespace
 
 Result<std::unique_ptr<HeadlessFlight>> HeadlessFlight::create(const HeadlessRoute& route, const HeadlessOptions& options) {
-  auto database = paging::open_paged_database(route.config.database);
+  auto database = paging::open_paged_database(route.config.database, options.injected_faults);
   if (!database) return Error{"database " + route.config.database.string() + ": " + database.error()};
   std::unique_ptr<HeadlessFlight> flight(new HeadlessFlight(route, options, std::move(*database)));
   auto motion = route.trajectory_csv ? make_recorded_motion(*route.trajectory_csv, flight->manifest_)
@@ -81,7 +81,11 @@ void HeadlessFlight::frame(bool fly, int phase) {
   std::vector<paging::ViewCamera> predicted;
   if (samples > 0) predicted = paging::predict_cameras(now, s.velocity_db, s.turn_rate, horizon, samples);
   pager_->update({clock_s_, now, predicted});
-  if (phase > 0) record(s, phase);
+  const bool due = options_.record_every_s <= 0 || clock_s_ - last_record_s_ >= options_.record_every_s - 1e-9;
+  if (phase > 0 && due) {
+    record(s, phase);
+    last_record_s_ = clock_s_;
+  }
 }
 
 void HeadlessFlight::pace() const {
@@ -114,6 +118,7 @@ void HeadlessFlight::start_route() {
   pager_->reset_statistics();
   route_start_s_ = clock_s_;
   latencies_seen_ = 0;
+  last_record_s_ = -1e300;
   distance_m_ = 0;
   last_position_ = motion_->state().position_db;
   records_.clear();
@@ -154,12 +159,16 @@ void HeadlessFlight::record(const AircraftState& s, int phase) {
   r.failed = st.requests_failed;
   r.evictions = st.evictions;
   r.late_tiles = st.late_tiles;
+  r.loads_before = latencies_seen_;
   for (; latencies_seen_ < st.load_latency_s.size(); ++latencies_seen_) {
     ++r.loads_ready;
     r.latency_max_s = std::max(r.latency_max_s, st.load_latency_s[latencies_seen_]);
   }
   r.selection_ms = st.selection_time_s * 1000;
   r.update_ms = st.update_time_s * 1000;
+  r.open_files = flight::open_file_count();
+  r.heap_bytes = flight::heap_in_use_bytes();
+  r.recorder_bytes = (records_.capacity() + 1) * sizeof(FrameRecord) + st.load_latency_s.capacity() * sizeof(double);
   records_.push_back(r);
 }
 

@@ -32,6 +32,10 @@ struct HeadlessOptions {
   paging::LoadModel load_model;               // deterministic runs
   double frame_step_s = 1.0 / 30;             // simulated seconds per frame
   double speed = 1;                           // threaded runs: simulated seconds per wall second
+  // Seconds of the pager's clock between FrameRecords; 0: every frame. A soak keeps one a second,
+  // so its own records do not grow the memory it watches (30 a second for 2 h are 50 MB).
+  double record_every_s = 0;
+  std::vector<paging::InjectedFault> injected_faults;  // fvss-fly --inject-faults (fault_injection.h)
   std::function<void(const std::string&)> warn;  // one line per tile that cannot be loaded
 };
 
@@ -49,6 +53,10 @@ struct FrameRecord {
   std::size_t loads_ready = 0;   // this frame
   double latency_max_s = 0;      // request to ready, the slowest of this frame's
   double selection_ms = 0, update_ms = 0;  // wall clock
+  int open_files = -1;            // file descriptors open in the process
+  std::uint64_t heap_bytes = 0;   // the C heap in use (process_memory.h), sampled with each record
+  std::size_t loads_before = 0;   // loads completed since the route began, before this record's
+  std::uint64_t recorder_bytes = 0;  // held by these records and the pager's list of latencies
 };
 
 class HeadlessFlight {
@@ -96,6 +104,7 @@ class HeadlessFlight {
   double clock_s_ = 0, route_start_s_ = 0, distance_m_ = 0, flown_s_ = 0;
   std::optional<paging::Vec3> last_position_;
   std::size_t latencies_seen_ = 0;
+  double last_record_s_ = -1e300;
   std::uint64_t failed_before_route_ = 0;
   std::uint64_t peak_rss_bytes_ = 0;
   std::chrono::steady_clock::time_point wall_start_;

@@ -11,7 +11,7 @@ Result<LoadedTile> DatabaseTileLoader::load(const formats::TileKey& key) {
   return loaded;
 }
 
-Result<PagedDatabase> open_paged_database(const std::filesystem::path& directory) {
+Result<PagedDatabase> open_paged_database(const std::filesystem::path& directory, const std::vector<InjectedFault>& faults) {
   auto database = formats::Database::open(directory);
   if (!database) return database.take_error();
   const formats::Manifest& manifest = database->manifest();
@@ -22,7 +22,9 @@ Result<PagedDatabase> open_paged_database(const std::filesystem::path& directory
   auto layout = QuadtreeLayout::from_manifest(manifest);
   if (!layout) return Error{(directory / "manifest.json").string() + ": " + layout.error()};
   auto shared = std::make_shared<const formats::Database>(std::move(*database));
-  return PagedDatabase{shared->manifest(), std::move(*layout), std::make_shared<DatabaseTileLoader>(shared), shared};
+  std::shared_ptr<TileLoader> loader = std::make_shared<DatabaseTileLoader>(shared);
+  if (!faults.empty()) loader = std::make_shared<FaultInjectingLoader>(std::move(loader), faults, directory);
+  return PagedDatabase{shared->manifest(), std::move(*layout), std::move(loader), shared};
 }
 
 }  // namespace fvss::paging

@@ -7,9 +7,11 @@
 
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "formats/database.h"
 #include "formats/result.h"
+#include "runtime/paging/fault_injection.h"
 #include "runtime/paging/quadtree_layout.h"
 #include "runtime/paging/tile_loader.h"
 
@@ -35,7 +37,9 @@ struct PagedDatabase {
 };
 
 // Fails with one line when the directory is not a database, its manifest is bad, or its root
-// tile is not tiles/0/0/0.fvt (the quadtree the layout assumes).
-Result<PagedDatabase> open_paged_database(const std::filesystem::path& directory);
+// tile is not tiles/0/0/0.fvt (the quadtree the layout assumes). With `faults`, the loader reads
+// through a FaultInjectingLoader (fault_injection.h).
+Result<PagedDatabase> open_paged_database(const std::filesystem::path& directory,
+                                          const std::vector<InjectedFault>& faults = {});
 
 }  // namespace fvss::paging

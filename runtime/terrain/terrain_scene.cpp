@@ -70,8 +70,9 @@ paging::PagerOptions with_render_payloads(paging::PagerOptions options, std::sha
 }  // namespace
 
 Result<std::unique_ptr<TerrainScene>> TerrainScene::open(const std::filesystem::path& directory,
-                                                          paging::PagerOptions options) {
-  auto database = paging::open_paged_database(directory);
+                                                          paging::PagerOptions options,
+                                                          const std::vector<paging::InjectedFault>& faults) {
+  auto database = paging::open_paged_database(directory, faults);
   if (!database) return database.take_error();
   // The shared culture models under models/, read through the database's reference rules.
   auto models = std::make_shared<scene::ModelLibrary>(

@@ -15,6 +15,7 @@
 #include <deque>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "formats/manifest.h"
 #include "runtime/paging/database_loader.h"
@@ -25,9 +26,11 @@ namespace fvss::terrain {
 
 class TerrainScene {
  public:
-  // One error line when the directory cannot be paged (not a database, bad manifest).
+  // One error line when the directory cannot be paged (not a database, bad manifest). `faults`:
+  // reads through a fault injector (runtime/paging/fault_injection.h).
   static Result<std::unique_ptr<TerrainScene>> open(const std::filesystem::path& directory,
-                                                    paging::PagerOptions options);
+                                                    paging::PagerOptions options,
+                                                    const std::vector<paging::InjectedFault>& faults = {});
   // The database's loader reads, decodes and checks tiles; the pager checks each against the
   // layout, then the scene builds its node on the worker, with the tile's texture and (given the
   // database's shared models) its culture.
