@@ -1,13 +1,14 @@
 #include "pipeline/assembly/tile_builder.h"
 
+#include <algorithm>
 #include <cmath>
-#include <limits>
 #include <iterator>
+#include <limits>
+#include <map>
 #include <optional>
 #include <set>
-#include <map>
-#include <unordered_set>
 #include <string>
+#include <unordered_set>
 
 #include "formats/tile_key.h"
 #include "pipeline/assembly/tile_assembly.h"
@@ -233,7 +234,12 @@ Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params
     auto pass = meet_source_samples(*truth, mesher, verifier, params.budget_m, key.level == plan.finest_level,
                                     post_error, built);
     if (!pass) return pass.take_error();
-    recorded_m = std::max(post_error, pass->max_error_m);
+    // Samples along the edges are met by the shared polylines, at their lattice points: their
+    // error at their own positions counts too, and cannot be mended inside this tile.
+    recorded_m = std::max({post_error, pass->max_error_m, pass->border_max_error_m});
+    if (pass->border_max_error_m > params.budget_m)
+      return Error{"a source sample on the tile's edge is " + std::to_string(pass->border_max_error_m) +
+                   " m from the surface at its own position, beyond the budget " + std::to_string(params.budget_m) + " m"};
     built.source_samples = pass->samples;
     built.source_error_m = pass->max_error_m;
     built.border_samples = pass->border_samples;
