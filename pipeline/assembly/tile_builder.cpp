@@ -238,8 +238,10 @@ Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params
     // error at their own positions counts too, and cannot be mended inside this tile.
     recorded_m = std::max({post_error, pass->max_error_m, pass->border_max_error_m});
     if (pass->border_max_error_m > params.budget_m)
-      return Error{"a source sample on the tile's edge is " + std::to_string(pass->border_max_error_m) +
-                   " m from the surface at its own position, beyond the budget " + std::to_string(params.budget_m) + " m"};
+      return Error{"the source sample at (" + std::to_string(pass->border_worst.x_m) + ", " +
+                   std::to_string(pass->border_worst.y_m) + ") m on the tile's edge is " +
+                   std::to_string(pass->border_max_error_m) + " m from the surface, beyond the budget " +
+                   std::to_string(params.budget_m) + " m"};
     built.source_samples = pass->samples;
     built.source_error_m = pass->max_error_m;
     built.border_samples = pass->border_samples;

@@ -176,7 +176,7 @@ Result<SourceSamplePass> TileTruth::measure(const mesh::DelaunayTin& tin, double
   std::vector<char> dirty(cells);
   for (std::size_t k = 0; k < cells; ++k) {
     dirty[k] = !cells_[k].measured || cells_[k].over || cells_[k].hash != hash[k];
-    if (dirty[k]) cells_[k] = {true, false, hash[k], 0, 0, 0, 0};
+    if (dirty[k]) cells_[k] = {true, false, hash[k], 0, 0, 0, 0, {}};
   }
   SourceSamplePass pass;
   Status read = cache_.for_each_in_tile(key_, [&](std::span<const truth::SourcePoint> points) -> Status {
@@ -191,7 +191,10 @@ Result<SourceSamplePass> TileTruth::measure(const mesh::DelaunayTin& tin, double
       const double e = std::abs(p.z_m - planes[t].at_offset(s.u, s.v, s.du, s.dv));
       if (!inside) {
         ++cell.border_samples;
-        cell.border_max_m = std::max(cell.border_max_m, e);
+        if (e > cell.border_max_m) {
+          cell.border_max_m = e;
+          cell.border_worst = p;
+        }
         continue;
       }
       ++cell.samples;
@@ -210,7 +213,10 @@ Result<SourceSamplePass> TileTruth::measure(const mesh::DelaunayTin& tin, double
     pass.samples += c.samples;
     pass.border_samples += c.border_samples;
     pass.max_error_m = std::max(pass.max_error_m, c.max_m);
-    pass.border_max_error_m = std::max(pass.border_max_error_m, c.border_max_m);
+    if (c.border_max_m > pass.border_max_error_m) {
+      pass.border_max_error_m = c.border_max_m;
+      pass.border_worst = c.border_worst;
+    }
   }
   return pass;
 }

@@ -45,6 +45,7 @@ struct SourceSamplePass {
   double max_error_m = 0;            // over them, at their own positions
   std::uint64_t border_samples = 0;  // within a lattice unit of the border
   double border_max_error_m = 0;
+  truth::SourcePoint border_worst;  // where that is (frame metres)
   std::vector<mesh::Sample> over;    // inside and over the budget, on the lattice
   std::vector<int> over_triangle;    // the triangle holding each one's own position
   std::vector<double> over_error_m;  // each one's error there
@@ -78,6 +79,7 @@ class TileTruth {
     std::uint64_t hash = 0;
     std::uint64_t samples = 0, border_samples = 0;
     double max_m = 0, border_max_m = 0;
+    truth::SourcePoint border_worst;
   };
 
   const truth::SourceCache& cache_;
