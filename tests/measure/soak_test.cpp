@@ -129,8 +129,21 @@ TEST(Soak, AShortSoakOverTheHillsIsSound) {
   const auto r = fvss::test::run_process(
       FVSS_FLY_EXE, {config.string(), "--headless", "--route", write_crossings_route(dir).string(), "--duration", "240",
                      "--speed", "12", "--budget", "16M", "--soak", "--warm-up", "30", "--report", report.string()});
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // Under a sanitizer (make sanitize, make tsan) its allocator and shadow memory are not the
+  // program's memory: the memory figure is reported there but held only in make test's build.
+  if (r.exit_code != 0) {
+    std::ifstream text(report / "soak.txt");
+    std::string line, failures;
+    std::getline(text, line);  // the figures
+    while (std::getline(text, line)) failures += line + "\n";
+    EXPECT_NE(failures.find("resident memory grew"), std::string::npos) << r.out << r.err;
+    EXPECT_EQ(failures.find("\n"), failures.size() - 1) << "memory is the only failure held apart: " << failures;
+  }
+#else
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("soak sound: "), std::string::npos) << r.out;
+#endif
   unsigned long evictions = 0;
   const auto at = r.out.find(" evictions");
   ASSERT_NE(at, std::string::npos) << r.out;
