@@ -1,6 +1,7 @@
 #include "pipeline/assembly/tile_builder.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -46,25 +47,11 @@ float float_at_least(double x) {
   return f;
 }
 
-// Border vertices on the vertex lattice (`unit` lattice units a sample).
-std::vector<mesh::Sample> edge_vertices(const std::vector<float>& line, double budget, double step,
-                                        bool along_u, std::int32_t fixed, std::int32_t unit) {
-  const mesh::PolylineResult kept = mesh::simplify_border(line, budget - kBorderMargin_m, step);
-  std::vector<mesh::Sample> out;
-  for (std::size_t k = 1; k + 1 < kept.kept.size(); ++k) {
-    const std::int32_t t = kept.kept[k];
-    out.push_back(along_u ? mesh::Sample{t * unit, fixed * unit, line[t]} : mesh::Sample{fixed * unit, t * unit, line[t]});
-  }
-  return out;
-}
-
-mesh::BorderVertices border_vertices(const TileInputs& in, double budget, double step, std::int32_t unit) {
-  return {edge_vertices(in.south_m, budget, step, true, 0, unit), edge_vertices(in.east_m, budget, step, false, in.size, unit),
-          edge_vertices(in.north_m, budget, step, true, in.size, unit), edge_vertices(in.west_m, budget, step, false, 0, unit)};
-}
-
-// An edge's posts (`unit` lattice units apart) merged with the source samples along it, by
-// position; one point a lattice point (the first; a sample is never on a post's point).
+// An edge's border vertices on the vertex lattice: its posts (`unit` lattice units apart)
+// merged with the source samples along it (none where the posts are the samples), by
+// position; one point a lattice point (the first; a sample is never on a post's point). With
+// no samples the polyline is the posts' alone, bit for bit (simplify_border's positions only
+// scale by the power of two `unit`).
 std::vector<mesh::Sample> merged_edge_vertices(const std::vector<float>& line, std::vector<mesh::BorderPoint> extra,
                                                double budget, double step, bool along_u, std::int32_t fixed,
                                                std::int32_t unit) {
@@ -204,18 +191,17 @@ Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params
 
   std::optional<TileTruth> truth;
   if (sources && unit > 1) truth.emplace(*sources, plan, key);
-  mesh::BorderVertices border;
-  if (truth) {  // the source samples along the edges join the polylines (tile_truth.h)
-    auto edges = truth->edge_samples();
-    if (!edges) return edges.take_error();
-    const double b = params.budget_m, q = params.height_step_m;
-    border = {merged_edge_vertices(inputs->south_m, (*edges)[0], b, q, true, 0, unit),
-              merged_edge_vertices(inputs->east_m, (*edges)[1], b, q, false, size, unit),
-              merged_edge_vertices(inputs->north_m, (*edges)[2], b, q, true, size, unit),
-              merged_edge_vertices(inputs->west_m, (*edges)[3], b, q, false, 0, unit)};
-  } else {
-    border = border_vertices(*inputs, params.budget_m, params.height_step_m, unit);
+  std::array<std::vector<mesh::BorderPoint>, 4> edges;  // south, east, north, west (tile_truth.h)
+  if (truth) {
+    auto found = truth->edge_samples();
+    if (!found) return found.take_error();
+    edges = std::move(*found);
   }
+  const double b = params.budget_m, q = params.height_step_m;
+  const mesh::BorderVertices border{merged_edge_vertices(inputs->south_m, edges[0], b, q, true, 0, unit),
+                                    merged_edge_vertices(inputs->east_m, edges[1], b, q, false, size, unit),
+                                    merged_edge_vertices(inputs->north_m, edges[2], b, q, true, size, unit),
+                                    merged_edge_vertices(inputs->west_m, edges[3], b, q, false, 0, unit)};
   mesh::GreedyMesher mesher(lattice_candidates(*inputs, unit), border, params.height_step_m);
   mesher.add_extras(on_lattice(inputs->cell_extremes, unit));
   mesh::TileVerifier verifier(grid, samples, inputs->cells,

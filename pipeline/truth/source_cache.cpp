@@ -42,7 +42,6 @@ Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& poi
   std::unique_ptr<SourceCache> cache(new SourceCache(plan, dir));
   const std::int64_t columns = plan.finest_tile_columns(), rows = plan.finest_tile_rows();
   const double tile_m = plan.tile_size_m(plan.finest_level);
-  std::vector<std::uint64_t> counts(static_cast<std::size_t>(rows), 0);
   std::atomic<std::int64_t> written{0};
   Status status = pool.run(rows, [&](std::int64_t row) -> Status {
     const FrameRect rect{plan.origin_x_m, plan.origin_y_m + static_cast<double>(row) * tile_m,
@@ -63,12 +62,10 @@ Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& poi
     bool ok = std::fwrite(offsets.data(), sizeof(std::uint64_t), offsets.size(), out.f) == offsets.size();
     for (const auto& c : by_column) ok = ok && std::fwrite(c.data(), sizeof(SourcePoint), c.size(), out.f) == c.size();
     if (!ok || std::fflush(out.f) != 0) return Error{os_error("write", path)};
-    counts[static_cast<std::size_t>(row)] = offsets.back();
     rows_done(++written);
     return Ok{};
   });
   if (!status) return status.take_error();
-  for (std::uint64_t c : counts) cache->samples_ += c;
   return cache;
 }
 

@@ -39,15 +39,12 @@ class SourceCache {
   // `margin_m` widens the square on every side (border samples of the neighbours' edges).
   Status for_each_in_tile(const formats::TileKey& key, const Chunk& chunk, double margin_m = 0) const;
 
-  std::uint64_t sample_count() const { return samples_; }
-
  private:
   SourceCache(const QuadtreePlan& plan, std::string dir) : plan_(plan), dir_(std::move(dir)) {}
   std::string row_file(std::int64_t row) const;
 
   const QuadtreePlan& plan_;
   std::string dir_;
-  std::uint64_t samples_ = 0;
 };
 
 }  // namespace fvss::pipeline::truth

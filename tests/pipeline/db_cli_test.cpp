@@ -148,20 +148,25 @@ TEST(DbCli, SourceSamplesBetweenThePostsAreMetAtTheirOwnPositions) {
   EXPECT_NE(info.out.find("    1       4      148885     1.0000"), std::string::npos) << info.out;
 }
 
-// Single-sample spikes and pits (80 m over gentle hills) in a projected source: the posts are
-// its samples, so the mesher meets each one, and every sample is within the budget at every
-// level (check --source measures them from the file).
-TEST(DbCli, SingleSampleSpikesAndPitsAreMetWithinBudget) {
-  const fs::path dir = fvss::test::scratch_dir("cli_spikes_source");
+// 400 x 400 samples of 30 m in UTM 51N: gentle hills with single-sample spikes and pits of 80 m.
+void write_spikes(const fs::path& path) {
   fvss::test::RasterSpec spec;
   spec.width = spec.height = 400;
   spec.geotransform = {500000.0, 30.0, 0.0, 4600000.0, 0.0, -30.0};
-  fvss::test::write_raster((dir / "spikes.tif").string(), spec, [](int c, int r) {
+  fvss::test::write_raster(path.string(), spec, [](int c, int r) {
     const double ground = 300.0 + 20.0 * std::sin(c * 0.03) * std::cos(r * 0.02);
     if (c % 37 == 11 && r % 41 == 7) return ground + 80.0;
     if (c % 43 == 29 && r % 31 == 13) return ground - 80.0;
     return ground;
   });
+}
+
+// Single-sample spikes and pits (80 m over gentle hills) in a projected source: the posts are
+// its samples, so the mesher meets each one, and every sample is within the budget at every
+// level (check --source measures them from the file).
+TEST(DbCli, SingleSampleSpikesAndPitsAreMetWithinBudget) {
+  const fs::path dir = fvss::test::scratch_dir("cli_spikes_source");
+  write_spikes(dir / "spikes.tif");
   fvss::formats::Manifest m;
   build_and_check("spikes", {(dir / "spikes.tif").string()}, {"--max-error", "0.5"}, &m, Against::kSamples);
   const fs::path db = fs::path(FVSS_TEST_SCRATCH_DIR) / "cli_spikes" / "db";
@@ -175,16 +180,8 @@ TEST(DbCli, SingleSampleSpikesAndPitsAreMetWithinBudget) {
 // the 0.5 m budget, the worst 58 m (an 80 m spike blended with its neighbours).
 TEST(DbCli, SpikesAndPitsBetweenTheFramesPostsAreMetWithinBudget) {
   const fs::path dir = fvss::test::scratch_dir("cli_spikes_between_source");
-  fvss::test::RasterSpec spec;
-  spec.width = spec.height = 400;
-  spec.geotransform = {500000.0, 30.0, 0.0, 4600000.0, 0.0, -30.0};
   const fs::path tif = dir / "spikes.tif";
-  fvss::test::write_raster(tif.string(), spec, [](int c, int r) {
-    const double ground = 300.0 + 20.0 * std::sin(c * 0.03) * std::cos(r * 0.02);
-    if (c % 37 == 11 && r % 41 == 7) return ground + 80.0;
-    if (c % 43 == 29 && r % 31 == 13) return ground - 80.0;
-    return ground;
-  });
+  write_spikes(tif);
   const std::vector<std::string> frame{"--frame", "41.5,123.1"};
   std::vector<std::string> options{"--max-error", "0.5"};
   options.insert(options.end(), frame.begin(), frame.end());
