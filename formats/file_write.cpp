@@ -27,7 +27,7 @@ Status write_file_atomically(const std::filesystem::path& path, std::span<const 
   const std::string temp = partial_path(path).string();
   std::FILE* f = std::fopen(temp.c_str(), "wb");
   if (!f) return Error{"cannot write " + path.string() + ": " + std::strerror(errno)};
-  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+  const bool written = bytes.empty() || std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
   const int saved = errno;
   if (std::fclose(f) != 0 || !written) {
     const int e = written ? errno : saved;

@@ -25,6 +25,17 @@ std::string os_error(const std::string& what, const std::string& path) {
   return "cannot " + what + " " + path + ": " + std::strerror(errno);
 }
 
+// An empty vector's data() may be null, which fwrite/fread must not be given even for no items.
+template <class T>
+bool write_all(const std::vector<T>& items, std::FILE* f) {
+  return items.empty() || std::fwrite(items.data(), sizeof(T), items.size(), f) == items.size();
+}
+
+template <class T>
+bool read_all(std::vector<T>& items, std::FILE* f) {
+  return items.empty() || std::fread(items.data(), sizeof(T), items.size(), f) == items.size();
+}
+
 std::int64_t bucket(double offset_m, double tile_m, std::int64_t count) {
   return std::clamp(static_cast<std::int64_t>(std::floor(offset_m / tile_m)), std::int64_t{0}, count - 1);
 }
@@ -59,8 +70,8 @@ Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& poi
     const std::string path = cache->row_file(row);
     File out{std::fopen(path.c_str(), "wb")};
     if (!out.f) return Error{os_error("create", path)};
-    bool ok = std::fwrite(offsets.data(), sizeof(std::uint64_t), offsets.size(), out.f) == offsets.size();
-    for (const auto& c : by_column) ok = ok && std::fwrite(c.data(), sizeof(SourcePoint), c.size(), out.f) == c.size();
+    bool ok = write_all(offsets, out.f);
+    for (const auto& c : by_column) ok = ok && write_all(c, out.f);
     if (!ok || std::fflush(out.f) != 0) return Error{os_error("write", path)};
     rows_done(++written);
     return Ok{};
@@ -87,13 +98,12 @@ Status SourceCache::for_each_in_tile(const formats::TileKey& key, const Chunk& c
     const std::string path = row_file(row);
     File in{std::fopen(path.c_str(), "rb")};
     if (!in.f) return Error{os_error("open", path)};
-    if (std::fread(offsets.data(), sizeof(std::uint64_t), offsets.size(), in.f) != offsets.size())
+    if (!read_all(offsets, in.f))
       return Error{"the source sample cache " + path + " is truncated"};
     const std::uint64_t first = offsets[static_cast<std::size_t>(c0)], last = offsets[static_cast<std::size_t>(c1 + 1)];
     samples.resize(last - first);
     const long at = static_cast<long>(offsets.size() * sizeof(std::uint64_t) + first * sizeof(SourcePoint));
-    if (std::fseek(in.f, at, SEEK_SET) != 0 ||
-        std::fread(samples.data(), sizeof(SourcePoint), samples.size(), in.f) != samples.size())
+    if (std::fseek(in.f, at, SEEK_SET) != 0 || !read_all(samples, in.f))
       return Error{"the source sample cache " + path + " is truncated"};
     std::erase_if(samples, [&](const SourcePoint& p) { return !square.contains(p.x_m, p.y_m); });
     if (Status s = chunk(samples); !s) return s;
