@@ -15,13 +15,13 @@ DEBIAN_PACKAGES := \
   libopenscenegraph-dev openscenegraph \
   libgtest-dev libgmock-dev libbenchmark-dev \
   nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev libzstd-dev libssl-dev \
-  xvfb xauth libgl1-mesa-dri fonts-dejavu-core \
+  xvfb xauth xdotool libgl1-mesa-dri fonts-dejavu-core \
   ferret-datasets gnuplot-nox \
   clang libclang-rt-14-dev
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build install test bench bench-fly soak sanitize tsan fuzz demo demo-database demo-fly clean FORCE
+.PHONY: all deps build install test bench bench-fly soak fly-interactive sanitize tsan fuzz demo demo-database demo-fly clean FORCE
 
 all: build
 
@@ -89,6 +89,17 @@ soak: build
 	$(FVSS_FLY) $(DEMO_CONFIG) --database $(DEMO_DB) --headless --route $(SOAK_ROUTE) --duration $(SOAK_SECONDS) \
 	  --speed $(SOAK_SPEED) --budget $(SOAK_BUDGET) --soak --report $(BUILD)/soak
 
+# The viewer's real frame loop for FLY_INTERACTIVE_SECONDS in a window under Xvfb, hand-flown by
+# X keyboard events over the demo database (tests/app/interactive_flight_test.cpp): every frame
+# logged (--frames-csv), frame times and memory printed per part of the flight, the resident
+# set's fitted growth judged. make test runs the same for 45 s over a small database.
+FLY_INTERACTIVE_SECONDS ?= 600
+fly-interactive: build
+	$(MAKE) demo-database
+	FVSS_INTERACTIVE_SECONDS=$(FLY_INTERACTIVE_SECONDS) FVSS_INTERACTIVE_CONFIG=$(CURDIR)/$(DEMO_CONFIG) \
+	  FVSS_INTERACTIVE_DATABASE=$(CURDIR)/$(DEMO_DB) \
+	  $(BUILD)/tests/app/app_interactive_tests --gtest_filter='Interactive.*'
+
 sanitize: deps
 	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFVSS_SANITIZE=ON $(CMAKE_ARGS)
 	cmake --build $(SAN_BUILD) -j $(JOBS)
@@ -108,7 +119,7 @@ tsan: deps
 # (vehicle, initial state, configuration and route JSON), FUZZ_SECONDS each; the corpora grow
 # under $(FUZZ_BUILD)/fuzz-corpus. A finding stops the run non-zero and leaves the input as
 # $(FUZZ_BUILD)/crash-*; replay it with `$(FUZZ_BUILD)/tests/fuzz/fuzz_tile FILE`.
-FUZZERS := fuzz_tile fuzz_manifest fuzz_model fuzz_visual_sections fuzz_vehicle fuzz_initial_state fuzz_app_config
+FUZZERS := fuzz_tile fuzz_manifest fuzz_model fuzz_visual_sections fuzz_vehicle fuzz_initial_state fuzz_app_config fuzz_route
 fuzz: deps
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
 	  -DCMAKE_CXX_COMPILER=clang++ -DFVSS_FUZZ=ON $(CMAKE_ARGS)

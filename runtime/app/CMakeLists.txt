@@ -2,7 +2,7 @@
 # also runs the headless measurement (runtime/measure) and the flight model alone.
 fvss_room(fvss_app FOLDER runtime/app
   SOURCES
-    aircraft_model.cpp benchmark_run.cpp fdm_command.cpp fdm_plots.cpp flight_viewer.cpp joystick.cpp
+    aircraft_model.cpp benchmark_run.cpp fdm_command.cpp fdm_plots.cpp flight_viewer.cpp frame_log.cpp joystick.cpp
     keyboard.cpp run_modes.cpp terrain_layer.cpp
   USES fvss_formats fvss_fdm fvss_fdm_io fvss_report fvss_flight fvss_paging fvss_scene fvss_terrain
   PUBLIC_LINKS fvss_osg)

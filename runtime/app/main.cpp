@@ -1,6 +1,6 @@
 // fvss-fly: the runtime's command-line entry. Parses the command line and runs the viewer or
 // a measurement; any failure is one line on stderr with a non-zero exit.
-//   fvss-fly CONFIG.json                                  fly in a window
+//   fvss-fly CONFIG.json [--frames-csv F.csv]             fly in a window (logging each frame)
 //   fvss-fly CONFIG.json --screenshot F --after S         fly S simulated seconds, write F, exit
 //   fvss-fly CONFIG.json --screenshot F --screenshot-views chase,cockpit [--csv FLIGHT.csv]
 //   fvss-fly CONFIG.json --benchmark-frames N --report-json R.json [--frames-csv F.csv]
@@ -95,8 +95,8 @@ int run(const FlyCli& cli) {
   if (!views->empty() && cli.screenshot.empty()) return fail("--screenshot-views needs --screenshot FILE");
   const bool benchmark = cli.benchmark_frames > 0;
   if (benchmark && cli.report_json.empty()) return fail("--benchmark-frames needs --report-json FILE");
-  if (!benchmark && !cli.frames_csv.empty()) return fail("--frames-csv needs --benchmark-frames N");
   const bool scripted = !cli.screenshot.empty() || cli.after_s >= 0;
+  if (scripted && !cli.frames_csv.empty()) return fail("--frames-csv logs a benchmark's or an interactive flight's frames, not a scripted one's");
 
   fvss::app::ViewerOptions options;
   options.joystick_device = cli.joystick;
@@ -130,7 +130,9 @@ int run(const FlyCli& cli) {
     if (!cli.csv.empty()) run.csv = cli.csv;
     status = fvss::app::run_scripted(**viewer, run);
   } else {
-    status = fvss::app::run_interactive(**viewer);
+    std::optional<std::filesystem::path> frames_csv;
+    if (!cli.frames_csv.empty()) frames_csv = cli.frames_csv;
+    status = fvss::app::run_interactive(**viewer, frames_csv);
     if (status && !cli.csv.empty()) status = (*viewer)->recorder()->write(cli.csv);
   }
   if (!status) return fail(status.error());
@@ -158,7 +160,7 @@ int main(int argc, char** argv) {
   app.add_option("--benchmark-frames", cli.benchmark_frames, "Fly this many frames in real time and report")
       ->check(CLI::PositiveNumber);
   app.add_option("--report-json", cli.report_json, "Where --benchmark-frames writes its figures");
-  app.add_option("--frames-csv", cli.frames_csv, "--benchmark-frames: one row per frame (times, paging activity)");
+  app.add_option("--frames-csv", cli.frames_csv, "One row per frame: --benchmark-frames' times and paging; an interactive flight's times, state, controls and memory (frame_log.h)");
   app.add_option("--joystick", cli.joystick, "Joystick device (default /dev/input/js0, quietly absent; a named one that cannot be opened is a warning)");
   app.add_flag("--headless", cli.headless, "Measure paging on a scripted route, without a display");
   fvss::measure::HeadlessCli& m = cli.measure;

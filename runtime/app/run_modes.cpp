@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <memory>
+
+#include "runtime/app/frame_log.h"
 
 namespace fvss::app {
 namespace {
@@ -26,13 +29,25 @@ bool settle(FlightViewer& viewer, double limit_s) {
 
 }  // namespace
 
-Status run_interactive(FlightViewer& viewer) {
-  double last = now_s();
+Status run_interactive(FlightViewer& viewer, const std::optional<std::filesystem::path>& frames_csv) {
+  std::unique_ptr<FrameLog> log;
+  if (frames_csv) {
+    auto created = FrameLog::create(*frames_csv);
+    if (!created) return created.take_error();
+    log = std::move(*created);
+  }
+  const double first = now_s();
+  double last = first;
   while (!viewer.done()) {
     const double t = now_s();
     viewer.frame(t - last);
     last = t;
+    if (log) log->record(viewer, (now_s() - t) * 1000);
   }
+  if (!log) return Ok{};
+  if (Status s = log->close(); !s) return s;
+  std::printf("%s: %llu frames logged over %.0f s\n", frames_csv->string().c_str(),
+              static_cast<unsigned long long>(log->rows()), now_s() - first);
   return Ok{};
 }
 

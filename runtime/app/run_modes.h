@@ -1,4 +1,5 @@
-// How fvss-fly runs a flight: interactively (real time, until the window closes), scripted
+// How fvss-fly runs a flight: interactively (real time, until the window closes, optionally
+// logging every frame), scripted
 // (flies a given simulated time at a fixed frame step, then writes screenshots of the chosen
 // views once their terrain has loaded, and the flight's CSV), or as a benchmark (real time for
 // a number of frames from a cold start, then a JSON report of start-up and frame times).
@@ -13,7 +14,8 @@
 
 namespace fvss::app {
 
-Status run_interactive(FlightViewer& viewer);
+// `frames_csv`: the frame log (frame_log.h), one row per frame.
+Status run_interactive(FlightViewer& viewer, const std::optional<std::filesystem::path>& frames_csv = std::nullopt);
 
 struct ScriptedRun {
   double after_s = 0;                          // simulated seconds flown before the screenshots

@@ -12,10 +12,9 @@ using fdm_io::ObjectReader;
 using fdm_io::Range;
 
 // The config's file with the route's sections in place of its own, for the config's parser.
-Result<flight::AppConfig> config_with(const flight::AppConfig& config, const nlohmann::json& route, const std::string& source) {
-  auto config_text = fdm_io::read_text_file(config.source);
-  if (!config_text) return config_text.take_error();
-  nlohmann::json merged = nlohmann::json::parse(*config_text, nullptr, false);
+Result<flight::AppConfig> config_with(const flight::AppConfig& config, const std::string& config_text,
+                                      const nlohmann::json& route, const std::string& source) {
+  nlohmann::json merged = nlohmann::json::parse(config_text, nullptr, false);
   if (merged.is_discarded()) return Error{config.source.filename().string() + ": not valid JSON"};
   for (const char* section : {"initial", "autopilot"})
     if (route.contains(section)) merged[section] = route[section];
@@ -29,10 +28,17 @@ Result<flight::AppConfig> config_with(const flight::AppConfig& config, const nlo
 }  // namespace
 
 Result<HeadlessRoute> load_route(const flight::AppConfig& config, const std::filesystem::path& route_path) {
-  const std::string source = route_path.filename().string();
+  auto config_text = fdm_io::read_text_file(config.source);
+  if (!config_text) return config_text.take_error();
   auto text = fdm_io::read_text_file(route_path);
   if (!text) return text.take_error();
-  const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+  return parse_route(config, *config_text, *text, route_path);
+}
+
+Result<HeadlessRoute> parse_route(const flight::AppConfig& config, const std::string& config_text,
+                                  const std::string& route_text, const std::filesystem::path& route_path) {
+  const std::string source = route_path.filename().string();
+  const nlohmann::json j = nlohmann::json::parse(route_text, nullptr, false);
   if (j.is_discarded()) return Error{source + ": not valid JSON"};
   auto sink = std::make_shared<fdm_io::ErrorSink>();
   ObjectReader r(j, "", sink);
@@ -60,7 +66,7 @@ Result<HeadlessRoute> load_route(const flight::AppConfig& config, const std::fil
   if (!sink->first && !route.trajectory_csv && !j.contains("autopilot") && !route.duration_s)
     sink->fail("missing field autopilot (or duration_s, or trajectory_csv)");
   if (sink->first) return Error{source + ": " + *sink->first};
-  auto merged = config_with(config, j, source);
+  auto merged = config_with(config, config_text, j, source);
   if (!merged) return merged.take_error();
   route.config = std::move(*merged);
   return route;

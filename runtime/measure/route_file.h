@@ -34,4 +34,9 @@ struct HeadlessRoute {
 // `config` is already loaded (its own errors are its own); the route's errors name the route.
 Result<HeadlessRoute> load_route(const flight::AppConfig& config, const std::filesystem::path& route_path);
 
+// The same from texts already read: `config_text` is the text `config` was parsed from.
+// Reads no file (a trajectory CSV is only named here).
+Result<HeadlessRoute> parse_route(const flight::AppConfig& config, const std::string& config_text,
+                                  const std::string& route_text, const std::filesystem::path& route_path);
+
 }  // namespace fvss::measure

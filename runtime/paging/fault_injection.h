@@ -6,7 +6,8 @@
 //   change:L/X/Y    once the tile has been read, its file on disk is overwritten with other bytes
 //                   (a database rewritten under a running simulator): later reads see them
 // The pager's own rules then apply (pager.h): a failed tile is reported once with its file and
-// its parent stays drawn; a stalled read holds one loader thread while the others go on.
+// its parent stays drawn; a stalled read holds one loader thread while the others go on, and is
+// reported once when it lands (PagerOptions::slow_load_s).
 #pragma once
 
 #include <filesystem>

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <unordered_set>
 
+#include "formats/tile_key.h"
+
 namespace fvss::paging {
 namespace {
 
@@ -63,6 +65,15 @@ void Pager::update(const PagingFrame& frame) {
   stats_.update_time_s = seconds_since(start);
 }
 
+void Pager::report_slow_load(const LoadCompletion& completion) {
+  const formats::TileKey& key = completion.request.key;
+  if (completion.load_time_s <= options_.slow_load_s || !reported_slow_.insert(key).second) return;
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.1f", completion.load_time_s);
+  options_.warn("warning: tile " + formats::tile_path(key) + ": reading it took " + seconds +
+                " s (slow storage; the coarser tile stayed on screen meanwhile)");
+}
+
 void Pager::deliver(LoadCompletion completion, double now_s) {
   const formats::TileKey key = completion.request.key;
   queue_.finish(key);
@@ -72,6 +83,7 @@ void Pager::deliver(LoadCompletion completion, double now_s) {
       options_.warn("warning: tile " + completion.result.error() + " (the coarser tile stays on screen)");
     return;
   }
+  report_slow_load(completion);
   assert(!residents_.find(key) && "the queue never holds a resident tile");
   const auto wanted = wanted_.find(key);
   const Use use = wanted == wanted_.end() ? Use::kUnused : use_of(wanted->second.urgency);

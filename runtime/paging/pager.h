@@ -8,6 +8,7 @@
 #include <memory>
 #include <span>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "runtime/paging/height_query.h"
@@ -67,6 +68,7 @@ class Pager {
 
   Result<LoadedTile> load_checked(const formats::TileKey& key) const;
   void deliver(LoadCompletion completion, double now_s);
+  void report_slow_load(const LoadCompletion& completion);
   bool make_room(std::uint64_t bytes, Use use);
   void evict(const formats::TileKey& key);
   void promote_ready(double now_s);
@@ -86,6 +88,7 @@ class Pager {
   std::shared_ptr<TerrainHeightQuery> heights_;
   std::unordered_map<formats::TileKey, Wanted, TileKeyHash> wanted_;
   std::unordered_map<formats::TileKey, double, TileKeyHash> late_since_s_;
+  std::unordered_set<formats::TileKey, TileKeyHash> reported_slow_;  // once per tile
   std::vector<formats::TileKey> drawn_, admitted_, evicted_;
   std::vector<formats::TileKey> compiling_;  // resident, payload not ready yet
   std::uint64_t frame_ = 0;

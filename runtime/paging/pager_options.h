@@ -37,8 +37,11 @@ struct PagerOptions {
   int workers = 2;
   std::optional<LoadModel> deterministic;  // set: loads complete in modelled time
   double background_radius_m = 5000;       // predictive: the box around the aircraft
-  // One line per tile that cannot be loaded; by default printed on stderr.
+  // One line per tile that cannot be loaded, and per tile whose load took longer than
+  // slow_load_s (storage that stalls: the tile is late, its parent drawn meanwhile); by default
+  // printed on stderr.
   std::function<void(const std::string&)> warn;
+  double slow_load_s = 1.0;
   // The renderer's part of a tile, built on the worker once the tile passed the pager's checks;
   // empty: no renderer (headless).
   PayloadBuilder build_payload;

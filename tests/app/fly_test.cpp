@@ -224,6 +224,44 @@ TEST(Fly, ACorruptTileIsReportedAndTheFlightContinues) {
   EXPECT_EQ(rows.back()[column(header, "crashed")], 0);
 }
 
+// Faults injected into the viewer's tile reads (fvss-fly --inject-faults, the loader the
+// viewer's pager threads use): the start's finest tile always fails to read, its neighbour's
+// first read stalls 2 s, the root is rewritten on disk after its first read. The flight goes on,
+// each fault that shows is one line naming its tile (the stall with its duration), and the
+// picture has terrain: the failed tile's parent is drawn in its place.
+TEST(Fly, InjectedFaultsInTheViewersReadsAreReportedOnceAndTheFlightContinues) {
+  const fs::path dir = scratch_dir("fly_faults");
+  auto opened = formats::Database::open(database());
+  ASSERT_TRUE(opened) << opened.error();
+  const formats::Manifest& m = opened->manifest();
+  const double half = m.root_size_m / 2;  // the start (north -3000, east 0) in level 1's grid
+  const formats::TileKey failing{1, static_cast<std::uint32_t>((0 - m.root_origin_x_m) / half),
+                                 static_cast<std::uint32_t>((-3000 - m.root_origin_y_m) / half)};
+  const formats::TileKey stalling{1, failing.x ^ 1u, failing.y};
+  const auto spec = [](const char* kind, const formats::TileKey& k) {
+    return std::string(kind) + ":" + std::to_string(k.level) + "/" + std::to_string(k.x) + "/" + std::to_string(k.y);
+  };
+  const std::string faults = spec("fail", failing) + "," + spec("stall", stalling) + ":2," + spec("change", {0, 0, 0});
+  const fs::path config = write_config(dir, kLevelStart, "", database());
+  const fs::path csv = dir / "flight.csv", shot = dir / "shot.png";
+  const auto r = run_process(FVSS_FLY_EXE, {config.string(), "--screenshot", shot.string(), "--after", "6", "--csv",
+                                            csv.string(), "--inject-faults", faults});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_of(r.err, formats::tile_path(failing) + ": read failed (injected I/O error)"), 1u) << r.err;
+  EXPECT_EQ(count_of(r.err, formats::tile_path(stalling) + ": reading it took 2."), 1u) << r.err;
+  EXPECT_EQ(count_lines(r.err), 2) << "each fault once, the root's rewrite unseen (never read again): " << r.err;
+  const osg::ref_ptr<osg::Image> image = read_png(shot.string());
+  ASSERT_TRUE(image) << "no screenshot";
+  const Region sky{0.36, 0.03, 0.62, 0.15};
+  expect_sky(*image, sky, "faults");
+  expect_terrain(*image, Region{0.30, 0.58, 0.70, 0.74}, sky, "faults");
+  std::vector<std::string> header;
+  const auto rows = read_csv(csv, header);
+  ASSERT_FALSE(rows.empty());
+  EXPECT_NEAR(rows.back()[0], 6.0, 0.01);
+  EXPECT_EQ(rows.back()[column(header, "crashed")], 0);
+}
+
 // The default Kitty Hawk 500 as a model file, made by fvss-db once per test process.
 const fs::path& aircraft_model() {
   static const fs::path model = [] {

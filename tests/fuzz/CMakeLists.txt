@@ -14,8 +14,12 @@ set(fuzz_visual_sections_libs fvss_formats)
 set(fuzz_vehicle_libs fvss_fdm_io)
 set(fuzz_initial_state_libs fvss_fdm_io)
 set(fuzz_app_config_libs fvss_flight)
-foreach(target fuzz_tile fuzz_manifest fuzz_model fuzz_visual_sections fuzz_vehicle fuzz_initial_state fuzz_app_config)
+set(fuzz_route_libs fvss_measure)
+foreach(target fuzz_tile fuzz_manifest fuzz_model fuzz_visual_sections fuzz_vehicle fuzz_initial_state fuzz_app_config
+       fuzz_route)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE ${${target}_libs} fvss_warnings)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# The route fuzzer overlays the shipped configuration.
+target_compile_definitions(fuzz_route PRIVATE FVSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -83,6 +83,8 @@ int main(int argc, char** argv) {
   copy_json(fs::path(FVSS_SOURCE_DIR) / "data/checkcases", out / "initial_state-seeds");
   copy_json(fs::path(FVSS_SOURCE_DIR) / "data/configs", out / "app_config-seeds");
   copy_json(fs::path(FVSS_SOURCE_DIR) / "data/routes", out / "app_config-seeds");  // routes overlay a config
+  copy_json(fs::path(FVSS_SOURCE_DIR) / "data/routes", out / "route-seeds");
+  copy_json(fs::path(FVSS_SOURCE_DIR) / "data/routes/soak", out / "route-seeds");
   std::printf("fvss_fuzz_seeds: wrote seeds to %s\n", out.c_str());
   return 0;
 }

@@ -20,6 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using fvss::measure::FrameRecord;
+using fvss::test::count_of;
 
 // One record a second for `seconds`, 300 MiB resident, 12 files, a load a second of 20 ms.
 struct Flight {
@@ -157,20 +158,11 @@ TEST(Soak, AShortSoakOverTheHillsIsSound) {
 
 }  // namespace
 
-namespace {
-
-std::size_t count_of(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
-  return n;
-}
-
-}  // namespace
-
 // Faults injected into the headless loader's reads (runtime/paging/fault_injection.h) on a
 // route over the same ground again and again, with a budget that makes tiles load again: a read that always fails,
 // a first read that stalls 3 s, and tiles rewritten on disk after their first read. The flight
-// goes on to its end, each fault that shows is reported once naming its tile, the budget holds.
+// goes on to its end, each fault that shows is reported once naming its tile (the stall with
+// its duration), the budget holds.
 // Back and forth along the hills database's diagonal, legs of 8.5 km: the same ground again
 // every two minutes, so tiles evicted behind the aircraft are read again.
 fs::path write_diagonal_route(const fs::path& dir) {
@@ -192,7 +184,9 @@ TEST(InjectedFaults, TheFlightGoesOnAndEachFaultIsReportedOnce) {
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("180 s flown"), std::string::npos) << r.out;
   EXPECT_EQ(count_of(r.err, "tiles/1/0/0.fvt: read failed (injected I/O error)"), 1u) << r.err;
-  EXPECT_EQ(count_of(r.err, "tiles/1/1/1.fvt"), 0u) << "a stalled read is late, not failed: " << r.err;
+  // A stalled read is late, not failed: reported once, when it lands, with how long it took.
+  EXPECT_EQ(count_of(r.err, "tiles/1/1/1.fvt"), 1u) << r.err;
+  EXPECT_EQ(count_of(r.err, "tiles/1/1/1.fvt: reading it took 3."), 1u) << r.err;
   std::size_t reported = 0;
   for (const auto& t : changed) {
     const std::size_t n = count_of(r.err, "tiles/" + t + ".fvt");
