@@ -94,10 +94,11 @@ soak: build
 # logged (--frames-csv), frame times and memory printed per part of the flight, the resident
 # set's fitted growth judged. make test runs the same for 45 s over a small database.
 FLY_INTERACTIVE_SECONDS ?= 600
+FLY_INTERACTIVE_BUDGET  ?= 96M
 fly-interactive: build
 	$(MAKE) demo-database
 	FVSS_INTERACTIVE_SECONDS=$(FLY_INTERACTIVE_SECONDS) FVSS_INTERACTIVE_CONFIG=$(CURDIR)/$(DEMO_CONFIG) \
-	  FVSS_INTERACTIVE_DATABASE=$(CURDIR)/$(DEMO_DB) \
+	  FVSS_INTERACTIVE_DATABASE=$(CURDIR)/$(DEMO_DB) FVSS_INTERACTIVE_BUDGET=$(FLY_INTERACTIVE_BUDGET) \
 	  $(BUILD)/tests/app/app_interactive_tests --gtest_filter='Interactive.*'
 
 sanitize: deps

@@ -20,6 +20,16 @@
 //    posts alone (69.6 s when every pass measured every sample), 9.25 M triangles against
 //    8.97 M, and every level within budget of all 16.8 M samples (533,595 over before).
 //
+// Coarser tiles prove most of their area instead of measuring it: the sample cache keeps, per
+// block of 8 x 8 finest posts, a plane fitted to the block's samples and their largest distance
+// from it (truth::SampleBlock). The mesh's largest distance from that plane over the block's
+// square (exact: the corners of every triangle clipped to the square) plus that residual bounds
+// the error of every sample in the block. Blocks so proven within budget are not measured
+// sample by sample; the others are, so the violators found, and so the meshes, are the same as
+// when every sample is measured. What a coarse tile records is then a proven upper bound
+// (max over its blocks' bounds and its measured samples), not the exact maximum; the finest
+// level records the exact maximum; `check --source` re-measures the exact values of both.
+//
 // Placement on the lattice: strictly inside the tile, never on a finest post's lattice point
 // (a post may become a vertex there). Samples within one lattice unit of an edge join that
 // edge's polyline instead (edge_samples), which both tiles along it build alike; they are
@@ -35,6 +45,7 @@
 #include "pipeline/mesh/border_polyline.h"
 #include "pipeline/mesh/delaunay_tin.h"
 #include "pipeline/mesh/greedy_mesher.h"
+#include "pipeline/mesh/plane.h"
 #include "pipeline/plan/quadtree_plan.h"
 #include "pipeline/truth/source_cache.h"
 
@@ -42,6 +53,7 @@ namespace fvss::pipeline {
 
 struct SourceSamplePass {
   std::uint64_t samples = 0;         // inside, measured
+  std::uint64_t proven_samples = 0;  // of those and the border's, through their block's bound
   double max_error_m = 0;            // over them, at their own positions
   std::uint64_t border_samples = 0;  // within a lattice unit of the border
   double border_max_error_m = 0;
@@ -67,6 +79,8 @@ class TileTruth {
   // changed since the last call: the samples elsewhere keep their errors).
   Result<SourceSamplePass> measure(const mesh::DelaunayTin& tin, double budget_m);
 
+  class TriangleGrid;  // measure's point location (tile_truth.cpp)
+
  private:
   // On the lattice; false for a sample within one unit of the border (then placed, clamped,
   // only to be measured).
@@ -77,10 +91,15 @@ class TileTruth {
     bool measured = false;
     bool over = false;  // held a sample over budget: measured again whatever changed
     std::uint64_t hash = 0;
-    std::uint64_t samples = 0, border_samples = 0;
+    std::uint64_t samples = 0, border_samples = 0, proven_samples = 0;
     double max_m = 0, border_max_m = 0;
     truth::SourcePoint border_worst;
   };
+
+  // Per block of the tile (south-west first, row by row): its proven bound, infinite where not
+  // proven (no samples, or in a cell that is not dirty).
+  std::vector<double> block_bounds(const mesh::DelaunayTin& tin, const TriangleGrid& grid,
+                                   const std::vector<mesh::Plane>& planes, const std::vector<char>& dirty) const;
 
   const truth::SourceCache& cache_;
   std::vector<CellState> cells_;
@@ -90,6 +109,8 @@ class TileTruth {
   double origin_x_m_ = 0, origin_y_m_ = 0, unit_m_ = 0;
   double plan_x_m_ = 0, plan_y_m_ = 0;        // the plan's origin: global lattice coordinates
   std::int64_t first_u_ = 0, first_v_ = 0;    // the tile's south-west corner on the global lattice
+  bool coarse_ = false;                       // coarser than the finest level: blocks may prove samples
+  std::int64_t first_block_x_ = 0, first_block_y_ = 0, blocks_per_side_ = 0;  // truth::SampleBlock grid
 };
 
 }  // namespace fvss::pipeline

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <system_error>
+#include <unordered_map>
 #include <vector>
 
 namespace fvss::pipeline::truth {
@@ -42,6 +43,74 @@ std::int64_t bucket(double offset_m, double tile_m, std::int64_t count) {
 
 }  // namespace
 
+SourceCache::SourceCache(const QuadtreePlan& plan, std::string dir)
+    : plan_(plan),
+      dir_(std::move(dir)),
+      block_m_(plan.tile_size_m(plan.finest_level) / kBlocksPerTile),
+      block_columns_(std::int64_t{plan.finest_tile_columns()} * kBlocksPerTile),
+      block_rows_(std::int64_t{plan.finest_tile_rows()} * kBlocksPerTile),
+      blocks_(static_cast<std::size_t>(block_columns_ * block_rows_)) {}
+
+// The finest tile first, as the row files bucket, then the block in it: a sample's block is
+// always in its own row's file (each row's thread writes only its blocks).
+std::int64_t SourceCache::block_of(double x_m, double y_m) const {
+  const double tile_m = plan_.tile_size_m(plan_.finest_level);
+  const std::int64_t tc = bucket(x_m - plan_.origin_x_m, tile_m, plan_.finest_tile_columns());
+  const std::int64_t tr = bucket(y_m - plan_.origin_y_m, tile_m, plan_.finest_tile_rows());
+  const std::int64_t bc = bucket(x_m - plan_.origin_x_m - static_cast<double>(tc) * tile_m, block_m_, kBlocksPerTile);
+  const std::int64_t br = bucket(y_m - plan_.origin_y_m - static_cast<double>(tr) * tile_m, block_m_, kBlocksPerTile);
+  return (tc * kBlocksPerTile + bc) + (tr * kBlocksPerTile + br) * block_columns_;
+}
+
+// Least squares in each block, about its centre (well conditioned), then the residuals.
+void SourceCache::summarise(std::span<const SourcePoint> points) {
+  struct Sums {
+    double n = 0, x = 0, y = 0, z = 0, xx = 0, xy = 0, yy = 0, xz = 0, yz = 0;
+  };
+  std::unordered_map<std::int64_t, Sums> sums;
+  const auto centred = [&](std::int64_t b, const SourcePoint& p, double& x, double& y) {
+    x = p.x_m - (plan_.origin_x_m + (static_cast<double>(b % block_columns_) + 0.5) * block_m_);
+    y = p.y_m - (plan_.origin_y_m + (static_cast<double>(b / block_columns_) + 0.5) * block_m_);
+  };
+  for (const SourcePoint& p : points) {
+    const std::int64_t b = block_of(p.x_m, p.y_m);
+    double x, y;
+    centred(b, p, x, y);
+    Sums& s = sums[b];
+    s.n += 1, s.x += x, s.y += y, s.z += p.z_m, s.xx += x * x, s.xy += x * y, s.yy += y * y, s.xz += x * p.z_m,
+        s.yz += y * p.z_m;
+  }
+  for (const auto& [b, s] : sums) {
+    SampleBlock& block = blocks_[static_cast<std::size_t>(b)];
+    block.samples = static_cast<std::uint32_t>(s.n);
+    // Normal equations of z = a + bx x + by y; a level plane through the mean when degenerate
+    // (a row of samples): the residual then says how far that is.
+    const double m[3][3] = {{s.n, s.x, s.y}, {s.x, s.xx, s.xy}, {s.y, s.xy, s.yy}};
+    const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                       m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    block.z_m = s.z / s.n;
+    if (std::abs(det) > 1e-9 * s.n * s.n * s.n * block_m_ * block_m_ * block_m_ * block_m_) {
+      const double r[3] = {s.z, s.xz, s.yz};
+      double solution[3];
+      for (int k = 0; k < 3; ++k) {  // Cramer's rule
+        double c[3][3];
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) c[i][j] = j == k ? r[i] : m[i][j];
+        solution[k] = (c[0][0] * (c[1][1] * c[2][2] - c[1][2] * c[2][1]) - c[0][1] * (c[1][0] * c[2][2] - c[1][2] * c[2][0]) +
+                       c[0][2] * (c[1][0] * c[2][1] - c[1][1] * c[2][0])) / det;
+      }
+      block.z_m = solution[0], block.dz_dx = solution[1], block.dz_dy = solution[2];
+    }
+  }
+  for (const SourcePoint& p : points) {
+    const std::int64_t b = block_of(p.x_m, p.y_m);
+    double x, y;
+    centred(b, p, x, y);
+    SampleBlock& block = blocks_[static_cast<std::size_t>(b)];
+    block.residual_m = std::max(block.residual_m, std::abs(p.z_m - (block.z_m + block.dz_dx * x + block.dz_dy * y)));
+  }
+}
+
 std::string SourceCache::row_file(std::int64_t row) const { return dir_ + "/row-" + std::to_string(row) + ".pts"; }
 
 Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& points, const QuadtreePlan& plan,
@@ -58,13 +127,16 @@ Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& poi
     const FrameRect rect{plan.origin_x_m, plan.origin_y_m + static_cast<double>(row) * tile_m,
                          plan.origin_x_m + static_cast<double>(columns) * tile_m,
                          plan.origin_y_m + static_cast<double>(row + 1) * tile_m};
-    auto found = points.in_rect(rect);
+    auto found = points.in_rect(rect, SourcePoints::Placement::kInterpolated);
     if (!found) return found.take_error();
     std::vector<std::vector<SourcePoint>> by_column(static_cast<std::size_t>(columns));
     for (const SourcePoint& p : found->points) {
       const bool mine = row == bucket(p.y_m - plan.origin_y_m, tile_m, rows);  // each sample in one row file
       if (mine) by_column[static_cast<std::size_t>(bucket(p.x_m - plan.origin_x_m, tile_m, columns))].push_back(p);
     }
+    std::vector<SourcePoint> mine_all;
+    for (const auto& c : by_column) mine_all.insert(mine_all.end(), c.begin(), c.end());
+    cache->summarise(mine_all);
     std::vector<std::uint64_t> offsets{0};
     for (const auto& c : by_column) offsets.push_back(offsets.back() + c.size());
     const std::string path = cache->row_file(row);
@@ -80,7 +152,8 @@ Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& poi
   return cache;
 }
 
-Status SourceCache::for_each_in_tile(const formats::TileKey& key, const Chunk& chunk, double margin_m) const {
+Status SourceCache::for_each_in_tile(const formats::TileKey& key, const Chunk& chunk, double margin_m,
+                                     const TileFilter& wanted) const {
   const std::int64_t span = std::int64_t{1} << (plan_.finest_level - key.level);
   const std::int64_t columns = plan_.finest_tile_columns(), rows = plan_.finest_tile_rows();
   const std::int64_t c0 = std::max<std::int64_t>(key.x * span - 1, 0), c1 = std::min((key.x + 1) * span, columns - 1);
@@ -92,20 +165,36 @@ Status SourceCache::for_each_in_tile(const formats::TileKey& key, const Chunk& c
                          std::max(plan_.tile_origin_y_m(key) - margin_m, box.data_min_y_m),
                          std::min(plan_.tile_origin_x_m(key) + size_m + margin_m, box.data_max_x_m),
                          std::min(plan_.tile_origin_y_m(key) + size_m + margin_m, box.data_max_y_m)};
+  // The neighbours' finest tiles (their samples on the shared edges) are always read.
+  const auto read_column = [&](std::int64_t c, std::int64_t r) {
+    const bool own = c >= key.x * span && c < (key.x + 1) * span && r >= key.y * span && r < (key.y + 1) * span;
+    return !own || !wanted || wanted(c, r);
+  };
   std::vector<std::uint64_t> offsets(static_cast<std::size_t>(columns + 1));
-  std::vector<SourcePoint> samples;
+  std::vector<SourcePoint> samples, run;
   for (std::int64_t row = r0; row <= r1; ++row) {
     const std::string path = row_file(row);
     File in{std::fopen(path.c_str(), "rb")};
     if (!in.f) return Error{os_error("open", path)};
-    if (!read_all(offsets, in.f))
-      return Error{"the source sample cache " + path + " is truncated"};
-    const std::uint64_t first = offsets[static_cast<std::size_t>(c0)], last = offsets[static_cast<std::size_t>(c1 + 1)];
-    samples.resize(last - first);
-    const long at = static_cast<long>(offsets.size() * sizeof(std::uint64_t) + first * sizeof(SourcePoint));
-    if (std::fseek(in.f, at, SEEK_SET) != 0 || !read_all(samples, in.f))
-      return Error{"the source sample cache " + path + " is truncated"};
-    std::erase_if(samples, [&](const SourcePoint& p) { return !square.contains(p.x_m, p.y_m); });
+    if (!read_all(offsets, in.f)) return Error{"the source sample cache " + path + " is truncated"};
+    samples.clear();
+    // Runs of wanted columns, each one read.
+    for (std::int64_t c = c0; c <= c1;) {
+      if (!read_column(c, row)) {
+        ++c;
+        continue;
+      }
+      std::int64_t end = c;
+      while (end + 1 <= c1 && read_column(end + 1, row)) ++end;
+      const std::uint64_t first = offsets[static_cast<std::size_t>(c)], last = offsets[static_cast<std::size_t>(end + 1)];
+      run.resize(last - first);
+      const long at = static_cast<long>(offsets.size() * sizeof(std::uint64_t) + first * sizeof(SourcePoint));
+      if (std::fseek(in.f, at, SEEK_SET) != 0 || !read_all(run, in.f))
+        return Error{"the source sample cache " + path + " is truncated"};
+      for (const SourcePoint& p : run)
+        if (square.contains(p.x_m, p.y_m)) samples.push_back(p);
+      c = end + 1;
+    }
     if (Status s = chunk(samples); !s) return s;
   }
   return Ok{};

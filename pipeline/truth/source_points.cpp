@@ -161,6 +161,81 @@ struct SourcePoints::Source {
     return covered;
   }
 
+  // The frame positions of the strip's pixel centres, row by row, exactly: false where PROJ
+  // cannot place one (ok[k] = 0).
+  void place_exactly(Handle& h, const PixelWindow& strip, std::vector<double>& xs, std::vector<double>& ys,
+                     std::vector<int>& ok) const {
+    const int cols = strip.c1 - strip.c0;
+    const std::size_t n = static_cast<std::size_t>(cols) * static_cast<std::size_t>(strip.r1 - strip.r0);
+    xs.resize(n);
+    ys.resize(n);
+    ok.assign(n, 0);
+    for (std::size_t k = 0; k < n; ++k)
+      centre(strip.c0 + static_cast<double>(k % cols), strip.r0 + static_cast<double>(k / cols), &xs[k], &ys[k]);
+    h.to_frame->Transform(static_cast<int>(n), xs.data(), ys.data(), nullptr, ok.data());
+  }
+
+  // The same through exactly placed nodes every `step` pixels (and on the last row and column),
+  // bilinear between them; false when a node cannot be placed or a cell's centre is further
+  // than kMaxPlacementErrorM from PROJ's (then nothing is written).
+  bool place_interpolated(Handle& h, const PixelWindow& strip, int step, std::vector<double>& xs,
+                          std::vector<double>& ys, std::vector<int>& ok) const {
+    const auto nodes_of = [step](int first, int end) {
+      std::vector<int> at;
+      for (int v = first; v < end - 1; v += step) at.push_back(v);
+      at.push_back(end - 1);
+      return at;
+    };
+    const std::vector<int> nc = nodes_of(strip.c0, strip.c1), nr = nodes_of(strip.r0, strip.r1);
+    if (nc.size() < 2 || nr.size() < 2) return false;  // a single row or column: exactly
+    // Nodes, then the centres of the cells (pixel coordinates may be half-integers there).
+    std::vector<double> px, py;
+    for (int r : nr)
+      for (int c : nc) px.push_back(c), py.push_back(r);
+    const std::size_t nodes = px.size();
+    for (std::size_t j = 0; j + 1 < nr.size(); ++j)
+      for (std::size_t i = 0; i + 1 < nc.size(); ++i)
+        px.push_back(0.5 * (nc[i] + nc[i + 1])), py.push_back(0.5 * (nr[j] + nr[j + 1]));
+    std::vector<double> fx(px.size()), fy(px.size());
+    std::vector<int> placed(px.size(), 0);
+    for (std::size_t k = 0; k < px.size(); ++k) centre(px[k], py[k], &fx[k], &fy[k]);
+    h.to_frame->Transform(static_cast<int>(px.size()), fx.data(), fy.data(), nullptr, placed.data());
+    for (std::size_t k = 0; k < px.size(); ++k)
+      if (!placed[k] || !std::isfinite(fx[k]) || !std::isfinite(fy[k])) return false;
+    const std::size_t w = nc.size();
+    // Bilinear in cell (i, j) at fractions (u, v) of its width and height.
+    const auto lerp = [&](const std::vector<double>& f, std::size_t i, std::size_t j, double u, double v) {
+      const double a = f[j * w + i], b = f[j * w + i + 1], c = f[(j + 1) * w + i], d = f[(j + 1) * w + i + 1];
+      return (1 - v) * ((1 - u) * a + u * b) + v * ((1 - u) * c + u * d);
+    };
+    const auto fraction = [](const std::vector<int>& at, std::size_t i, double p) {
+      return at[i + 1] > at[i] ? (p - at[i]) / (at[i + 1] - at[i]) : 0.0;
+    };
+    for (std::size_t k = nodes, cell = 0; k < px.size(); ++k, ++cell) {
+      const std::size_t i = cell % (w - 1), j = cell / (w - 1);
+      const double u = fraction(nc, i, px[k]), v = fraction(nr, j, py[k]);
+      if (std::hypot(lerp(fx, i, j, u, v) - fx[k], lerp(fy, i, j, u, v) - fy[k]) > kMaxPlacementErrorM) return false;
+    }
+    const int cols = strip.c1 - strip.c0;
+    const std::size_t n = static_cast<std::size_t>(cols) * static_cast<std::size_t>(strip.r1 - strip.r0);
+    xs.resize(n);
+    ys.resize(n);
+    ok.assign(n, 1);
+    for (int r = strip.r0, j = 0; r < strip.r1; ++r) {
+      while (static_cast<std::size_t>(j) + 2 < nr.size() && r >= nr[static_cast<std::size_t>(j) + 1]) ++j;
+      const double v = fraction(nr, static_cast<std::size_t>(j), r);
+      for (int c = strip.c0, i = 0; c < strip.c1; ++c) {
+        while (static_cast<std::size_t>(i) + 2 < nc.size() && c >= nc[static_cast<std::size_t>(i) + 1]) ++i;
+        const double u = fraction(nc, static_cast<std::size_t>(i), c);
+        const std::size_t k = static_cast<std::size_t>(r - strip.r0) * static_cast<std::size_t>(cols) +
+                              static_cast<std::size_t>(c - strip.c0);
+        xs[k] = lerp(fx, static_cast<std::size_t>(i), static_cast<std::size_t>(j), u, v);
+        ys[k] = lerp(fy, static_cast<std::size_t>(i), static_cast<std::size_t>(j), u, v);
+      }
+    }
+    return true;
+  }
+
   // Pixel centre (column, row) in the source's CRS.
   void centre(double c, double r, double* x, double* y) const {
     const auto& gt = georef.geotransform;
@@ -224,7 +299,7 @@ Result<std::unique_ptr<SourcePoints>> SourcePoints::open(const SourcePointsOptio
   return out;
 }
 
-Result<PointsInRect> SourcePoints::in_rect(const FrameRect& rect) const {
+Result<PointsInRect> SourcePoints::in_rect(const FrameRect& rect, Placement placement) const {
   PointsInRect out;
   for (std::size_t s = 0; s < sources_.size(); ++s) {
     Source& src = *sources_[s];
@@ -240,13 +315,10 @@ Result<PointsInRect> SourcePoints::in_rect(const FrameRect& rect) const {
         src.give_back(std::move(h));
         return st.take_error();
       }
-      const int cols = strip.c1 - strip.c0;
-      xs.resize(raw.size());
-      ys.resize(raw.size());
-      ok.assign(raw.size(), 0);
-      for (std::size_t k = 0; k < raw.size(); ++k)
-        src.centre(strip.c0 + static_cast<double>(k % cols), strip.r0 + static_cast<double>(k / cols), &xs[k], &ys[k]);
-      h->to_frame->Transform(static_cast<int>(raw.size()), xs.data(), ys.data(), nullptr, ok.data());
+      bool placed = false;
+      for (int step : kPlacementSteps)
+        if (!placed && placement == Placement::kInterpolated) placed = src.place_interpolated(*h, strip, step, xs, ys, ok);
+      if (!placed) src.place_exactly(*h, strip, xs, ys, ok);
       const std::size_t first = out.points.size(), first_void = out.void_points.size();
       for (std::size_t k = 0; k < raw.size(); ++k) {
         if (!ok[k] || !rect.contains(xs[k], ys[k])) continue;

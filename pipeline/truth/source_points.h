@@ -41,6 +41,11 @@ struct FrameRect {
   }
 };
 
+// Pixels between exactly placed nodes (tried in turn), and the largest position error the
+// interpolation may have (a thousandth of the build's vertex lattice unit at 1 m posts).
+inline constexpr int kPlacementSteps[] = {16, 4};
+inline constexpr double kMaxPlacementErrorM = 1e-6;
+
 struct PointsInRect {
   std::vector<SourcePoint> points;       // source by source in mosaic priority, row by row
   std::vector<SourcePoint> void_points;  // void pixels' centres in the rectangle (z = 0), where no
@@ -57,8 +62,18 @@ class SourcePoints {
   static Result<std::unique_ptr<SourcePoints>> open(const SourcePointsOptions& options, const formats::Frame& frame);
   ~SourcePoints();
 
+  // How a sample's position reaches the frame.
+  //  kExact         PROJ for every sample (what `check --source` measures with).
+  //  kInterpolated  PROJ at every 16th pixel centre of each row strip, bilinear in between,
+  //                 checked against PROJ at every cell's centre (where a smooth map's bilinear
+  //                 error peaks); a strip with a cell off by more than kMaxPlacementErrorM tries
+  //                 every 4th, then is placed exactly (as is one with a node PROJ cannot place).
+  //                 Cells of tens of metres pass (4096 x 4096 St Helens, 2.4 x 3.4 m pixels, NAD27
+  //                 UTM into a WGS-84 frame: 16.8 M samples placed in 7.1 s exactly); pixels of
+  //                 30 m and more are placed exactly, and are few. The build's choice.
+  enum class Placement { kExact, kInterpolated };
   // Every sample of the mosaic whose position lies in `rect` (edges included). Thread-safe.
-  Result<PointsInRect> in_rect(const FrameRect& rect) const;
+  Result<PointsInRect> in_rect(const FrameRect& rect, Placement placement = Placement::kExact) const;
   std::size_t source_count() const;
 
  private:

@@ -74,6 +74,11 @@ int run(const FlyCli& cli) {
     if (!mode) return fail("--view: '" + cli.view + "' is not a view (chase, cockpit, tower, free)");
     config->view.initial = *mode;
   }
+  if (!cli.headless && !cli.measure.budget.empty()) {  // headless applies its own (headless_command.h)
+    auto budget = fvss::measure::parse_budget(cli.measure.budget);
+    if (!budget) return fail(budget.error());
+    config->paging.budget_bytes = *budget;
+  }
   if (cli.headless) {
     fvss::measure::HeadlessCli measure = cli.measure;
     measure.frame_step_s = cli.frame_step_s;
@@ -167,7 +172,7 @@ int main(int argc, char** argv) {
   app.add_option("--route", m.route, "A route to fly (data/routes/*.json): measured with --headless, else in the viewer");
   app.add_option("--report", m.report, "Headless: write CSV, JSON summary and PNG plots into this folder");
   app.add_option("--pager", m.pager, "Headless: predictive or reactive (default: the configuration's)");
-  app.add_option("--budget", m.budget, "Headless: memory budget in bytes, or with K, M, G (default: the configuration's)");
+  app.add_option("--budget", m.budget, "The pager's memory budget in bytes, or with K, M, G (default: the configuration's)");
   app.add_flag("--deterministic", m.deterministic, "Headless: loads complete in modelled time (identical run to run)");
   app.add_option("--model-tile-ms", m.model_tile_ms, "Deterministic load model: milliseconds per tile (default 2)")
       ->check(CLI::NonNegativeNumber);

@@ -7,10 +7,14 @@
 // each of those in the flight, and memory sampled throughout.
 //
 // Length: 45 s in `make test`; FVSS_INTERACTIVE_SECONDS sets it (`make fly-interactive` flies
-// 600 s over the demo database, FVSS_INTERACTIVE_CONFIG and FVSS_INTERACTIVE_DATABASE). A flight
-// of 300 s or more is also judged as a soak is (runtime/measure/soak_report.h): its resident
-// set's fitted growth after a warm-up of a fifth of the flight stays within 2 % of its mean or
-// 4 MiB. Frame times are printed, not asserted: they measure the machine (make bench-fly does).
+// 600 s over the demo database, FVSS_INTERACTIVE_CONFIG and FVSS_INTERACTIVE_DATABASE, with
+// the pager's budget FVSS_INTERACTIVE_BUDGET). A flight of 300 s or more is also judged as a
+// soak is (runtime/measure/soak_report.h): its resident set's fitted growth after a warm-up of
+// a fifth of the flight stays within 2 % of its mean or 4 MiB. The budget must be one the
+// pager fills within the warm-up (make fly-interactive: 96 MiB, as make soak): at the demo's
+// 512 MiB the resident set still grows with the tiles taken in over new ground (99 to 135 MiB
+// of tiles from 2 to 5 minutes in, the resident set with them), which is the cache filling, not
+// a leak. Frame times are printed, not asserted: they measure the machine (make bench-fly does).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -183,6 +187,8 @@ TEST(Interactive, AKeyboardFlightInAWindowIsFlownLoggedAndQuitWithEsc) {
   std::vector<std::string> args{config, "--frames-csv", log_path.string()};
   const std::string database = env_or("FVSS_INTERACTIVE_DATABASE", std::string());
   if (!database.empty()) args.insert(args.end(), {"--database", database});
+  const std::string budget = env_or("FVSS_INTERACTIVE_BUDGET", std::string());
+  if (!budget.empty()) args.insert(args.end(), {"--budget", budget});
 
   BackgroundProcess fly(FVSS_FLY_EXE, args);
   ASSERT_TRUE(fly.started());
