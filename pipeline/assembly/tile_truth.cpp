@@ -141,6 +141,7 @@ TileTruth::TileTruth(const truth::SourceCache& cache, const QuadtreePlan& plan, 
       size_(static_cast<std::int32_t>(plan.tile_units(key.level))),
       origin_x_m_(plan.tile_origin_x_m(key)),
       origin_y_m_(plan.tile_origin_y_m(key)),
+      size_m_(plan.tile_size_m(key.level)),
       unit_m_(plan.vertex_unit_m()),
       plan_x_m_(plan.origin_x_m),
       plan_y_m_(plan.origin_y_m),
@@ -181,6 +182,30 @@ std::vector<double> TileTruth::block_bounds(const mesh::DelaunayTin& tin, const 
   return bound;
 }
 
+// The finest tiles' samples are read once (with the edge margin) and held: their builds read
+// them for the candidates, the edges and every measuring pass.
+Status TileTruth::each_sample(const truth::SourceCache::Chunk& chunk, double margin_m,
+                              const truth::SourceCache::TileFilter& wanted) const {
+  if (coarse_) return cache_.for_each_in_tile(key_, chunk, margin_m, wanted);
+  if (!held_) {
+    std::vector<truth::SourcePoint> all;
+    Status read = cache_.for_each_in_tile(key_, [&](std::span<const truth::SourcePoint> points) -> Status {
+      all.insert(all.end(), points.begin(), points.end());
+      return Ok{};
+    }, kHeldMarginUnits * unit_m_);
+    if (!read) return read;
+    held_ = std::move(all);
+  }
+  if (margin_m >= kHeldMarginUnits * unit_m_) return chunk(*held_);
+  // As for_each_in_tile's square (the held samples are already within the data box).
+  const truth::FrameRect square{origin_x_m_ - margin_m, origin_y_m_ - margin_m, origin_x_m_ + size_m_ + margin_m,
+                                origin_y_m_ + size_m_ + margin_m};
+  std::vector<truth::SourcePoint> in;
+  for (const truth::SourcePoint& p : *held_)
+    if (square.contains(p.x_m, p.y_m)) in.push_back(p);
+  return chunk(in);
+}
+
 Result<std::array<std::vector<mesh::BorderPoint>, 4>> TileTruth::edge_samples() const {
   std::array<std::vector<mesh::BorderPoint>, 4> edges;  // south, east, north, west
   const double west = static_cast<double>(first_u_), east = static_cast<double>(first_u_ + size_);
@@ -196,7 +221,7 @@ Result<std::array<std::vector<mesh::BorderPoint>, 4>> TileTruth::edge_samples() 
     const std::int64_t c = column - key_.x * span, r = row - key_.y * span;
     return c == 0 || r == 0 || c == span - 1 || r == span - 1;
   };
-  Status read = cache_.for_each_in_tile(key_, [&](std::span<const truth::SourcePoint> points) -> Status {
+  Status read = each_sample([&](std::span<const truth::SourcePoint> points) -> Status {
     for (const truth::SourcePoint& p : points) {
       // Global lattice coordinates: the same doubles in every tile.
       const double gu = (p.x_m - plan_x_m_) / unit_m_, gv = (p.y_m - plan_y_m_) / unit_m_;
@@ -232,7 +257,7 @@ bool TileTruth::place(const truth::SourcePoint& p, mesh::Sample& s) const {
 
 Result<std::vector<mesh::Sample>> TileTruth::inside() const {
   std::vector<mesh::Sample> out;
-  Status read = cache_.for_each_in_tile(key_, [&](std::span<const truth::SourcePoint> points) -> Status {
+  Status read = each_sample([&](std::span<const truth::SourcePoint> points) -> Status {
     mesh::Sample s;
     for (const truth::SourcePoint& p : points)
       if (place(p, s)) out.push_back(s);
@@ -313,7 +338,7 @@ Result<SourceSamplePass> TileTruth::measure(const mesh::DelaunayTin& tin, double
   const truth::SourceCache::TileFilter read_only = [&](std::int64_t column, std::int64_t row) {
     return wanted[static_cast<std::size_t>((row - first_row) * finest_per_side + (column - first_column))] != 0;
   };
-  Status read = cache_.for_each_in_tile(key_, [&](std::span<const truth::SourcePoint> points) -> Status {
+  Status read = each_sample([&](std::span<const truth::SourcePoint> points) -> Status {
     mesh::Sample s;
     for (const truth::SourcePoint& p : points) {
       const bool inside = place(p, s);

@@ -38,6 +38,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "formats/result.h"
@@ -101,12 +102,19 @@ class TileTruth {
   std::vector<double> block_bounds(const mesh::DelaunayTin& tin, const TriangleGrid& grid,
                                    const std::vector<mesh::Plane>& planes, const std::vector<char>& dirty) const;
 
+  // The tile's samples from the cache (cache_.for_each_in_tile), held after the first read at
+  // the finest level (kHeldMarginUnits lattice units beyond the square: the edges' margin).
+  static constexpr double kHeldMarginUnits = 1;
+  Status each_sample(const truth::SourceCache::Chunk& chunk, double margin_m = 0,
+                     const truth::SourceCache::TileFilter& wanted = {}) const;
+
   const truth::SourceCache& cache_;
+  mutable std::optional<std::vector<truth::SourcePoint>> held_;
   std::vector<CellState> cells_;
   formats::TileKey key_;
   std::int32_t unit_ = 1;   // lattice units per finest sample
   std::int32_t size_ = 0;   // lattice units per tile side
-  double origin_x_m_ = 0, origin_y_m_ = 0, unit_m_ = 0;
+  double origin_x_m_ = 0, origin_y_m_ = 0, size_m_ = 0, unit_m_ = 0;
   double plan_x_m_ = 0, plan_y_m_ = 0;        // the plan's origin: global lattice coordinates
   std::int64_t first_u_ = 0, first_v_ = 0;    // the tile's south-west corner on the global lattice
   bool coarse_ = false;                       // coarser than the finest level: blocks may prove samples

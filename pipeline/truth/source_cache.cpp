@@ -14,7 +14,8 @@
 namespace fvss::pipeline::truth {
 namespace {
 
-// A row file: (columns + 1) u64 offsets in samples, then the samples, column by column.
+// A row file: 2 columns + 1 u64 offsets in samples (per column: where it starts and where its
+// band ends; then the end of the last), then the samples, column by column, band first.
 struct File {
   std::FILE* f = nullptr;
   ~File() {
@@ -49,6 +50,7 @@ SourceCache::SourceCache(const QuadtreePlan& plan, std::string dir)
       block_m_(plan.tile_size_m(plan.finest_level) / kBlocksPerTile),
       block_columns_(std::int64_t{plan.finest_tile_columns()} * kBlocksPerTile),
       block_rows_(std::int64_t{plan.finest_tile_rows()} * kBlocksPerTile),
+      band_m_(2 * plan.vertex_unit_m() + 2 * kEdgeSlackM),
       blocks_(static_cast<std::size_t>(block_columns_ * block_rows_)) {}
 
 // The finest tile first, as the row files bucket, then the block in it: a sample's block is
@@ -137,8 +139,20 @@ Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& poi
     std::vector<SourcePoint> mine_all;
     for (const auto& c : by_column) mine_all.insert(mine_all.end(), c.begin(), c.end());
     cache->summarise(mine_all);
+    // Each column's samples within band_m of its square's edges first, then the others: a
+    // neighbour reads only the band (for_each_in_tile).
     std::vector<std::uint64_t> offsets{0};
-    for (const auto& c : by_column) offsets.push_back(offsets.back() + c.size());
+    for (std::size_t c = 0; c < by_column.size(); ++c) {
+      const double x0 = plan.origin_x_m + static_cast<double>(c) * tile_m;
+      const double y0 = plan.origin_y_m + static_cast<double>(row) * tile_m;
+      const auto in_band = [&](const SourcePoint& p) {
+        return p.x_m - x0 < cache->band_m_ || x0 + tile_m - p.x_m < cache->band_m_ || p.y_m - y0 < cache->band_m_ ||
+               y0 + tile_m - p.y_m < cache->band_m_;
+      };
+      const auto band_end = std::stable_partition(by_column[c].begin(), by_column[c].end(), in_band);
+      offsets.push_back(offsets.back() + static_cast<std::uint64_t>(band_end - by_column[c].begin()));
+      offsets.push_back(offsets.back() - static_cast<std::uint64_t>(band_end - by_column[c].begin()) + by_column[c].size());
+    }
     const std::string path = cache->row_file(row);
     File out{std::fopen(path.c_str(), "wb")};
     if (!out.f) return Error{os_error("create", path)};
@@ -165,12 +179,10 @@ Status SourceCache::for_each_in_tile(const formats::TileKey& key, const Chunk& c
                          std::max(plan_.tile_origin_y_m(key) - margin_m, box.data_min_y_m),
                          std::min(plan_.tile_origin_x_m(key) + size_m + margin_m, box.data_max_x_m),
                          std::min(plan_.tile_origin_y_m(key) + size_m + margin_m, box.data_max_y_m)};
-  // The neighbours' finest tiles (their samples on the shared edges) are always read.
-  const auto read_column = [&](std::int64_t c, std::int64_t r) {
-    const bool own = c >= key.x * span && c < (key.x + 1) * span && r >= key.y * span && r < (key.y + 1) * span;
-    return !own || !wanted || wanted(c, r);
-  };
-  std::vector<std::uint64_t> offsets(static_cast<std::size_t>(columns + 1));
+  // The neighbours' finest tiles around the tile: only their bands, which hold every sample
+  // of theirs within margin_m of the tile (margin_m <= band_m_ - kEdgeSlackM; else all).
+  const bool bands_suffice = margin_m + kEdgeSlackM <= band_m_;
+  std::vector<std::uint64_t> offsets(static_cast<std::size_t>(2 * columns + 1));
   std::vector<SourcePoint> samples, run;
   for (std::int64_t row = r0; row <= r1; ++row) {
     const std::string path = row_file(row);
@@ -178,22 +190,17 @@ Status SourceCache::for_each_in_tile(const formats::TileKey& key, const Chunk& c
     if (!in.f) return Error{os_error("open", path)};
     if (!read_all(offsets, in.f)) return Error{"the source sample cache " + path + " is truncated"};
     samples.clear();
-    // Runs of wanted columns, each one read.
-    for (std::int64_t c = c0; c <= c1;) {
-      if (!read_column(c, row)) {
-        ++c;
-        continue;
-      }
-      std::int64_t end = c;
-      while (end + 1 <= c1 && read_column(end + 1, row)) ++end;
-      const std::uint64_t first = offsets[static_cast<std::size_t>(c)], last = offsets[static_cast<std::size_t>(end + 1)];
+    for (std::int64_t c = c0; c <= c1; ++c) {
+      const bool own = c >= key.x * span && c < (key.x + 1) * span && row >= key.y * span && row < (key.y + 1) * span;
+      if (own && wanted && !wanted(c, row)) continue;
+      const std::uint64_t first = offsets[static_cast<std::size_t>(2 * c)];
+      const std::uint64_t last = offsets[static_cast<std::size_t>(own || !bands_suffice ? 2 * c + 2 : 2 * c + 1)];
       run.resize(last - first);
       const long at = static_cast<long>(offsets.size() * sizeof(std::uint64_t) + first * sizeof(SourcePoint));
       if (std::fseek(in.f, at, SEEK_SET) != 0 || !read_all(run, in.f))
         return Error{"the source sample cache " + path + " is truncated"};
       for (const SourcePoint& p : run)
         if (square.contains(p.x_m, p.y_m)) samples.push_back(p);
-      c = end + 1;
     }
     if (Status s = chunk(samples); !s) return s;
   }

@@ -6,8 +6,9 @@
 // On disk under the build state (DB/.fvss-build/points/), one file per row of finest tiles, so
 // the rows are written in parallel and a tile reads only the rows it covers; removed with the
 // build state. A sample is stored once, in the finest tile whose half-open square holds it
-// (clamped into the grid); a tile's reader also looks one tile beyond each side, so a sample on
-// a shared edge reaches both tiles.
+// (clamped into the grid), those within two lattice units of that square's edges first (the
+// band); a tile's reader also reads the bands of the finest tiles around it, so a sample on a
+// shared edge reaches both tiles, without reading the neighbours whole.
 #pragma once
 
 #include <cstdint>
@@ -76,6 +77,7 @@ class SourceCache {
   std::string dir_;
   double block_m_ = 0;
   std::int64_t block_columns_ = 0, block_rows_ = 0;
+  double band_m_ = 0;  // a finest tile's edge band: two lattice units (the edge samples' margin is one)
   std::vector<SampleBlock> blocks_;  // each row of finest tiles writes only its own
 };
 
