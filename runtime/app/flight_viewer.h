@@ -113,6 +113,8 @@ class FlightViewer {
   double wall_dt_ = 0;
   double frame_ms_ = 0;
   double start_s_ = 0, last_frame_s_ = 0;
+  static constexpr double kTrimPeriodS = 10;  // wall seconds between returns of free heap pages
+  double next_trim_s_ = 0;
   std::uint64_t frames_ = 0;
   std::optional<std::filesystem::path> pending_screenshot_;  // the screenshot key's
   std::string message_;

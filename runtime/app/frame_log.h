@@ -3,12 +3,13 @@
 // long hand-flown session shows afterwards how its frame times and memory behaved and what the
 // pilot did. Columns:
 //   wall_s, frame_ms                   since the log opened; the frame's own wall time
-//   flight_time_s, paused, autopilot   the flight's clock and modes
+//   flight_time_s, paused, autopilot, crashed   the flight's clock and state
 //   view                               0 chase, 1 cockpit, 2 tower, 3 free (flight::ViewMode)
 //   altitude_m, airspeed_km_h, heading_deg, pitch_deg, bank_deg
 //   elevator, aileron, rudder, throttle    the controls applied (pilot or autopilot)
-//   rss_MiB, heap_MiB, open_files      sampled once a second (reading /proc each frame would
-//                                      cost more than the frame), repeated in between
+//   rss_MiB, heap_MiB, heap_free_MiB, open_files   sampled once a second (reading /proc each
+//                                      frame would cost more than the frame), repeated in
+//                                      between; heap_free is what the arenas keep unused
 //   tiles_resident, tiles_drawn, tiles_loading, resident_MiB   the pager's
 #pragma once
 
@@ -36,7 +37,7 @@ class FrameLog {
 
  private:
   struct Memory {
-    double rss_mib = 0, heap_mib = 0;
+    double rss_mib = 0, heap_mib = 0, heap_free_mib = 0;
     int open_files = 0;
   };
   FrameLog(std::FILE* file, std::filesystem::path path);

@@ -49,6 +49,20 @@ int open_file_count() {
   return count - 1;  // the directory's own descriptor, open while it was read
 }
 
+std::uint64_t heap_free_bytes() {
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+  return static_cast<std::uint64_t>(mallinfo2().fordblks);
+#else
+  return 0;
+#endif
+}
+
+void release_free_heap_pages() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
+
 void return_large_blocks_to_the_system() {
 #if defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, 256 * 1024);  // a fixed threshold: no dynamic raising

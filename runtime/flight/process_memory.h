@@ -23,5 +23,16 @@ std::uint64_t heap_in_use_bytes();
 // database the heap in use stayed at 4-19 MiB while the resident set ratcheted up with every
 // new transient peak (+3.8 MiB/h, make soak). Called once at startup.
 void return_large_blocks_to_the_system();
+// Bytes free inside the heap's arenas (mallinfo2's fordblks): kept by the allocator, resident
+// until returned; or 0 where unknown.
+std::uint64_t heap_free_bytes();
+// Returns the free pages inside every arena to the system (malloc_trim). The viewer's many
+// threads (loaders, llvmpipe's rasterisers) leave free holes between blocks still in use that
+// the allocator does not give back by itself: in a 10-minute hand-flown session over the demo
+// database at a 96 MiB budget the resident set only ever rose, by steps of about 30 MiB (316 to
+// 351 MiB), while the pager's tiles stayed at 94 MiB. With this every 10 s (a few
+// milliseconds) it falls back again (348 to 319 MiB in a 5-minute session), though the arenas'
+// free bytes still grow (7 to 58 MiB: holes smaller than a page).
+void release_free_heap_pages();
 
 }  // namespace fvss::flight

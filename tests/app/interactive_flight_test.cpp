@@ -15,6 +15,8 @@
 // 512 MiB the resident set still grows with the tiles taken in over new ground (99 to 135 MiB
 // of tiles from 2 to 5 minutes in, the resident set with them), which is the cache filling, not
 // a leak. Frame times are printed, not asserted: they measure the machine (make bench-fly does).
+// At 96 MiB the 10-minute flight still fails that judgment (+29 MiB after the warm-up, the
+// tiles flat, the heap in use and the arenas' free holes growing): open in issue 19.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -204,6 +206,10 @@ TEST(Interactive, AKeyboardFlightInAWindowIsFlownLoggedAndQuitWithEsc) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   xdotool({"windowfocus", "--sync", window});
   std::this_thread::sleep_for(std::chrono::seconds(1));
+  // A configuration whose autopilot starts engaged (the demo's) is released first: the script's
+  // rolls are the pilot's.
+  const Log started = read_log(log_path);
+  if (!started.rows.empty() && started.column("autopilot").back() == 1) xdotool({"key", "a"});
   fly_script(Clock::now(), seconds);
   const auto r = fly.wait(30);
   ASSERT_EQ(r.exit_code, 0) << "Esc quits cleanly: " << r.err;
@@ -234,7 +240,9 @@ TEST(Interactive, AKeyboardFlightInAWindowIsFlownLoggedAndQuitWithEsc) {
   EXPECT_GT(*std::max_element(bank.begin(), bank.end()), 5.0);
   EXPECT_LT(*std::min_element(bank.begin(), bank.end()), -5.0);
   EXPECT_GT(*std::max_element(throttle.begin(), throttle.end()) - *std::min_element(throttle.begin(), throttle.end()), 0.05);
-  EXPECT_GT(*std::min_element(altitude.begin(), altitude.end()), altitude.front() - 500) << "flown, not dived";
+  const auto crashed = log.column("crashed");
+  EXPECT_EQ(*std::max_element(crashed.begin(), crashed.end()), 0) << "flown to the end, lowest at "
+                                                                   << *std::min_element(altitude.begin(), altitude.end()) << " m";
 
   // Memory sampled throughout, frame times and memory per part of the flight.
   EXPECT_GT(*std::min_element(rss.begin(), rss.end()), 0);
