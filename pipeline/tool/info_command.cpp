@@ -23,7 +23,9 @@ struct InfoCli {
 // What a level's error_m is the maximum over, as the build recorded it (tile_builder.h).
 const char* recorded_against(const formats::Manifest& m) {
   if (m.synthetic_detail) return "the posts (synthetic detail departs from the source samples by design)";
-  if (m.vertex_units_per_post > 1) return "the posts and every source sample at its own position";
+  if (m.vertex_units_per_post > 1)
+    return "the posts and every source sample at its own position (the finest level's exact; coarser levels' an upper "
+           "bound proven per block of 8 x 8 posts: check --source measures them exactly)";
   if (m.frame.grid_rotation_deg != 0 || m.frame.grid_scale != 1) return "the posts, which are the source's samples";
   return "the posts (check --source measures the source samples)";
 }
