@@ -153,7 +153,8 @@ TileTruth::TileTruth(const truth::SourceCache& cache, const QuadtreePlan& plan, 
       blocks_per_side_(plan.tile_samples(key.level) / truth::kBlockPosts) {}
 
 // A block's bound: the largest distance of the mesh from the block's plane over its square,
-// plus the plane's residual. Infinite for a block with no samples' plane to go by.
+// plus the plane's residual. NaN where there is nothing to prove (no samples, or a cell that
+// did not change); infinite where no triangle meets the square (it cannot be proven).
 std::vector<double> TileTruth::block_bounds(const mesh::DelaunayTin& tin, const TriangleGrid& grid,
                                             const std::vector<mesh::Plane>& planes, const std::vector<char>& dirty) const {
   const std::size_t n = static_cast<std::size_t>(blocks_per_side_) * static_cast<std::size_t>(blocks_per_side_);

@@ -97,8 +97,8 @@ class TileTruth {
     truth::SourcePoint border_worst;
   };
 
-  // Per block of the tile (south-west first, row by row): its proven bound, infinite where not
-  // proven (no samples, or in a cell that is not dirty).
+  // Per block of the tile (south-west first, row by row): its bound (tile_truth.cpp says when
+  // it is NaN or infinite).
   std::vector<double> block_bounds(const mesh::DelaunayTin& tin, const TriangleGrid& grid,
                                    const std::vector<mesh::Plane>& planes, const std::vector<char>& dirty) const;
 
