@@ -39,9 +39,10 @@ struct PagerOptions {
   double background_radius_m = 5000;       // predictive: the box around the aircraft
   // One line per tile that cannot be loaded, and per tile whose load took longer than
   // slow_load_s (storage that stalls: the tile is late, its parent drawn meanwhile); by default
-  // printed on stderr.
+  // printed on stderr. 5 s: a loader starved of CPU by llvmpipe's rendering took 1.7 s for a
+  // tile in a hand-flown session on 2 cores; that is the machine, not the storage.
   std::function<void(const std::string&)> warn;
-  double slow_load_s = 1.0;
+  double slow_load_s = 5.0;
   // The renderer's part of a tile, built on the worker once the tile passed the pager's checks;
   // empty: no renderer (headless).
   PayloadBuilder build_payload;

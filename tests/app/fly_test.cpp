@@ -226,7 +226,7 @@ TEST(Fly, ACorruptTileIsReportedAndTheFlightContinues) {
 
 // Faults injected into the viewer's tile reads (fvss-fly --inject-faults, the loader the
 // viewer's pager threads use): the start's finest tile always fails to read, its neighbour's
-// first read stalls 2 s, the root is rewritten on disk after its first read. The flight goes on,
+// first read stalls 6 s (a slow read is one over 5 s), the root is rewritten on disk after its first read. The flight goes on,
 // each fault that shows is one line naming its tile (the stall with its duration), and the
 // picture has terrain: the failed tile's parent is drawn in its place.
 TEST(Fly, InjectedFaultsInTheViewersReadsAreReportedOnceAndTheFlightContinues) {
@@ -241,14 +241,14 @@ TEST(Fly, InjectedFaultsInTheViewersReadsAreReportedOnceAndTheFlightContinues) {
   const auto spec = [](const char* kind, const formats::TileKey& k) {
     return std::string(kind) + ":" + std::to_string(k.level) + "/" + std::to_string(k.x) + "/" + std::to_string(k.y);
   };
-  const std::string faults = spec("fail", failing) + "," + spec("stall", stalling) + ":2," + spec("change", {0, 0, 0});
+  const std::string faults = spec("fail", failing) + "," + spec("stall", stalling) + ":6," + spec("change", {0, 0, 0});
   const fs::path config = write_config(dir, kLevelStart, "", database());
   const fs::path csv = dir / "flight.csv", shot = dir / "shot.png";
   const auto r = run_process(FVSS_FLY_EXE, {config.string(), "--screenshot", shot.string(), "--after", "6", "--csv",
                                             csv.string(), "--inject-faults", faults});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(count_of(r.err, formats::tile_path(failing) + ": read failed (injected I/O error)"), 1u) << r.err;
-  EXPECT_EQ(count_of(r.err, formats::tile_path(stalling) + ": reading it took 2."), 1u) << r.err;
+  EXPECT_EQ(count_of(r.err, formats::tile_path(stalling) + ": reading it took 6."), 1u) << r.err;
   EXPECT_EQ(count_lines(r.err), 2) << "each fault once, the root's rewrite unseen (never read again): " << r.err;
   const osg::ref_ptr<osg::Image> image = read_png(shot.string());
   ASSERT_TRUE(image) << "no screenshot";

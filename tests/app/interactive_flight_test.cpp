@@ -74,11 +74,14 @@ struct Step {
 
 // A cycle of hand flying: rolls, pitch, throttle, every view, the HUD, pause, the autopilot.
 const std::vector<Step>& script() {
+  // Hand-flown from 0 to 12.5 s (rolls, pitch, throttle), then the autopilot recovers the
+  // flight until 38 s while the views, the HUD and pause are tried: a long session does not
+  // end in a spiral dive (one with only 10 s of autopilot a cycle crashed after 5 minutes).
   static const std::vector<Step> steps{
-      {0.0, "2", 0},         {1.0, "Left", 1.0},   {5.0, "Right", 2.0},  {9.0, "Left", 1.0},  {12.0, "1", 0},
-      {12.5, "Page_Up", 0.5}, {14.0, "Down", 0.3}, {15.0, "Up", 0.3},    {17.0, "h", 0},      {18.0, "h", 0},
-      {19.0, "p", 0},         {21.0, "p", 0},      {22.0, "a", 0},       {23.0, "3", 0},      {26.0, "4", 0},
-      {29.0, "1", 0},         {32.0, "a", 0},      {33.0, "Page_Down", 0.5}, {35.0, "c", 0},
+      {0.0, "2", 0},          {1.0, "Left", 1.0},  {5.0, "Right", 2.0}, {9.0, "Left", 1.0},  {10.5, "Down", 0.3},
+      {11.2, "Up", 0.3},      {11.8, "Page_Up", 0.5}, {12.5, "a", 0},   {13.0, "1", 0},      {17.0, "h", 0},
+      {18.0, "h", 0},         {19.0, "p", 0},      {21.0, "p", 0},      {23.0, "3", 0},      {26.0, "4", 0},
+      {29.0, "1", 0},         {33.0, "Page_Down", 0.5}, {35.0, "c", 0}, {38.0, "a", 0},
   };
   return steps;
 }

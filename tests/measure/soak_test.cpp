@@ -160,7 +160,7 @@ TEST(Soak, AShortSoakOverTheHillsIsSound) {
 
 // Faults injected into the headless loader's reads (runtime/paging/fault_injection.h) on a
 // route over the same ground again and again, with a budget that makes tiles load again: a read that always fails,
-// a first read that stalls 3 s, and tiles rewritten on disk after their first read. The flight
+// a first read that stalls 6 s (over the pager's 5 s for a slow read), and tiles rewritten on disk after their first read. The flight
 // goes on to its end, each fault that shows is reported once naming its tile (the stall with
 // its duration), the budget holds.
 // Back and forth along the hills database's diagonal, legs of 8.5 km: the same ground again
@@ -176,7 +176,7 @@ TEST(InjectedFaults, TheFlightGoesOnAndEachFaultIsReportedOnce) {
   const fs::path database = fvss::test::build_hills_database(dir);
   const fs::path config = fvss::test::write_test_config(dir, database, R"({"budget_MiB": 64})");
   const std::vector<std::string> changed{"2/1/1", "2/2/2", "3/2/2", "3/3/3", "3/4/4", "3/5/5", "3/3/4", "3/4/3"};
-  std::string faults = "fail:1/0/0,stall:1/1/1:3";
+  std::string faults = "fail:1/0/0,stall:1/1/1:6";
   for (const auto& t : changed) faults += ",change:" + t;
   const auto r = fvss::test::run_process(
       FVSS_FLY_EXE, {config.string(), "--headless", "--route", write_diagonal_route(dir).string(), "--duration", "180",
@@ -186,7 +186,7 @@ TEST(InjectedFaults, TheFlightGoesOnAndEachFaultIsReportedOnce) {
   EXPECT_EQ(count_of(r.err, "tiles/1/0/0.fvt: read failed (injected I/O error)"), 1u) << r.err;
   // A stalled read is late, not failed: reported once, when it lands, with how long it took.
   EXPECT_EQ(count_of(r.err, "tiles/1/1/1.fvt"), 1u) << r.err;
-  EXPECT_EQ(count_of(r.err, "tiles/1/1/1.fvt: reading it took 3."), 1u) << r.err;
+  EXPECT_EQ(count_of(r.err, "tiles/1/1/1.fvt: reading it took 6."), 1u) << r.err;
   std::size_t reported = 0;
   for (const auto& t : changed) {
     const std::size_t n = count_of(r.err, "tiles/" + t + ".fvt");
