@@ -15,8 +15,9 @@
 // 512 MiB the resident set still grows with the tiles taken in over new ground (99 to 135 MiB
 // of tiles from 2 to 5 minutes in, the resident set with them), which is the cache filling, not
 // a leak. Frame times are printed, not asserted: they measure the machine (make bench-fly does).
-// At 96 MiB the 10-minute flight still fails that judgment (+29 MiB after the warm-up, the
-// tiles flat, the heap in use and the arenas' free holes growing): open in issue 19.
+// At 96 MiB the 10-minute flight passes it since the viewer returns its arenas' free pages
+// (flight::release_free_heap_pages): -10.8 MiB fitted after the warm-up, where before it rose
+// by steps to +29 MiB with the tiles flat.
 #include <gtest/gtest.h>
 
 #include <algorithm>
