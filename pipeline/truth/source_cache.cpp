@@ -87,9 +87,12 @@ void SourceCache::summarise(std::span<const SourcePoint> points) {
     block.samples = static_cast<std::uint32_t>(s.n);
     // Normal equations of z = a + bx x + by y; a level plane through the mean when degenerate
     // (a row of samples): the residual then says how far that is.
+    const auto det3 = [](const double (&a)[3][3]) {
+      return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+             a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    };
     const double m[3][3] = {{s.n, s.x, s.y}, {s.x, s.xx, s.xy}, {s.y, s.xy, s.yy}};
-    const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-                       m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    const double det = det3(m);
     block.z_m = s.z / s.n;
     if (std::abs(det) > 1e-9 * s.n * s.n * s.n * block_m_ * block_m_ * block_m_ * block_m_) {
       const double r[3] = {s.z, s.xz, s.yz};
@@ -98,8 +101,7 @@ void SourceCache::summarise(std::span<const SourcePoint> points) {
         double c[3][3];
         for (int i = 0; i < 3; ++i)
           for (int j = 0; j < 3; ++j) c[i][j] = j == k ? r[i] : m[i][j];
-        solution[k] = (c[0][0] * (c[1][1] * c[2][2] - c[1][2] * c[2][1]) - c[0][1] * (c[1][0] * c[2][2] - c[1][2] * c[2][0]) +
-                       c[0][2] * (c[1][0] * c[2][1] - c[1][1] * c[2][0])) / det;
+        solution[k] = det3(c) / det;
       }
       block.z_m = solution[0], block.dz_dx = solution[1], block.dz_dy = solution[2];
     }
@@ -136,9 +138,7 @@ Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& poi
       const bool mine = row == bucket(p.y_m - plan.origin_y_m, tile_m, rows);  // each sample in one row file
       if (mine) by_column[static_cast<std::size_t>(bucket(p.x_m - plan.origin_x_m, tile_m, columns))].push_back(p);
     }
-    std::vector<SourcePoint> mine_all;
-    for (const auto& c : by_column) mine_all.insert(mine_all.end(), c.begin(), c.end());
-    cache->summarise(mine_all);
+    for (const auto& c : by_column) cache->summarise(c);  // a column's blocks are its own tile's
     // Each column's samples within band_m of its square's edges first, then the others: a
     // neighbour reads only the band (for_each_in_tile).
     std::vector<std::uint64_t> offsets{0};
@@ -149,9 +149,10 @@ Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& poi
         return p.x_m - x0 < cache->band_m_ || x0 + tile_m - p.x_m < cache->band_m_ || p.y_m - y0 < cache->band_m_ ||
                y0 + tile_m - p.y_m < cache->band_m_;
       };
+      const std::uint64_t start = offsets.back();
       const auto band_end = std::stable_partition(by_column[c].begin(), by_column[c].end(), in_band);
-      offsets.push_back(offsets.back() + static_cast<std::uint64_t>(band_end - by_column[c].begin()));
-      offsets.push_back(offsets.back() - static_cast<std::uint64_t>(band_end - by_column[c].begin()) + by_column[c].size());
+      offsets.push_back(start + static_cast<std::uint64_t>(band_end - by_column[c].begin()));
+      offsets.push_back(start + by_column[c].size());
     }
     const std::string path = cache->row_file(row);
     File out{std::fopen(path.c_str(), "wb")};

@@ -71,7 +71,7 @@ class SourceCache {
  private:
   SourceCache(const QuadtreePlan& plan, std::string dir);
   std::string row_file(std::int64_t row) const;
-  void summarise(std::span<const SourcePoint> points);  // into blocks_, one finest tile row's
+  void summarise(std::span<const SourcePoint> points);  // into blocks_, one finest tile's samples
 
   const QuadtreePlan& plan_;
   std::string dir_;
