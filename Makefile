@@ -14,7 +14,7 @@ DEBIAN_PACKAGES := \
   libgdal-dev gdal-bin libeigen3-dev libmeshoptimizer-dev libassimp-dev \
   libopenscenegraph-dev openscenegraph \
   libgtest-dev libgmock-dev libbenchmark-dev \
-  nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev libzstd-dev libssl-dev \
+  nlohmann-json3-dev libcli11-dev libpng-dev libexpat1-dev zlib1g-dev libzstd-dev libssl-dev \
   xvfb xauth xdotool libgl1-mesa-dri fonts-dejavu-core \
   ferret-datasets gnuplot-nox \
   clang libclang-rt-14-dev

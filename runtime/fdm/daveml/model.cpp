@@ -1,0 +1,591 @@
+#include "runtime/fdm/daveml/model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <unordered_map>
+
+namespace fvss::fdm::daveml {
+
+enum class Model::Code : std::uint8_t {
+  kConst, kLoad, kStore, kLookup, kSelect,
+  kNeg, kAdd, kSub, kMul, kDiv, kPow, kAbs, kSqrt, kExp, kLn, kLog10, kFloor, kCeil,
+  kSin, kCos, kTan, kAsin, kAcos, kAtan, kAtan2, kMin, kMax, kQuotient, kRem,
+  kLt, kGt, kLeq, kGeq, kEq, kNeq, kAnd, kOr, kNot, kXor,
+};
+
+const char* op_name(Op op) {
+  switch (op) {
+    case Op::kPlus: return "plus";
+    case Op::kMinus: return "minus";
+    case Op::kTimes: return "times";
+    case Op::kDivide: return "divide";
+    case Op::kPower: return "power";
+    case Op::kAbs: return "abs";
+    case Op::kSqrt: return "root";
+    case Op::kExp: return "exp";
+    case Op::kLn: return "ln";
+    case Op::kLog: return "log";
+    case Op::kFloor: return "floor";
+    case Op::kCeiling: return "ceiling";
+    case Op::kSin: return "sin";
+    case Op::kCos: return "cos";
+    case Op::kTan: return "tan";
+    case Op::kArcsin: return "arcsin";
+    case Op::kArccos: return "arccos";
+    case Op::kArctan: return "arctan";
+    case Op::kAtan2: return "atan2";
+    case Op::kMin: return "min";
+    case Op::kMax: return "max";
+    case Op::kQuotient: return "quotient";
+    case Op::kRem: return "rem";
+    case Op::kLt: return "lt";
+    case Op::kGt: return "gt";
+    case Op::kLeq: return "leq";
+    case Op::kGeq: return "geq";
+    case Op::kEq: return "eq";
+    case Op::kNeq: return "neq";
+    case Op::kAnd: return "and";
+    case Op::kOr: return "or";
+    case Op::kNot: return "not";
+    case Op::kXor: return "xor";
+  }
+  return "?";
+}
+
+namespace {
+
+using Code = Model::Code;
+constexpr int kMaxStack = 256;
+constexpr int kMaxAxes = 8;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// How many operands an operator takes: exact (min == max) or at least min (max < 0: any).
+struct Arity {
+  int min, max;
+};
+Arity arity_of(Op op) {
+  switch (op) {
+    case Op::kPlus: case Op::kTimes: case Op::kMin: case Op::kMax: case Op::kAnd: case Op::kOr: case Op::kXor:
+      return {1, -1};
+    case Op::kMinus: return {1, 2};
+    case Op::kDivide: case Op::kPower: case Op::kAtan2: case Op::kQuotient: case Op::kRem:
+    case Op::kLt: case Op::kGt: case Op::kLeq: case Op::kGeq: case Op::kEq: case Op::kNeq:
+      return {2, 2};
+    default: return {1, 1};
+  }
+}
+
+// The instruction that folds two operands (n-ary operators chain it), or applies to one.
+Code code_of(Op op) {
+  switch (op) {
+    case Op::kPlus: return Code::kAdd;
+    case Op::kMinus: return Code::kSub;
+    case Op::kTimes: return Code::kMul;
+    case Op::kDivide: return Code::kDiv;
+    case Op::kPower: return Code::kPow;
+    case Op::kAbs: return Code::kAbs;
+    case Op::kSqrt: return Code::kSqrt;
+    case Op::kExp: return Code::kExp;
+    case Op::kLn: return Code::kLn;
+    case Op::kLog: return Code::kLog10;
+    case Op::kFloor: return Code::kFloor;
+    case Op::kCeiling: return Code::kCeil;
+    case Op::kSin: return Code::kSin;
+    case Op::kCos: return Code::kCos;
+    case Op::kTan: return Code::kTan;
+    case Op::kArcsin: return Code::kAsin;
+    case Op::kArccos: return Code::kAcos;
+    case Op::kArctan: return Code::kAtan;
+    case Op::kAtan2: return Code::kAtan2;
+    case Op::kMin: return Code::kMin;
+    case Op::kMax: return Code::kMax;
+    case Op::kQuotient: return Code::kQuotient;
+    case Op::kRem: return Code::kRem;
+    case Op::kLt: return Code::kLt;
+    case Op::kGt: return Code::kGt;
+    case Op::kLeq: return Code::kLeq;
+    case Op::kGeq: return Code::kGeq;
+    case Op::kEq: return Code::kEq;
+    case Op::kNeq: return Code::kNeq;
+    case Op::kAnd: return Code::kAnd;
+    case Op::kOr: return Code::kOr;
+    case Op::kNot: return Code::kNot;
+    case Op::kXor: return Code::kXor;
+  }
+  return Code::kAdd;
+}
+
+std::string at(const ModelSource& s, int line) { return s.file + ":" + std::to_string(line) + ": "; }
+
+// What defines a computed variable, for the dependency sort.
+struct Node {
+  const Expr* calculation = nullptr;
+  int function = -1;
+  std::vector<int> depends;
+};
+
+class Compiler {
+ public:
+  explicit Compiler(const ModelSource& s) : s_(s) {}
+
+  Result<Model> run(Model& m) {
+    if (auto st = variables(m); !st) return st.take_error();
+    if (auto st = tables(); !st) return st.take_error();
+    if (auto st = functions(m); !st) return st.take_error();
+    if (auto st = calculations(m); !st) return st.take_error();
+    if (auto st = sort(m); !st) return st.take_error();
+    if (auto st = connected(m); !st) return st.take_error();
+    return std::move(m);
+  }
+
+  std::vector<Model::Instruction> code;
+  std::vector<Model::Lookup> lookups;
+  std::vector<Model::Axis> axes;
+  std::vector<double> breakpoint_values, table_values;
+  int max_depth = 0;
+
+ private:
+  Status variables(Model& m) {
+    for (const VariableDef& v : s_.variables) {
+      if (v.id.empty()) return Error{at(s_, v.line) + "variableDef without a varID"};
+      if (!slot_.emplace(v.id, static_cast<int>(vars_.size())).second)
+        return Error{at(s_, v.line) + "variable '" + v.id + "' is defined twice"};
+      Variable out{v.id, v.name, v.units, v.is_input, v.is_output, false, v.initial.value_or(v.is_input ? kNaN : 0.0), v.line};
+      vars_.push_back(out);
+    }
+    nodes_.resize(vars_.size());
+    (void)m;
+    return Ok{};
+  }
+
+  Status tables() {
+    for (const BreakpointDef& b : s_.breakpoints) {
+      if (b.values.empty()) return Error{at(s_, b.line) + "breakpoint set '" + b.id + "' has no values"};
+      for (std::size_t i = 1; i < b.values.size(); ++i)
+        if (!(b.values[i] > b.values[i - 1]))
+          return Error{at(s_, b.line) + "breakpoints of '" + b.id + "' must be strictly increasing"};
+      if (!breakpoint_.emplace(b.id, &b).second)
+        return Error{at(s_, b.line) + "breakpoint set '" + b.id + "' is defined twice"};
+    }
+    for (const GriddedTable& t : s_.gridded)
+      if (!gridded_.emplace(t.id, &t).second) return Error{at(s_, t.line) + "table '" + t.id + "' is defined twice"};
+    for (const UngriddedTable& t : s_.ungridded)
+      if (!ungridded_.emplace(t.id, &t).second) return Error{at(s_, t.line) + "table '" + t.id + "' is defined twice"};
+    return Ok{};
+  }
+
+  Status define(int slot, int line) {
+    if (vars_[slot].computed)
+      return Error{at(s_, line) + "variable '" + vars_[slot].id + "' is computed twice (two calculations or functions)"};
+    if (vars_[slot].is_input)
+      return Error{at(s_, line) + "variable '" + vars_[slot].id + "' is an input and cannot also be computed"};
+    vars_[slot].computed = true;
+    return Ok{};
+  }
+
+  Result<int> slot_of(const std::string& id, int line, const char* what) {
+    const auto it = slot_.find(id);
+    if (it == slot_.end()) return Error{at(s_, line) + what + " '" + id + "' is not a defined variable"};
+    return it->second;
+  }
+
+  Status functions(Model&) {
+    for (std::size_t f = 0; f < s_.functions.size(); ++f) {
+      const FunctionDef& fn = s_.functions[f];
+      auto out = slot_of(fn.output, fn.line, ("function '" + fn.name + "': dependent variable").c_str());
+      if (!out) return out.take_error();
+      if (auto st = define(*out, fn.line); !st) return st;
+      Node& node = nodes_[*out];
+      node.function = static_cast<int>(f);
+      for (const IndependentVar& in : fn.inputs) {
+        auto slot = slot_of(in.variable, in.line, ("function '" + fn.name + "': independent variable").c_str());
+        if (!slot) return slot.take_error();
+        node.depends.push_back(*slot);
+      }
+      if (fn.inputs.empty()) return Error{at(s_, fn.line) + "function '" + fn.name + "' has no independent variable"};
+      if (static_cast<int>(fn.inputs.size()) > kMaxAxes)
+        return Error{at(s_, fn.line) + "function '" + fn.name + "' has more than 8 independent variables"};
+      if (auto st = lookup(fn, *out); !st) return st;
+    }
+    return Ok{};
+  }
+
+  Status add_axis(const IndependentVar& in, const std::vector<double>& bp, int stride) {
+    Model::Axis a;
+    a.input = slot_[in.variable];
+    a.min = in.min.value_or(-kInf);
+    a.max = in.max.value_or(kInf);
+    if (a.min > a.max) return Error{at(s_, in.line) + "min is above max for '" + in.variable + "'"};
+    a.extrapolate = in.extrapolate;
+    a.interpolation = in.interpolation;
+    a.first = static_cast<int>(breakpoint_values.size());
+    a.count = static_cast<int>(bp.size());
+    a.stride = stride;
+    breakpoint_values.insert(breakpoint_values.end(), bp.begin(), bp.end());
+    axes.push_back(a);
+    return Ok{};
+  }
+
+  Status lookup(const FunctionDef& fn, int output) {
+    Model::Lookup l;
+    l.output = output;
+    l.first_axis = static_cast<int>(axes.size());
+    l.axes = static_cast<int>(fn.inputs.size());
+    l.first_value = static_cast<int>(table_values.size());
+    const std::string where = at(s_, fn.line) + "function '" + fn.name + "': ";
+    if (fn.ungridded) {
+      const auto it = ungridded_.find(fn.table);
+      if (it == ungridded_.end()) return Error{where + "ungridded table '" + fn.table + "' is not defined"};
+      if (fn.inputs.size() != 1)
+        return Error{where + "ungridded tables of more than one independent variable are not supported"};
+      std::vector<std::vector<double>> points = it->second->points;
+      for (const auto& p : points)
+        if (p.size() != 2) return Error{where + "each point of ungridded table '" + fn.table + "' needs 2 values"};
+      std::sort(points.begin(), points.end());
+      std::vector<double> bp;
+      for (const auto& p : points) {
+        if (!bp.empty() && !(p[0] > bp.back()))
+          return Error{where + "ungridded table '" + fn.table + "' has two points at " + std::to_string(p[0])};
+        bp.push_back(p[0]);
+        table_values.push_back(p[1]);
+      }
+      if (bp.empty()) return Error{where + "ungridded table '" + fn.table + "' has no points"};
+      l.ungridded = true;
+      if (auto st = add_axis(fn.inputs[0], bp, 1); !st) return st;
+      lookups.push_back(l);
+      return Ok{};
+    }
+    const auto it = gridded_.find(fn.table);
+    if (it == gridded_.end()) return Error{where + "table '" + fn.table + "' is not defined"};
+    const GriddedTable& t = *it->second;
+    if (t.breakpoints.size() != fn.inputs.size())
+      return Error{where + "table '" + t.id + "' has " + std::to_string(t.breakpoints.size()) +
+                   " breakpoint sets for " + std::to_string(fn.inputs.size()) + " independent variables"};
+    std::vector<const BreakpointDef*> sets;
+    std::size_t size = 1;
+    for (const std::string& id : t.breakpoints) {
+      const auto b = breakpoint_.find(id);
+      if (b == breakpoint_.end()) return Error{at(s_, t.line) + "breakpoint set '" + id + "' is not defined"};
+      sets.push_back(b->second);
+      size *= b->second->values.size();
+    }
+    if (t.values.size() != size)
+      return Error{at(s_, t.line) + "table '" + t.id + "' has " + std::to_string(t.values.size()) +
+                   " values; its breakpoints make " + std::to_string(size)};
+    int stride = 1;
+    std::vector<int> strides(sets.size());
+    for (int i = static_cast<int>(sets.size()) - 1; i >= 0; --i) {
+      strides[i] = stride;
+      stride *= static_cast<int>(sets[i]->values.size());
+    }
+    for (std::size_t i = 0; i < sets.size(); ++i)
+      if (auto st = add_axis(fn.inputs[i], sets[i]->values, strides[i]); !st) return st;
+    table_values.insert(table_values.end(), t.values.begin(), t.values.end());
+    lookups.push_back(l);
+    return Ok{};
+  }
+
+  Status references(const Expr& e, std::vector<int>& out) {
+    if (e.kind == Expr::Kind::kVariable) {
+      auto slot = slot_of(e.variable, e.line, "<ci>");
+      if (!slot) return slot.take_error();
+      out.push_back(*slot);
+    }
+    if (e.kind == Expr::Kind::kApply) {
+      const Arity a = arity_of(e.op);
+      const int n = static_cast<int>(e.args.size());
+      if (n < a.min || (a.max >= 0 && n > a.max))
+        return Error{at(s_, e.line) + "<" + op_name(e.op) + "> takes " +
+                     (a.min == a.max ? std::to_string(a.min) : a.max < 0 ? "at least " + std::to_string(a.min) : "1 or 2") +
+                     " operands, not " + std::to_string(n)};
+    }
+    if (e.kind == Expr::Kind::kPiecewise && e.args.size() < (e.has_otherwise ? 1u : 2u))
+      return Error{at(s_, e.line) + "<piecewise> without a piece"};
+    for (const Expr& a : e.args)
+      if (auto st = references(a, out); !st) return st;
+    return Ok{};
+  }
+
+  Status calculations(Model&) {
+    for (const VariableDef& v : s_.variables) {
+      if (!v.calculation) continue;
+      const int slot = slot_[v.id];
+      if (auto st = define(slot, v.line); !st) return st;
+      nodes_[slot].calculation = &*v.calculation;
+      if (auto st = references(*v.calculation, nodes_[slot].depends); !st) return st;
+    }
+    return Ok{};
+  }
+
+  void emit(Code c, int slot = 0, double value = 0, int depth_change = 0) {
+    code.push_back({c, slot, value});
+    depth_ += depth_change;
+    max_depth = std::max(max_depth, depth_);
+  }
+
+  void emit_expr(const Expr& e) {
+    switch (e.kind) {
+      case Expr::Kind::kNumber: emit(Code::kConst, 0, e.number, +1); return;
+      case Expr::Kind::kVariable: emit(Code::kLoad, slot_[e.variable], 0, +1); return;
+      case Expr::Kind::kPiecewise: {
+        const std::size_t pieces = (e.args.size() - (e.has_otherwise ? 1 : 0)) / 2;
+        if (e.has_otherwise) emit_expr(e.args.back());
+        else emit(Code::kConst, 0, 0.0, +1);  // no piece true and no otherwise: 0
+        for (std::size_t p = pieces; p-- > 0;) {
+          emit_expr(e.args[2 * p]);
+          emit_expr(e.args[2 * p + 1]);
+          emit(Code::kSelect, 0, 0, -2);
+        }
+        return;
+      }
+      case Expr::Kind::kApply: break;
+    }
+    const Code c = code_of(e.op);
+    emit_expr(e.args[0]);
+    if (e.args.size() == 1) {
+      if (e.op == Op::kMinus) emit(Code::kNeg);
+      else if (arity_of(e.op).max == 1) emit(c);
+      // a one-operand plus, times, min, max, and, or is its operand
+      else if (e.op == Op::kAnd || e.op == Op::kOr || e.op == Op::kXor) {
+        emit(Code::kConst, 0, 0.0, +1);
+        emit(Code::kNeq, 0, 0, -1);
+      }
+      return;
+    }
+    for (std::size_t i = 1; i < e.args.size(); ++i) {
+      emit_expr(e.args[i]);
+      emit(c, 0, 0, -1);
+    }
+  }
+
+  Status sort(Model&) {
+    std::vector<int> state(vars_.size(), 0);  // 0 new, 1 on the path, 2 done
+    for (int root = 0; root < static_cast<int>(vars_.size()); ++root) {
+      if (state[root] != 0) continue;
+      // Iterative depth-first search: a deep chain of calculations must not overflow the stack.
+      std::vector<std::pair<int, std::size_t>> path{{root, 0}};
+      state[root] = 1;
+      while (!path.empty()) {
+        auto& [v, next] = path.back();
+        if (next < nodes_[v].depends.size()) {
+          const int d = nodes_[v].depends[next++];
+          if (state[d] == 1)
+            return Error{at(s_, vars_[d].line) + "variable '" + vars_[d].id + "' depends on itself (a cycle through '" +
+                         vars_[v].id + "')"};
+          if (state[d] == 0) {
+            state[d] = 1;
+            path.push_back({d, 0});
+          }
+          continue;
+        }
+        state[v] = 2;
+        if (nodes_[v].calculation) {
+          emit_expr(*nodes_[v].calculation);
+          emit(Code::kStore, v, 0, -1);
+        } else if (nodes_[v].function >= 0) {
+          emit(Code::kLookup, lookup_of_function(nodes_[v].function));
+        }
+        path.pop_back();
+      }
+    }
+    if (max_depth > kMaxStack) return Error{s_.file + ": a calculation nests deeper than 256 operands"};
+    return Ok{};
+  }
+
+  int lookup_of_function(int function) const { return function; }  // one look-up per function, in order
+
+  // Every output has a value, and every variable a calculation reads has one.
+  Status connected(Model&) {
+    for (const Variable& v : vars_) {
+      const VariableDef& def = s_.variables[slot_.at(v.id)];
+      if (v.is_output && !v.computed && !v.is_input && !def.initial)
+        return Error{at(s_, v.line) + "output '" + (v.name.empty() ? v.id : v.name) +
+                     "' is not connected: no calculation or function computes it and it has no initialValue"};
+    }
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+      for (int d : nodes_[i].depends) {
+        const Variable& v = vars_[d];
+        if (!v.computed && !v.is_input && !s_.variables[d].initial)
+          return Error{at(s_, v.line) + "variable '" + v.id + "' is used by '" + vars_[i].id +
+                       "' but has no value: no calculation, function or initialValue, and it is not an input"};
+      }
+    bool any_output = false;
+    for (const Variable& v : vars_) any_output |= v.is_output;
+    if (!any_output) return Error{s_.file + ": the model declares no output (isOutput)"};
+    return Ok{};
+  }
+
+ public:
+  std::vector<Variable> vars_;
+
+ private:
+  const ModelSource& s_;
+  std::unordered_map<std::string, int> slot_;
+  std::unordered_map<std::string, const BreakpointDef*> breakpoint_;
+  std::unordered_map<std::string, const GriddedTable*> gridded_;
+  std::unordered_map<std::string, const UngriddedTable*> ungridded_;
+  std::vector<Node> nodes_;
+  int depth_ = 0;
+};
+
+bool truth(double v) { return v != 0.0; }
+
+}  // namespace
+
+Result<Model> Model::compile(const ModelSource& source) {
+  Model m;
+  Compiler c(source);
+  auto r = c.run(m);
+  if (!r) return r.take_error();
+  m.file_ = source.file;
+  m.variables_ = std::move(c.vars_);
+  m.code_ = std::move(c.code);
+  m.lookups_ = std::move(c.lookups);
+  m.axes_ = std::move(c.axes);
+  m.breakpoints_ = std::move(c.breakpoint_values);
+  m.table_values_ = std::move(c.table_values);
+  m.stack_depth_ = c.max_depth;
+  for (int i = 0; i < m.size(); ++i) {
+    if (m.variables_[i].is_input) m.inputs_.push_back(i);
+    if (m.variables_[i].is_output) m.outputs_.push_back(i);
+  }
+  m.reset();
+  return m;
+}
+
+std::optional<int> Model::find(std::string_view name_or_id) const {
+  for (int i = 0; i < size(); ++i)
+    if (variables_[i].name == name_or_id) return i;
+  for (int i = 0; i < size(); ++i)
+    if (variables_[i].id == name_or_id) return i;
+  return std::nullopt;
+}
+
+void Model::reset() {
+  values_.resize(variables_.size());
+  for (std::size_t i = 0; i < variables_.size(); ++i) values_[i] = variables_[i].initial;
+}
+
+double Model::lookup(Lookup& l) {
+  int base = l.first_value;
+  int index[kMaxAxes];
+  double fraction[kMaxAxes];
+  for (int k = 0; k < l.axes; ++k) {
+    Axis& a = axes_[l.first_axis + k];
+    const double* bp = breakpoints_.data() + a.first;
+    double x = std::clamp(values_[a.input], a.min, a.max);
+    if (a.count == 1) {
+      index[k] = 0;
+      fraction[k] = 0;
+      continue;
+    }
+    int i = std::clamp(a.cursor, 0, a.count - 2);
+    while (i > 0 && x < bp[i]) --i;
+    while (i < a.count - 2 && x >= bp[i + 1]) ++i;
+    a.cursor = i;
+    double f = (x - bp[i]) / (bp[i + 1] - bp[i]);
+    const bool below_ok = a.extrapolate == Extrapolate::kMin || a.extrapolate == Extrapolate::kBoth;
+    const bool above_ok = a.extrapolate == Extrapolate::kMax || a.extrapolate == Extrapolate::kBoth;
+    if (f < 0 && !below_ok) f = 0;
+    if (f > 1 && !above_ok) f = 1;
+    switch (a.interpolation) {
+      case Interpolation::kLinear: break;
+      case Interpolation::kFloor: f = f >= 1 ? 1.0 : 0.0; break;
+      case Interpolation::kCeiling: f = f <= 0 ? 0.0 : 1.0; break;
+      case Interpolation::kDiscrete: f = f < 0.5 ? 0.0 : 1.0; break;
+    }
+    if (!(f == f)) f = 0;  // a NaN input looks up the first point rather than poisoning the model
+    index[k] = i;
+    fraction[k] = f;
+    base += i * a.stride;
+  }
+  // Multilinear: the weighted sum over the 2^n corners of the cell.
+  double sum = 0;
+  const int corners = 1 << l.axes;
+  for (int c = 0; c < corners; ++c) {
+    double w = 1;
+    int offset = base;
+    for (int k = 0; k < l.axes; ++k) {
+      const Axis& a = axes_[l.first_axis + k];
+      if (c & (1 << k)) {
+        if (a.count == 1) { w = 0; break; }
+        w *= fraction[k];
+        offset += a.stride;
+      } else {
+        w *= 1 - fraction[k];
+      }
+    }
+    if (w != 0) sum += w * table_values_[offset];
+  }
+  (void)index;
+  return sum;
+}
+
+void Model::evaluate() {
+  double stack[kMaxStack];
+  int top = -1;
+  double* v = values_.data();
+  for (const Instruction& in : code_) {
+    switch (in.code) {
+      case Code::kConst: stack[++top] = in.value; break;
+      case Code::kLoad: stack[++top] = v[in.slot]; break;
+      case Code::kStore: v[in.slot] = stack[top--]; break;
+      case Code::kLookup: {
+        Lookup& l = lookups_[in.slot];
+        v[l.output] = lookup(l);
+        break;
+      }
+      case Code::kSelect: {
+        const double c = stack[top--], a = stack[top--];
+        if (truth(c)) stack[top] = a;
+        break;
+      }
+      case Code::kNeg: stack[top] = -stack[top]; break;
+      case Code::kAbs: stack[top] = std::abs(stack[top]); break;
+      case Code::kSqrt: stack[top] = std::sqrt(stack[top]); break;
+      case Code::kExp: stack[top] = std::exp(stack[top]); break;
+      case Code::kLn: stack[top] = std::log(stack[top]); break;
+      case Code::kLog10: stack[top] = std::log10(stack[top]); break;
+      case Code::kFloor: stack[top] = std::floor(stack[top]); break;
+      case Code::kCeil: stack[top] = std::ceil(stack[top]); break;
+      case Code::kSin: stack[top] = std::sin(stack[top]); break;
+      case Code::kCos: stack[top] = std::cos(stack[top]); break;
+      case Code::kTan: stack[top] = std::tan(stack[top]); break;
+      case Code::kAsin: stack[top] = std::asin(stack[top]); break;
+      case Code::kAcos: stack[top] = std::acos(stack[top]); break;
+      case Code::kAtan: stack[top] = std::atan(stack[top]); break;
+      case Code::kNot: stack[top] = truth(stack[top]) ? 0.0 : 1.0; break;
+      default: {
+        const double b = stack[top--];
+        double& a = stack[top];
+        switch (in.code) {
+          case Code::kAdd: a += b; break;
+          case Code::kSub: a -= b; break;
+          case Code::kMul: a *= b; break;
+          case Code::kDiv: a /= b; break;
+          case Code::kPow: a = std::pow(a, b); break;
+          case Code::kAtan2: a = std::atan2(a, b); break;
+          case Code::kMin: a = std::min(a, b); break;
+          case Code::kMax: a = std::max(a, b); break;
+          case Code::kQuotient: a = std::trunc(a / b); break;
+          case Code::kRem: a = std::fmod(a, b); break;
+          case Code::kLt: a = a < b ? 1.0 : 0.0; break;
+          case Code::kGt: a = a > b ? 1.0 : 0.0; break;
+          case Code::kLeq: a = a <= b ? 1.0 : 0.0; break;
+          case Code::kGeq: a = a >= b ? 1.0 : 0.0; break;
+          case Code::kEq: a = a == b ? 1.0 : 0.0; break;
+          case Code::kNeq: a = a != b ? 1.0 : 0.0; break;
+          case Code::kAnd: a = truth(a) && truth(b) ? 1.0 : 0.0; break;
+          case Code::kOr: a = truth(a) || truth(b) ? 1.0 : 0.0; break;
+          case Code::kXor: a = truth(a) != truth(b) ? 1.0 : 0.0; break;
+          default: break;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace fvss::fdm::daveml

@@ -1,0 +1,98 @@
+// A DAVE-ML model compiled once into a flat evaluation plan: every variable is a slot of one
+// array of doubles, and the calculations and table look-ups run, in dependency order, as one
+// stream of stack-machine instructions. Evaluating it does no XML, string or map look-up and
+// never allocates, so a flight model can call it four times a step.
+//
+//   auto model = daveml::Model::compile(source);        // errors name the variable and line
+//   const int alpha = *model->find("angleOfAttack");    // S-119 name or varID
+//   model->set(alpha, 5.0);                             // in the file's units (deg here)
+//   model->evaluate();
+//   double cz = model->get(*model->find("aeroBodyForceCoefficient_Z"));
+//
+// Values are in the file's units; the flight model converts at its boundary (daveml/units.h).
+// A model is a value: copies evaluate independently (each flight model owns one).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "formats/result.h"
+#include "runtime/fdm/daveml/source.h"
+
+namespace fvss::fdm::daveml {
+
+struct Variable {
+  std::string id, name, units;
+  bool is_input = false, is_output = false;
+  bool computed = false;  // by a calculation or a function (otherwise an input or a constant)
+  double initial = 0;     // the value before any set(); NaN for an input without initialValue
+  int line = 0;
+};
+
+class Model {
+ public:
+  // Checks that every reference resolves, every table's size matches its breakpoints, nothing
+  // is defined twice or in a cycle, and every output has a value; the error names the file,
+  // line and variable or element at fault.
+  static Result<Model> compile(const ModelSource& source);
+
+  const std::string& file() const { return file_; }
+  int size() const { return static_cast<int>(variables_.size()); }
+  const Variable& variable(int slot) const { return variables_[slot]; }
+  // By S-119 name first, then by varID.
+  std::optional<int> find(std::string_view name_or_id) const;
+  const std::vector<int>& inputs() const { return inputs_; }
+  const std::vector<int>& outputs() const { return outputs_; }
+
+  void set(int slot, double value) { values_[slot] = value; }
+  double get(int slot) const { return values_[slot]; }
+  void evaluate();
+  // Every slot back to its initial value.
+  void reset();
+
+  // Instructions and table look-ups, for the benchmark's report.
+  std::size_t instruction_count() const { return code_.size(); }
+  std::size_t lookup_count() const { return lookups_.size(); }
+
+  // Implementation types, public so the compiler (model.cpp) can build them.
+  enum class Code : std::uint8_t;
+  struct Instruction {
+    Code code;
+    int slot;      // variable, or look-up index
+    double value;  // constant
+  };
+  struct Axis {
+    int input = 0;            // slot of the independent variable
+    double min = 0, max = 0;  // limits applied first (+-inf when none)
+    Extrapolate extrapolate = Extrapolate::kNeither;
+    Interpolation interpolation = Interpolation::kLinear;
+    int first = 0, count = 0;  // breakpoints_[first, first + count)
+    int stride = 1;            // in the table's values
+    int cursor = 0;            // the last interval used
+  };
+  struct Lookup {
+    int output = 0;
+    int first_value = 0;  // table_values_ offset
+    int first_axis = 0, axes = 0;
+    bool ungridded = false;  // 1-D scattered points sorted into breakpoints at compile time
+  };
+
+ private:
+  double lookup(Lookup& l);
+
+  std::string file_;
+  std::vector<Variable> variables_;
+  std::vector<double> values_;
+  std::vector<int> inputs_, outputs_;
+  std::vector<Instruction> code_;
+  std::vector<Lookup> lookups_;
+  std::vector<Axis> axes_;
+  std::vector<double> breakpoints_;
+  std::vector<double> table_values_;
+  int stack_depth_ = 0;
+};
+
+}  // namespace fvss::fdm::daveml

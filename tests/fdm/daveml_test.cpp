@@ -1,0 +1,324 @@
+// The DAVE-ML reader and compiler: each MathML operator, table interpolation against values
+// worked by hand, the extrapolation and interpolation rules, units, bad files refused with the
+// element and line named; and the shipped F-16 models against their authors' own check cases
+// (checkData/staticShot in F16_aero.dml and F16_prop.dml, written by NASA from Morelli's and
+// Stevens & Lewis' code, so outside anything of ours).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "runtime/fdm/daveml/model.h"
+#include "runtime/fdm/daveml/units.h"
+#include "runtime/fdm_io/daveml_file.h"
+#include "tests/support/shared_data.h"
+
+using namespace fvss::fdm::daveml;
+using fvss::fdm_io::parse_daveml;
+
+namespace {
+
+constexpr const char* kHead = R"(<?xml version="1.0"?>
+<!DOCTYPE DAVEfunc PUBLIC "-//AIAA//DTD for Flight Dynamic Models - Functions 2.0//EN"
+  "http://www.daveml.org/DTDs/2p0/DAVEfunc.dtd">
+<DAVEfunc xmlns="http://daveml.org/2010/DAVEML">
+<fileHeader name="test"><author name="t"/><creationDate date="2026-12-21"/></fileHeader>
+)";
+
+std::string model_text(const std::string& body) { return std::string(kHead) + body + "</DAVEfunc>\n"; }
+
+fvss::Result<Model> compile_text(const std::string& body) {
+  auto source = parse_daveml(model_text(body), "test.dml");
+  if (!source) return source.take_error();
+  return Model::compile(*source);
+}
+
+// A model with inputs a, b and one output y = the MathML given.
+std::string calculation(const std::string& math) {
+  return R"(<variableDef name="a" varID="a" units="nd"><isInput/></variableDef>
+<variableDef name="b" varID="b" units="nd"><isInput/></variableDef>
+<variableDef name="y" varID="y" units="nd"><calculation><math xmlns="http://www.w3.org/1998/Math/MathML">)" +
+         math + "</math></calculation><isOutput/></variableDef>\n";
+}
+
+double eval(const std::string& math, double a, double b) {
+  auto m = compile_text(calculation(math));
+  EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error());
+  if (!m) return std::nan("");
+  m->set(*m->find("a"), a);
+  m->set(*m->find("b"), b);
+  m->evaluate();
+  return m->get(*m->find("y"));
+}
+
+std::string apply(const std::string& op, const std::string& args = "<ci>a</ci><ci>b</ci>") {
+  return "<apply><" + op + "/>" + args + "</apply>";
+}
+
+}  // namespace
+
+TEST(DaveMl, EachMathMlOperatorComputesWhatMathMlDefines) {
+  EXPECT_DOUBLE_EQ(eval(apply("plus", "<ci>a</ci><ci>b</ci><cn>1</cn>"), 2, 3), 6);
+  EXPECT_DOUBLE_EQ(eval(apply("minus"), 2, 3), -1);
+  EXPECT_DOUBLE_EQ(eval(apply("minus", "<ci>a</ci>"), 2, 3), -2);
+  EXPECT_DOUBLE_EQ(eval(apply("times", "<ci>a</ci><ci>b</ci><cn>2</cn>"), 2, 3), 12);
+  EXPECT_DOUBLE_EQ(eval(apply("divide"), 3, 4), 0.75);
+  EXPECT_DOUBLE_EQ(eval(apply("power"), 2, 10), 1024);
+  EXPECT_DOUBLE_EQ(eval(apply("abs", "<ci>a</ci>"), -2.5, 0), 2.5);
+  EXPECT_DOUBLE_EQ(eval(apply("root", "<ci>a</ci>"), 16, 0), 4);
+  EXPECT_DOUBLE_EQ(eval(apply("exp", "<ci>a</ci>"), 1, 0), std::numbers::e);
+  EXPECT_DOUBLE_EQ(eval(apply("ln", "<ci>a</ci>"), std::numbers::e, 0), 1);
+  EXPECT_DOUBLE_EQ(eval(apply("log", "<ci>a</ci>"), 1000, 0), 3);
+  EXPECT_DOUBLE_EQ(eval(apply("floor", "<ci>a</ci>"), -1.5, 0), -2);
+  EXPECT_DOUBLE_EQ(eval(apply("ceiling", "<ci>a</ci>"), -1.5, 0), -1);
+  EXPECT_DOUBLE_EQ(eval(apply("sin", "<ci>a</ci>"), 0.5, 0), std::sin(0.5));
+  EXPECT_DOUBLE_EQ(eval(apply("cos", "<ci>a</ci>"), 0.5, 0), std::cos(0.5));
+  EXPECT_DOUBLE_EQ(eval(apply("tan", "<ci>a</ci>"), 0.5, 0), std::tan(0.5));
+  EXPECT_DOUBLE_EQ(eval(apply("arcsin", "<ci>a</ci>"), 0.5, 0), std::asin(0.5));
+  EXPECT_DOUBLE_EQ(eval(apply("arccos", "<ci>a</ci>"), 0.5, 0), std::acos(0.5));
+  EXPECT_DOUBLE_EQ(eval(apply("arctan", "<ci>a</ci>"), 0.5, 0), std::atan(0.5));
+  const std::string atan2 =
+      R"(<apply><csymbol definitionURL="http://daveml.org/function_spaces.html#atan2" encoding="text">atan2</csymbol><ci>a</ci><ci>b</ci></apply>)";
+  EXPECT_DOUBLE_EQ(eval(atan2, 1, -1), 3 * std::numbers::pi / 4);  // atan2(y = a, x = b)
+  EXPECT_DOUBLE_EQ(eval(apply("min", "<ci>a</ci><ci>b</ci><cn>-7</cn>"), 2, 3), -7);
+  EXPECT_DOUBLE_EQ(eval(apply("max"), 2, 3), 3);
+  EXPECT_DOUBLE_EQ(eval(apply("quotient"), -7, 2), -3);
+  EXPECT_DOUBLE_EQ(eval(apply("rem"), 7, 3), 1);
+  EXPECT_DOUBLE_EQ(eval(apply("lt"), 2, 3), 1);
+  EXPECT_DOUBLE_EQ(eval(apply("lt"), 3, 3), 0);
+  EXPECT_DOUBLE_EQ(eval(apply("gt"), 3, 2), 1);
+  EXPECT_DOUBLE_EQ(eval(apply("leq"), 3, 3), 1);
+  EXPECT_DOUBLE_EQ(eval(apply("geq"), 2, 3), 0);
+  EXPECT_DOUBLE_EQ(eval(apply("eq"), 3, 3), 1);
+  EXPECT_DOUBLE_EQ(eval(apply("neq"), 3, 3), 0);
+  EXPECT_DOUBLE_EQ(eval(apply("and"), 1, 0), 0);
+  EXPECT_DOUBLE_EQ(eval(apply("or"), 1, 0), 1);
+  EXPECT_DOUBLE_EQ(eval(apply("xor"), 1, 1), 0);
+  EXPECT_DOUBLE_EQ(eval(apply("not", "<ci>a</ci>"), 0, 0), 1);
+  EXPECT_DOUBLE_EQ(eval("<pi/>", 0, 0), std::numbers::pi);
+}
+
+TEST(DaveMl, PiecewiseTakesTheFirstTruePieceThenOtherwise) {
+  const std::string pw = R"(<piecewise>
+      <piece><cn>10</cn><apply><lt/><ci>a</ci><cn>0</cn></apply></piece>
+      <piece><cn>20</cn><apply><lt/><ci>a</ci><cn>5</cn></apply></piece>
+      <otherwise><apply><times/><ci>a</ci><ci>b</ci></apply></otherwise></piecewise>)";
+  EXPECT_DOUBLE_EQ(eval(pw, -1, 3), 10);  // both first pieces are true: the first wins
+  EXPECT_DOUBLE_EQ(eval(pw, 1, 3), 20);
+  EXPECT_DOUBLE_EQ(eval(pw, 6, 3), 18);
+  // Without otherwise and no piece true, the value is 0 (our documented rule).
+  EXPECT_DOUBLE_EQ(eval("<piecewise><piece><cn>1</cn><apply><gt/><ci>a</ci><cn>0</cn></apply></piece></piecewise>", -1, 0), 0);
+}
+
+namespace {
+
+// y = f(x1, x2) on breakpoints x1 {0, 10}, x2 {0, 1, 2}, values row-major (x2 fastest).
+std::string table2d(const std::string& x1_attributes, const std::string& x2_attributes = "") {
+  return R"(<variableDef name="x1" varID="x1" units="deg"><isInput/></variableDef>
+<variableDef name="x2" varID="x2" units="nd"><isInput/></variableDef>
+<variableDef name="y" varID="y" units="nd"><isOutput/></variableDef>
+<breakpointDef bpID="B1"><bpVals>0, 10</bpVals></breakpointDef>
+<breakpointDef bpID="B2"><bpVals>0 1 2</bpVals></breakpointDef>
+<function name="f"><independentVarRef varID="x1" )" + x1_attributes + R"(/>
+<independentVarRef varID="x2" )" + x2_attributes + R"(/><dependentVarRef varID="y"/>
+<functionDefn><griddedTableDef gtID="T"><breakpointRefs><bpRef bpID="B1"/><bpRef bpID="B2"/></breakpointRefs>
+<dataTable> 1, 2, 4,
+            11, 12, 20 </dataTable></griddedTableDef></functionDefn></function>
+)";
+}
+
+double look(Model& m, double x1, double x2) {
+  m.set(*m.find("x1"), x1);
+  m.set(*m.find("x2"), x2);
+  m.evaluate();
+  return m.get(*m.find("y"));
+}
+
+}  // namespace
+
+TEST(DaveMl, GriddedTablesInterpolateBilinearlyAsWorkedByHand) {
+  auto m = compile_text(table2d(""));
+  ASSERT_TRUE(m.ok()) << m.error();
+  EXPECT_DOUBLE_EQ(look(*m, 0, 0), 1);
+  EXPECT_DOUBLE_EQ(look(*m, 10, 2), 20);
+  // x1 = 2.5 (a quarter), x2 = 1.5 (half of [1, 2]): rows 3 and 16 -> 3 + 0.25 * 13 = 6.25.
+  EXPECT_DOUBLE_EQ(look(*m, 2.5, 1.5), 6.25);
+  // The same point reached from the other side of the table (the cursor moves back).
+  EXPECT_DOUBLE_EQ(look(*m, 9, 0.5), 0.1 * 1.5 + 0.9 * 11.5);
+  EXPECT_DOUBLE_EQ(look(*m, 2.5, 1.5), 6.25);
+}
+
+TEST(DaveMl, ExtrapolationFollowsEachEndsRuleAndMinMaxLimitTheInput) {
+  auto neither = compile_text(table2d(R"(extrapolate="neither")"));
+  ASSERT_TRUE(neither.ok()) << neither.error();
+  EXPECT_DOUBLE_EQ(look(*neither, -10, 0), 1);   // held at the first row
+  EXPECT_DOUBLE_EQ(look(*neither, 30, 0), 11);   // and at the last
+  auto both = compile_text(table2d(R"(extrapolate="both")"));
+  ASSERT_TRUE(both.ok());
+  EXPECT_DOUBLE_EQ(look(*both, -10, 0), -9);     // slope 1 per unit of x1 carried on
+  EXPECT_DOUBLE_EQ(look(*both, 20, 0), 21);
+  auto low = compile_text(table2d(R"(extrapolate="min")"));
+  ASSERT_TRUE(low.ok());
+  EXPECT_DOUBLE_EQ(look(*low, -10, 0), -9);
+  EXPECT_DOUBLE_EQ(look(*low, 20, 0), 11);
+  auto high = compile_text(table2d(R"(extrapolate="max")"));
+  ASSERT_TRUE(high.ok());
+  EXPECT_DOUBLE_EQ(look(*high, -10, 0), 1);
+  EXPECT_DOUBLE_EQ(look(*high, 20, 0), 21);
+  // min/max limit the input before any extrapolation.
+  auto limited = compile_text(table2d(R"(extrapolate="both" min="-2" max="15")"));
+  ASSERT_TRUE(limited.ok());
+  EXPECT_DOUBLE_EQ(look(*limited, -10, 0), -1);
+  EXPECT_DOUBLE_EQ(look(*limited, 40, 0), 16);
+}
+
+TEST(DaveMl, StepInterpolationsTakeTheBreakpointBelowAboveOrNearest) {
+  auto floor = compile_text(table2d("", R"(interpolate="floor")"));
+  ASSERT_TRUE(floor.ok()) << floor.error();
+  EXPECT_DOUBLE_EQ(look(*floor, 0, 1.9), 2);
+  auto ceiling = compile_text(table2d("", R"(interpolate="ceiling")"));
+  ASSERT_TRUE(ceiling.ok());
+  EXPECT_DOUBLE_EQ(look(*ceiling, 0, 1.1), 4);
+  auto nearest = compile_text(table2d("", R"(interpolate="discrete")"));
+  ASSERT_TRUE(nearest.ok());
+  EXPECT_DOUBLE_EQ(look(*nearest, 0, 1.4), 2);
+  EXPECT_DOUBLE_EQ(look(*nearest, 0, 1.6), 4);
+}
+
+TEST(DaveMl, OneDimensionalUngriddedAndSimpleFunctionsInterpolate) {
+  auto m = compile_text(R"(<variableDef name="x" varID="x" units="nd"><isInput/></variableDef>
+<variableDef name="u" varID="u" units="nd"><isOutput/></variableDef>
+<variableDef name="s" varID="s" units="nd"><isOutput/></variableDef>
+<ungriddedTableDef utID="U"><dataPoint>2, 20</dataPoint><dataPoint>0 0</dataPoint><dataPoint>1 5</dataPoint></ungriddedTableDef>
+<function name="fu"><independentVarRef varID="x"/><dependentVarRef varID="u"/><functionDefn><ungriddedTableRef utID="U"/></functionDefn></function>
+<function name="fs"><independentVarPts varID="x" extrapolate="both">0 1</independentVarPts><dependentVarPts varID="s">0 3</dependentVarPts></function>
+)");
+  ASSERT_TRUE(m.ok()) << m.error();
+  m->set(*m->find("x"), 1.5);
+  m->evaluate();
+  EXPECT_DOUBLE_EQ(m->get(*m->find("u")), 12.5);
+  EXPECT_DOUBLE_EQ(m->get(*m->find("s")), 4.5);
+}
+
+TEST(DaveMl, CalculationsRunInDependencyOrderWhateverTheFileOrder) {
+  auto m = compile_text(R"(<variableDef name="c" varID="c" units="nd"><calculation><math><apply><times/><ci>b</ci><cn>2</cn></apply></math></calculation><isOutput/></variableDef>
+<variableDef name="b" varID="b" units="nd"><calculation><math><apply><plus/><ci>a</ci><ci>k</ci></apply></math></calculation></variableDef>
+<variableDef name="k" varID="k" units="nd" initialValue="0.5"/>
+<variableDef name="a" varID="a" units="nd"><isInput/></variableDef>
+)");
+  ASSERT_TRUE(m.ok()) << m.error();
+  m->set(*m->find("a"), 1);
+  m->evaluate();
+  EXPECT_DOUBLE_EQ(m->get(*m->find("c")), 3);
+}
+
+TEST(DaveMl, UnitsConvertToSi) {
+  EXPECT_DOUBLE_EQ(*si_factor("ft"), 0.3048);
+  EXPECT_DOUBLE_EQ(*si_factor("ft_s"), 0.3048);
+  EXPECT_DOUBLE_EQ(*si_factor("deg"), std::numbers::pi / 180);
+  EXPECT_DOUBLE_EQ(*si_factor("lbf"), 4.4482216152605);
+  EXPECT_NEAR(*si_factor("slug"), 14.593902937, 1e-9);
+  EXPECT_NEAR(*si_factor("slugft2"), 1.3558179483, 1e-9);
+  EXPECT_NEAR(*si_factor("ftlbf"), 1.3558179483, 1e-9);
+  EXPECT_NEAR(*si_factor("nmi_h"), 0.5144444, 1e-7);
+  EXPECT_DOUBLE_EQ(*si_factor("pct"), 0.01);
+  EXPECT_FALSE(si_factor("furlongs_fortnight").has_value());
+  EXPECT_TRUE(same_quantity("ft", "m"));
+  EXPECT_FALSE(same_quantity("ft", "deg"));
+}
+
+namespace {
+
+std::string error_of(const std::string& body) {
+  auto m = compile_text(body);
+  return m.ok() ? "(compiled)" : m.error();
+}
+
+}  // namespace
+
+TEST(DaveMl, BadFilesAreRefusedNamingTheElementAndLine) {
+  // An unsupported MathML element, with its line (the calculation is on line 8 of the text).
+  EXPECT_EQ(error_of(calculation("<apply><factorial/><ci>a</ci></apply>")),
+            "test.dml:8: unsupported MathML element <factorial>");
+  EXPECT_NE(error_of("<variableDef varID=\"x\" units=\"nd\"><isOutput/><isState/></variableDef>").find("<isState>"),
+            std::string::npos);
+  EXPECT_NE(error_of("<bogusTable/>").find("unsupported DAVE-ML element <bogusTable>"), std::string::npos);
+  EXPECT_NE(error_of(calculation("<apply><divide/><ci>a</ci></apply>")).find("<divide> takes 2 operands, not 1"),
+            std::string::npos);
+  EXPECT_NE(error_of(calculation("<apply><plus/><ci>a</ci><ci>nowhere</ci></apply>")).find("'nowhere' is not a defined variable"),
+            std::string::npos);
+  // An output nothing computes.
+  EXPECT_NE(error_of("<variableDef varID=\"y\" units=\"nd\"><isOutput/></variableDef>").find("output 'y' is not connected"),
+            std::string::npos);
+  // A cycle.
+  EXPECT_NE(error_of(R"(<variableDef varID="p" units="nd"><calculation><math><ci>q</ci></math></calculation><isOutput/></variableDef>
+<variableDef varID="q" units="nd"><calculation><math><ci>p</ci></math></calculation></variableDef>)")
+                .find("depends on itself"),
+            std::string::npos);
+  // A table whose size does not match its breakpoints.
+  std::string wrong = table2d("");
+  wrong.replace(wrong.find("20 </dataTable>"), 2, "");
+  EXPECT_NE(error_of(wrong).find("table 'T' has 5 values; its breakpoints make 6"), std::string::npos);
+  // No output at all.
+  EXPECT_NE(error_of("<variableDef varID=\"x\" units=\"nd\"><isInput/></variableDef>").find("declares no output"),
+            std::string::npos);
+  // Not XML, not DAVE-ML, truncated.
+  EXPECT_NE(parse_daveml("not xml", "x.dml").error().find("x.dml:1: not well-formed XML"), std::string::npos);
+  EXPECT_NE(parse_daveml("<vehicle/>", "x.dml").error().find("expected <DAVEfunc>"), std::string::npos);
+  const std::string full = model_text(calculation(apply("plus")));
+  EXPECT_NE(parse_daveml(full.substr(0, full.size() / 2), "x.dml").error().find("not well-formed XML"), std::string::npos);
+}
+
+namespace {
+
+// Runs every staticShot of a shipped model: inputs set by name, outputs compared within the
+// file's tolerance (the file gives 1e-6 to 5e-6 on 4-7 digit values).
+void check_static_shots(const std::filesystem::path& path, int expected_cases) {
+  auto source = fvss::fdm_io::read_daveml_file(path);
+  ASSERT_TRUE(source.ok()) << source.error();
+  auto model = Model::compile(*source);
+  ASSERT_TRUE(model.ok()) << model.error();
+  ASSERT_EQ(static_cast<int>(source->checks.size()), expected_cases);
+  int compared = 0;
+  for (const CheckCase& c : source->checks) {
+    model->reset();
+    for (const CheckSignal& in : c.inputs) {
+      const auto slot = model->find(in.name);
+      ASSERT_TRUE(slot.has_value()) << c.name << ": no input " << in.name;
+      model->set(*slot, in.value);
+    }
+    model->evaluate();
+    for (const CheckSignal& out : c.outputs) {
+      const auto slot = model->find(out.name);
+      ASSERT_TRUE(slot.has_value()) << c.name << ": no output " << out.name;
+      const double tolerance = out.tolerance > 0 ? out.tolerance : 1e-6 * std::max(1.0, std::abs(out.value));
+      EXPECT_NEAR(model->get(*slot), out.value, tolerance) << path.filename() << " case '" << c.name << "' " << out.name;
+      ++compared;
+    }
+  }
+  std::printf("%s: %d check cases, %d outputs within the file's tolerances\n", path.filename().c_str(),
+              static_cast<int>(source->checks.size()), compared);
+}
+
+}  // namespace
+
+TEST(DaveMl, TheF16AeroModelReproducesItsAuthorsCheckCases) {
+  FVSS_SHARED_FILE_OR_SKIP(path, "checkcases/models/F16_S119_source/F16_aero.dml");
+  check_static_shots(path, 16);
+}
+
+TEST(DaveMl, TheF16PropulsionModelReproducesItsAuthorsCheckCases) {
+  FVSS_SHARED_FILE_OR_SKIP(path, "checkcases/models/F16_S119_source/F16_prop.dml");
+  check_static_shots(path, 9);
+}
+
+TEST(DaveMl, EveryShippedModelCompiles) {
+  for (const char* f : {"F16_S119_source/F16_aero.dml", "F16_S119_source/F16_prop.dml", "F16_S119_source/F16_inertia.dml",
+                        "F16_S119_source/F16_control.dml", "F16_S119_source/F16_gnc.dml", "brick_aero.dml",
+                        "brick_inertia.dml", "cannonball_aero.dml", "cannonball_inertia.dml"}) {
+    FVSS_SHARED_FILE_OR_SKIP(path, std::string("checkcases/models/") + f);
+    auto m = fvss::fdm_io::load_daveml_model(path);
+    EXPECT_TRUE(m.ok()) << f << ": " << (m.ok() ? "" : m.error());
+  }
+}
