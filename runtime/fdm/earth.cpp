@@ -84,4 +84,10 @@ Eigen::Vector2d LocalMap::north_east_of(const Geodetic& g) const {
   return {(g.latitude - origin_.latitude) * north_radius_, (g.longitude - origin_.longitude) * east_radius_};
 }
 
+Eigen::Vector3d transport_rate_ned(const Geodetic& p, const Eigen::Vector3d& v_ned) {
+  const double n = prime_vertical_radius(p.latitude) + p.altitude;
+  const double m = meridian_radius(p.latitude) + p.altitude;
+  return {v_ned.y() / n, -v_ned.x() / m, -v_ned.y() * std::tan(p.latitude) / n};
+}
+
 }  // namespace fvss::fdm

@@ -45,6 +45,9 @@ Eigen::Vector3d gravitation_j2(const Eigen::Vector3d& r);
 
 // Radii of curvature: meridian (north) and prime vertical (east), m.
 double meridian_radius(double latitude);
+// The rotation rate of the local NED frame carried along at v_ned (m/s) over the ellipsoid at
+// this position: (v_E / (N + h), -v_N / (M + h), -v_E tan(lat) / (N + h)), rad/s, NED axes.
+Eigen::Vector3d transport_rate_ned(const Geodetic& p, const Eigen::Vector3d& v_ned);
 double prime_vertical_radius(double latitude);
 
 // The local frame of the database on the round Earth: north/east metres from the origin along

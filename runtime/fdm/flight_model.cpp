@@ -29,6 +29,29 @@ FlightModel::FlightModel(const Vehicle& vehicle, EarthModel earth) : vehicle_(ve
   retractable_share_ = retractable > 0 ? 1.0 / retractable : 0.0;
   for (const StructurePoint& p : vehicle_.structure) structure_.push_back(p.position - cg);
   scratch_.wheels.resize(legs_.size());
+  if (vehicle_.daveml) airframe_ = *vehicle_.daveml;
+  sea_level_density_ = atmosphere_(0.0).density_kg_m3;
+}
+
+// The air data a DAVE-ML model reads, from the quantities of this evaluation.
+daveml::FlightSignals FlightModel::airframe_signals(const Loads& l, const Eigen::Vector3d& rates) const {
+  daveml::FlightSignals s;
+  const Eigen::Vector3d& va = l.v_air_body;
+  s.airspeed = va.norm();
+  s.alpha = std::atan2(va.z(), va.x());
+  s.beta = s.airspeed > 0 ? std::asin(std::clamp(va.y() / s.airspeed, -1.0, 1.0)) : 0.0;
+  s.rates = rates;
+  s.altitude = l.geodetic.altitude;
+  s.mach = s.airspeed / l.speed_of_sound;
+  s.dynamic_pressure = 0.5 * l.density * s.airspeed * s.airspeed;
+  s.equivalent_airspeed = s.airspeed * std::sqrt(l.density / sea_level_density_);
+  const EulerAngles e = euler_from_dcm(l.c_ned_body);
+  s.roll = e.roll;
+  s.pitch = e.pitch;
+  s.heading = e.yaw;
+  s.latitude = l.geodetic.latitude;
+  s.longitude = l.geodetic.longitude;
+  return s;
 }
 
 void FlightModel::kinematics(double t, const StateVector& x, Loads& l) const {
@@ -110,6 +133,19 @@ void FlightModel::derivatives(double t, const StateVector& x, const StepInputs& 
   AeroInput ain{l.v_air_body, l.omega_earth_body - in.gust_rate_body, l.density, in.surfaces, gear_extension};
   l.aero = aerodynamic_loads(vehicle_.aero, ain, aero_cursors_);
   force += l.aero.force_body;
+  if (airframe_) {
+    // Rates relative to the air mass (the Earth in still air), for the damping terms and the SAS
+    // alike. Measured: so fed, the bare F-16 follows NASA's reference of case 11 to 2e-5 deg of
+    // pitch over 180 s; fed the NED-relative rates (less the transport rate) it drifts 0.08 deg.
+    const daveml::FlightSignals signals = airframe_signals(l, ain.omega_air_body);
+    l.airframe = airframe_->evaluate(signals, in.control_law);
+    l.aero.airspeed = signals.airspeed;
+    l.aero.alpha = signals.alpha;
+    l.aero.beta = signals.beta;
+    l.aero.dynamic_pressure = signals.dynamic_pressure;
+    l.propulsion.thrust = l.airframe.thrust;
+    force += l.airframe.force;
+  }
 
   // The alpha-dot loop, solved exactly: alpha_dot = alpha_dot_0 / (1 + L_alpha_dot / (m |u,w|)).
   const Eigen::Vector3d gravity_frame = earth_ == EarthModel::kFlat ? Eigen::Vector3d(0.0, 0.0, kStandardGravity)
@@ -127,6 +163,11 @@ void FlightModel::derivatives(double t, const StateVector& x, const StepInputs& 
                        aero_arm_.cross(l.aero_force_body);
   force += lift_lag;
   moment += l.aero_moment_body;
+  if (airframe_) {
+    moment += l.airframe.moment;
+    l.aero_force_body += l.airframe.aero_force;
+    l.aero_moment_body += l.airframe.aero_moment;
+  }
   l.air_acceleration_body = accel_air + lift_lag / mass;
   l.specific_force_body = force / mass;
 

@@ -9,10 +9,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "runtime/fdm/aerodynamics.h"
 #include "runtime/fdm/atmosphere.h"
+#include "runtime/fdm/daveml/airframe.h"
 #include "runtime/fdm/earth.h"
 #include "runtime/fdm/gear.h"
 #include "runtime/fdm/propulsion.h"
@@ -34,6 +36,7 @@ struct StepInputs {
   std::vector<double> gear_extension;  // per leg, 0..1; a leg bears load only when fully down
   std::vector<double> terrain_height;  // per leg, m MSL under the wheel; NaN: unknown (no contact)
   std::vector<double> brake_hold;      // per leg, m: a stopped braked wheel's patch travel (gear.h); may be empty
+  daveml::ControlLawInputs control_law;  // pilot and autopilot inputs of a DAVE-ML control law
 };
 
 // The intermediate quantities of one evaluation, for outputs and event detection.
@@ -53,6 +56,7 @@ struct Loads {
   Eigen::Vector3d aero_force_body = Eigen::Vector3d::Zero();       // N, alpha-dot part included
   Eigen::Vector3d aero_moment_body = Eigen::Vector3d::Zero();      // N m about the centre of mass
   Eigen::Vector3d specific_force_body = Eigen::Vector3d::Zero();   // m/s^2, all but gravity
+  daveml::AirframeLoads airframe;  // a DAVE-ML vehicle's loads (zero otherwise), part of the above
 };
 
 class FlightModel {
@@ -73,8 +77,11 @@ class FlightModel {
   void kinematics(double t, const StateVector& x, Loads& loads) const;
   // The tabulated US76 atmosphere the model flies in.
   AtmosphereSample air(double altitude) const { return atmosphere_(altitude); }
+  bool has_control_law() const { return airframe_ && airframe_->has_control_law(); }
 
  private:
+  daveml::FlightSignals airframe_signals(const Loads& l, const Eigen::Vector3d& rates) const;
+
   Vehicle vehicle_;
   EarthModel earth_;
   Eigen::Matrix3d inertia_inverse_;
@@ -86,6 +93,8 @@ class FlightModel {
   AtmosphereTable atmosphere_;
   AeroCursors aero_cursors_;
   PropellerCursors propeller_cursors_;
+  std::optional<daveml::Airframe> airframe_;  // this model's own copy: evaluation writes its slots
+  double sea_level_density_ = 0;
   Loads scratch_;  // used when the caller wants no loads, so evaluation never allocates
 };
 

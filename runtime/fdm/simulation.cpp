@@ -70,6 +70,17 @@ Autopilot& Simulation::autopilot() { return impl_->s.autopilot; }
 const Vehicle& Simulation::vehicle() const { return impl_->vehicle; }
 const SimulationOptions& Simulation::options() const { return impl_->options; }
 
+const daveml::ControlLawInputs& Simulation::control_law_inputs() const { return impl_->s.law; }
+
+Status Simulation::set_control_law_inputs(const daveml::ControlLawInputs& in) {
+  for (double v : {in.trim_throttle, in.trim_long, in.airspeed_command, in.altitude_command, in.course_command,
+                   in.lateral_deviation})
+    if (!std::isfinite(v)) return Error{"control law inputs must be finite numbers"};
+  impl_->s.law = in;
+  impl_->outputs_valid = false;
+  return Ok{};
+}
+
 Status Simulation::set_controls(const Controls& c) {
   for (double v : {c.elevator, c.aileron, c.rudder, c.throttle, c.flaps, c.brake_left, c.brake_right, c.steering})
     if (!std::isfinite(v)) return Error{"controls must be finite numbers"};
@@ -124,6 +135,11 @@ void Simulation::Impl::fill_inputs() {
   inputs.gust_rate_body = s.turbulence.gust().rate_body;
   for (std::size_t i = 0; i < vehicle.gear.size(); ++i) inputs.gear_extension[i] = s.actuators.gear()[i].extension;
   inputs.brake_hold = s.brake_hold;
+  inputs.control_law = s.law;
+  inputs.control_law.pilot_throttle = c.throttle;
+  inputs.control_law.pilot_long = c.elevator;
+  inputs.control_law.pilot_lat = c.aileron;
+  inputs.control_law.pilot_yaw = c.rudder;
 }
 
 // The patch of a braked wheel that has stopped (within the viscous band) is pushed along by

@@ -27,6 +27,7 @@
 #include "formats/result.h"
 #include "runtime/fdm/autopilot.h"
 #include "runtime/fdm/controls.h"
+#include "runtime/fdm/daveml/airframe.h"
 #include "runtime/fdm/earth.h"
 #include "runtime/fdm/integrator.h"
 #include "runtime/fdm/rotation.h"
@@ -195,6 +196,10 @@ class Simulation {
   // Rejects NaN/inf; clamps values to their ranges. Axes the autopilot holds are overridden.
   Status set_controls(const Controls& c);
   const Controls& controls() const;
+  // A DAVE-ML vehicle's control law: its modes (augmentation, autopilot), commands and trimmed
+  // positions. The pilot_* fields are ignored: they come from set_controls(). Held until changed.
+  Status set_control_law_inputs(const daveml::ControlLawInputs& inputs);
+  const daveml::ControlLawInputs& control_law_inputs() const;
 
   void step();                        // one fixed step (nothing moves after a crash)
   int advance(double elapsed);        // as many steps as fit in elapsed + the carried remainder

@@ -34,6 +34,7 @@ struct Snapshot::Data {
   double time = 0;
   double remainder = 0;  // s of elapsed time not yet stepped
   Controls pilot, applied;
+  daveml::ControlLawInputs law;  // a DAVE-ML control law's modes and commands (pilot fields from `applied`)
   Actuators actuators;
   std::vector<GearActuator> gear_previous;
   SurfaceDeflections surfaces, surfaces_previous;

@@ -159,7 +159,7 @@ void Simulation::Impl::compute_outputs() {
   o.thrust = l.propulsion.thrust;
   o.propeller_angle = s.x[state_index::kPropellerAngle];
   o.advance_ratio = l.propulsion.advance_ratio;
-  o.surfaces = s.surfaces;
+  o.surfaces = vehicle.daveml ? l.airframe.surfaces : s.surfaces;
   o.controls = s.applied;
   o.on_ground = false;
   for (std::size_t i = 0; i < o.gear.size(); ++i) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "runtime/fdm/atmosphere.h"
+#include "runtime/fdm/initial_state.h"
 #include "runtime/fdm/simulation_impl.h"
 
 namespace fvss::fdm {
@@ -86,23 +87,8 @@ Result<EulerAngles> stand_on_gear(const FlightModel& model, double terrain, doub
 }  // namespace
 
 StateVector Simulation::Impl::state_from(const InitialState& st) const {
-  const Eigen::Quaterniond q_body_to_ned = quaternion_from_euler(st.attitude);
-  const Eigen::Vector3d v_ned = q_body_to_ned * st.v_body;
-  StateVector x = StateVector::Zero();
+  StateVector x = state_vector_of(st, options.earth);
   x[state_index::kEngineSpeed] = st.engine_rpm * kRpm;
-  omega(x) = st.omega_body;
-  if (options.earth == EarthModel::kFlat) {
-    position(x) << st.north, st.east, -st.position.altitude;
-    velocity(x) = v_ned;
-    set_attitude(x, q_body_to_ned);
-    return x;
-  }
-  // At t = 0 ECI and ECEF coincide.
-  const Eigen::Matrix3d c_ecef_ned = ecef_from_ned(st.position.latitude, st.position.longitude);
-  const Eigen::Vector3d r = ecef_from_geodetic(st.position);
-  position(x) = r;
-  velocity(x) = c_ecef_ned * v_ned + Eigen::Vector3d(0, 0, wgs84::kRotationRate).cross(r);
-  set_attitude(x, (Eigen::Quaterniond(c_ecef_ned) * q_body_to_ned).normalized());
   return x;
 }
 

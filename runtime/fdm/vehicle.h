@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,10 @@
 #include "runtime/fdm/table.h"
 
 namespace fvss::fdm {
+
+namespace daveml {
+class Airframe;
+}
 
 struct MassProperties {
   double mass = 0;  // kg
@@ -162,6 +167,9 @@ struct Vehicle {
   std::vector<StructurePoint> structure;
   Limits limits;
   AutopilotGains autopilot;
+  // Aerodynamics, propulsion and control laws as DAVE-ML models (daveml/airframe.h), in place of
+  // `aero` and `powerplant` (then absent); `mass` is then the mass model's.
+  std::shared_ptr<const daveml::Airframe> daveml;
 };
 
 // Physical sanity: positive mass, a positive definite inertia obeying the triangle

@@ -117,6 +117,11 @@ const std::set<std::string, std::less<>> kDocumentation{
     "modificationRef", "modificationRecord", "extraDocRef", "reference", "isStdAIAA", "uncertainty", "confidenceBound",
     "internalValues", "signalID"};
 
+// What a variableDef may say (DAVE-ML 2.0); anything else could change its value unseen.
+const std::set<std::string, std::less<>> kVariableAttributes{"name",     "varID",    "units",  "axisSystem", "sign",
+                                                              "alias",    "symbol",   "initialValue", "minValue",
+                                                              "maxValue", "xmlns"};
+
 class Translator {
  public:
   explicit Translator(std::string file) { out_.file = std::move(file); }
@@ -210,6 +215,10 @@ class Translator {
     v.name = n.attribute("name") ? *n.attribute("name") : v.id;
     v.units = n.attribute("units") ? *n.attribute("units") : "";
     v.initial = number_attribute(n, "initialValue");
+    v.min = number_attribute(n, "minValue");
+    v.max = number_attribute(n, "maxValue");
+    for (const auto& [key, value] : n.attributes)
+      if (!kVariableAttributes.count(key)) fail(n, "unsupported attribute " + key + "=\"" + value + "\" of <variableDef>");
     for (const Node& c : n.children) {
       if (c.name == "calculation") {
         const Node* math = c.child("math");

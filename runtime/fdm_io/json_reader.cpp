@@ -90,6 +90,13 @@ std::string ObjectReader::text_or(const char* key, const std::string& fallback) 
   return text(key);
 }
 
+std::vector<std::string> ObjectReader::keys() const {
+  std::vector<std::string> out;
+  if (json_->is_object())
+    for (const auto& item : json_->items()) out.push_back(item.key());
+  return out;
+}
+
 std::vector<std::string> ObjectReader::texts_or(const char* key) {
   const nlohmann::json* v = get(key, false);
   std::vector<std::string> out;

@@ -39,6 +39,7 @@ class ObjectReader {
   std::string text(const char* key);                                   // required
   std::string text_or(const char* key, const std::string& fallback);
   std::vector<std::string> texts_or(const char* key);  // optional array of strings
+  std::vector<std::string> keys() const;               // of this object, in file order
   // One of `choices`; returns its index (required).
   int choice(const char* key, const std::vector<std::string>& choices, int fallback = -1);
   Eigen::Vector3d vector3(const char* key);                            // required [x, y, z]

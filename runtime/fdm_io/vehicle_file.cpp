@@ -1,8 +1,13 @@
 #include "runtime/fdm_io/vehicle_file.h"
 
+#include <map>
+#include <memory>
 #include <numbers>
+#include <set>
 
 #include "formats/file_read.h"
+#include "runtime/fdm/daveml/airframe.h"
+#include "runtime/fdm_io/daveml_file.h"
 #include "runtime/fdm_io/json_reader.h"
 
 namespace fvss::fdm_io {
@@ -204,13 +209,54 @@ fdm::AutopilotGains autopilot(ObjectReader r) {
   return g;
 }
 
+// The "daveml" section: model files (relative to the vehicle file), constant inputs in each
+// input's own units, and the outputs deliberately left unconnected.
+struct DaveMlSection {
+  std::map<std::string, std::filesystem::path> files;  // role -> path
+  std::map<std::string, double> constants;
+  std::set<std::string> unused;
+};
+
+DaveMlSection daveml_section(ObjectReader r, const std::filesystem::path& base) {
+  DaveMlSection d;
+  for (const char* role : {"aerodynamics", "propulsion", "mass", "control"}) {
+    const std::string file = r.text_or(role, "");
+    if (!file.empty()) d.files[role] = base / file;
+  }
+  if (auto c = r.optional_object("inputs")) {
+    for (const std::string& key : c->keys()) d.constants[key] = c->number(key.c_str());
+    c->finish();
+  }
+  for (const std::string& name : r.texts_or("unused_outputs")) d.unused.insert(name);
+  r.finish();
+  if (!r.failed() && d.files.empty()) r.fail("names no model (aerodynamics, propulsion, mass or control)");
+  return d;
+}
+
+Result<std::shared_ptr<const fdm::daveml::Airframe>> load_airframe(const DaveMlSection& d) {
+  fdm::daveml::AirframeModels models;
+  for (const auto& [role, path] : d.files) {
+    auto model = load_daveml_model(path);
+    if (!model) return Error{"daveml." + role + ": " + model.error()};
+    if (role == "aerodynamics") models.aero = std::move(*model);
+    else if (role == "propulsion") models.propulsion = std::move(*model);
+    else if (role == "mass") models.mass = std::move(*model);
+    else models.control = std::move(*model);
+  }
+  models.constants = d.constants;
+  models.unused_outputs = d.unused;
+  auto airframe = fdm::daveml::Airframe::create(std::move(models));
+  if (!airframe) return Error{"daveml: " + airframe.error()};
+  return std::make_shared<const fdm::daveml::Airframe>(std::move(*airframe));
+}
+
 }  // namespace
 
 Result<std::string> read_text_file(const std::filesystem::path& path) {
   return formats::read_text_file(path, kMaxDefinitionFileBytes);
 }
 
-Result<fdm::Vehicle> parse_vehicle(const std::string& text, const std::string& source) {
+Result<fdm::Vehicle> parse_vehicle(const std::string& text, const std::string& source, const std::filesystem::path& base) {
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded()) return Error{source + ": not valid JSON"};
   auto sink = std::make_shared<ErrorSink>();
@@ -221,7 +267,9 @@ Result<fdm::Vehicle> parse_vehicle(const std::string& text, const std::string& s
     r.fail("format '" + format + "' is not " + kVehicleFormat);
   v.name = r.text("name");
   r.texts_or("notes");
-  v.mass = mass(r.object("mass"));
+  std::optional<DaveMlSection> dml;
+  if (auto d = r.optional_object("daveml")) dml = daveml_section(std::move(*d), base);
+  if (!dml || !dml->files.count("mass") || r.has("mass")) v.mass = mass(r.object("mass"));
   if (auto a = r.optional_object("aerodynamics")) v.aero = aerodynamics(std::move(*a));
   if (auto c = r.optional_object("controls")) v.surfaces = surfaces(std::move(*c));
   if (auto p = r.optional_object("powerplant")) v.powerplant = powerplant(std::move(*p));
@@ -238,6 +286,17 @@ Result<fdm::Vehicle> parse_vehicle(const std::string& text, const std::string& s
   if (auto a = r.optional_object("autopilot")) v.autopilot = autopilot(std::move(*a));
   r.finish();
   if (sink->first) return Error{source + ": " + *sink->first};
+  if (dml) {
+    if (v.aero.present || v.powerplant) return Error{source + ": a DAVE-ML vehicle takes no aerodynamics or powerplant section"};
+    auto airframe = load_airframe(*dml);
+    if (!airframe) return Error{source + ": " + airframe.error()};
+    v.daveml = *airframe;
+    if (dml->files.count("mass")) {
+      v.mass.mass = v.daveml->mass().mass;
+      v.mass.inertia = v.daveml->mass().inertia;
+      v.mass.cg = Eigen::Vector3d::Zero();  // the models' loads are about the centre of mass
+    }
+  }
   if (auto s = fdm::validate(v); !s) return Error{source + ": " + s.error()};
   return v;
 }
@@ -245,7 +304,7 @@ Result<fdm::Vehicle> parse_vehicle(const std::string& text, const std::string& s
 Result<fdm::Vehicle> load_vehicle_file(const std::filesystem::path& path) {
   auto text = read_text_file(path);
   if (!text) return text.take_error();
-  return parse_vehicle(*text, path.string());
+  return parse_vehicle(*text, path.string(), path.parent_path());
 }
 
 }  // namespace fvss::fdm_io

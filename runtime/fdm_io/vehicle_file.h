@@ -19,7 +19,9 @@ inline constexpr std::uintmax_t kMaxDefinitionFileBytes = 16u << 20;
 
 inline constexpr const char* kVehicleFormat = "fvss-vehicle-1";
 
-Result<fdm::Vehicle> parse_vehicle(const std::string& json_text, const std::string& source_name);
+// DAVE-ML model files named in the text are found relative to `base` (the vehicle file's folder).
+Result<fdm::Vehicle> parse_vehicle(const std::string& json_text, const std::string& source_name,
+                                   const std::filesystem::path& base = {});
 Result<fdm::Vehicle> load_vehicle_file(const std::filesystem::path& path);
 
 // Reads a whole definition file, at most kMaxDefinitionFileBytes (formats/file_read.h errors).

@@ -322,3 +322,19 @@ TEST(DaveMl, EveryShippedModelCompiles) {
     EXPECT_TRUE(m.ok()) << f << ": " << (m.ok() ? "" : m.error());
   }
 }
+TEST(DaveMl, MinValueAndMaxValueLimitInputsAndResults) {
+  auto m = compile_text(R"(<variableDef name="a" varID="a" units="nd" minValue="-1" maxValue="1"><isInput/></variableDef>
+<variableDef name="y" varID="y" units="nd" maxValue="5"><calculation><math><apply><times/><ci>a</ci><cn>10</cn></apply></math></calculation><isOutput/></variableDef>
+)");
+  ASSERT_TRUE(m.ok()) << m.error();
+  m->set(*m->find("a"), 3);
+  m->evaluate();
+  EXPECT_DOUBLE_EQ(m->get(*m->find("a")), 1);
+  EXPECT_DOUBLE_EQ(m->get(*m->find("y")), 5);
+  m->set(*m->find("a"), -3);
+  m->evaluate();
+  EXPECT_DOUBLE_EQ(m->get(*m->find("y")), -10);
+  EXPECT_NE(error_of(R"(<variableDef varID="y" units="nd" scale="2" initialValue="1"><isOutput/></variableDef>)")
+                .find("unsupported attribute scale=\"2\" of <variableDef>"),
+            std::string::npos);
+}

@@ -9,7 +9,7 @@
 namespace fvss::fdm::daveml {
 
 enum class Model::Code : std::uint8_t {
-  kConst, kLoad, kStore, kLookup, kSelect,
+  kConst, kLoad, kStore, kLookup, kSelect, kLimit,
   kNeg, kAdd, kSub, kMul, kDiv, kPow, kAbs, kSqrt, kExp, kLn, kLog10, kFloor, kCeil,
   kSin, kCos, kTan, kAsin, kAcos, kAtan, kAtan2, kMin, kMax, kQuotient, kRem,
   kLt, kGt, kLeq, kGeq, kEq, kNeq, kAnd, kOr, kNot, kXor,
@@ -153,7 +153,9 @@ class Compiler {
       if (v.id.empty()) return Error{at(s_, v.line) + "variableDef without a varID"};
       if (!slot_.emplace(v.id, static_cast<int>(vars_.size())).second)
         return Error{at(s_, v.line) + "variable '" + v.id + "' is defined twice"};
-      Variable out{v.id, v.name, v.units, v.is_input, v.is_output, false, v.initial.value_or(v.is_input ? kNaN : 0.0), v.line};
+      Variable out{v.id, v.name, v.units, v.is_input, v.is_output, false, v.initial.value_or(v.is_input ? kNaN : 0.0),
+                   v.min.value_or(-kInf), v.max.value_or(kInf), v.line};
+      if (out.min > out.max) return Error{at(s_, v.line) + "variable '" + v.id + "' has minValue above maxValue"};
       vars_.push_back(out);
     }
     nodes_.resize(vars_.size());
@@ -361,7 +363,12 @@ class Compiler {
     }
   }
 
+  bool limited(int slot) const { return vars_[slot].min > -kInf || vars_[slot].max < kInf; }
+
   Status sort(Model&) {
+    // Inputs and constants with limits are limited before anything reads them.
+    for (int v = 0; v < static_cast<int>(vars_.size()); ++v)
+      if (!vars_[v].computed && limited(v)) emit(Code::kLimit, v);
     std::vector<int> state(vars_.size(), 0);  // 0 new, 1 on the path, 2 done
     for (int root = 0; root < static_cast<int>(vars_.size()); ++root) {
       if (state[root] != 0) continue;
@@ -388,6 +395,7 @@ class Compiler {
         } else if (nodes_[v].function >= 0) {
           emit(Code::kLookup, lookup_of_function(nodes_[v].function));
         }
+        if (vars_[v].computed && limited(v)) emit(Code::kLimit, v);
         path.pop_back();
       }
     }
@@ -536,6 +544,11 @@ void Model::evaluate() {
       case Code::kLookup: {
         Lookup& l = lookups_[in.slot];
         v[l.output] = lookup(l);
+        break;
+      }
+      case Code::kLimit: {
+        const Variable& var = variables_[in.slot];
+        v[in.slot] = std::clamp(v[in.slot], var.min, var.max);
         break;
       }
       case Code::kSelect: {

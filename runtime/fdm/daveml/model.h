@@ -29,6 +29,7 @@ struct Variable {
   bool is_input = false, is_output = false;
   bool computed = false;  // by a calculation or a function (otherwise an input or a constant)
   double initial = 0;     // the value before any set(); NaN for an input without initialValue
+  double min = 0, max = 0;  // minValue/maxValue (+-inf when absent): inputs and results are limited
   int line = 0;
 };
 

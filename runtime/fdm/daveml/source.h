@@ -39,6 +39,7 @@ struct VariableDef {
   std::string name;   // the S-119 standard name when isStdAIAA, how models connect
   std::string units;  // as written ("ft_s", "deg", "nd", ...); see daveml/units.h
   std::optional<double> initial;
+  std::optional<double> min, max;  // minValue/maxValue: the value is limited to these
   std::optional<Expr> calculation;
   bool is_input = false, is_output = false;
   int line = 0;
