@@ -7,10 +7,13 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <numbers>
 #include <memory>
 #include <string>
 
 #include "runtime/fdm/simulation.h"
+#include "runtime/fdm/trim_control_law.h"
 #include "runtime/fdm_io/vehicle_file.h"
 
 using namespace fvss::fdm;
@@ -104,6 +107,38 @@ void BM_NasaSphere_Rk4_Wgs84(benchmark::State& state) {
   run(state, *sim, sim->save(), 120 * 30);  // 30 s of fall, as in Atmos_01
 }
 BENCHMARK(BM_NasaSphere_Rk4_Wgs84);
+
+// The F-16 flown from its DAVE-ML models (aero, engine, mass, control law; ../shared), trimmed at
+// 10,013 ft and 335 KTAS on the rotating Earth with the stability augmentation and autopilot on:
+// four evaluations of the control law, aerodynamics and engine plans per RK4 step.
+void BM_F16_DaveMl_Rk4_Wgs84_Autopilot(benchmark::State& state) {
+  const std::string models = std::string(FVSS_SHARED_DATA_DIR) + "/checkcases/models/F16_S119_source/F16_aero.dml";
+  if (!std::filesystem::exists(models)) return state.SkipWithError("../shared/data/checkcases is absent");
+  const Vehicle v = vehicle("nasa_f16_s119.json");
+  SimulationOptions o;
+  o.earth = EarthModel::kWgs84;
+  o.step_rate = 120;
+  ControlLawTrimTarget target;
+  target.position = {36.01916667 * std::numbers::pi / 180, -75.67444444 * std::numbers::pi / 180, 10013 * 0.3048};
+  target.heading = std::numbers::pi / 4;
+  target.airspeed = 172.4;
+  FlightModel model(v, EarthModel::kWgs84);
+  auto trim = trim_control_law(model, target);
+  if (!trim) return state.SkipWithError(trim.error().c_str());
+  o.origin = target.position;
+  auto sim = make(v, o);
+  if (auto r = sim->reset(trim->state); !r) return state.SkipWithError(r.error().c_str());
+  daveml::ControlLawInputs law = trim->law;
+  law.stability_augmentation = law.autopilot = true;
+  law.airspeed_command = sim->outputs().equivalent_airspeed;
+  law.altitude_command = target.position.altitude + 30;  // a climb, so the law works
+  law.course_command = target.heading;
+  (void)sim->set_control_law_inputs(law);
+  run(state, *sim, sim->save());
+  state.counters["plan_instructions"] = static_cast<double>(v.daveml->instruction_count());
+  state.counters["table_lookups"] = static_cast<double>(v.daveml->lookup_count());
+}
+BENCHMARK(BM_F16_DaveMl_Rk4_Wgs84_Autopilot);
 
 }  // namespace
 

@@ -328,9 +328,22 @@ class Compiler {
     max_depth = std::max(max_depth, depth_);
   }
 
+  // A binary operator whose right operand was just pushed by a load or a constant takes it
+  // directly instead: one instruction less, and no stack traffic.
+  void emit_binary(Code c) {
+    Model::Instruction& last = code.back();
+    if (last.code == Code::kLoad || last.code == Code::kConst) {
+      last.operand = last.code == Code::kLoad ? Model::Operand::kSlot : Model::Operand::kConstant;
+      last.code = c;
+      depth_ -= 1;
+      return;
+    }
+    emit(c, 0, 0, -1);
+  }
+
   void emit_expr(const Expr& e) {
     switch (e.kind) {
-      case Expr::Kind::kNumber: emit(Code::kConst, 0, e.number, +1); return;
+      case Expr::Kind::kNumber: emit(Code::kConst, 0, e.number, +1); return;  // NOLINT
       case Expr::Kind::kVariable: emit(Code::kLoad, slot_[e.variable], 0, +1); return;
       case Expr::Kind::kPiecewise: {
         const std::size_t pieces = (e.args.size() - (e.has_otherwise ? 1 : 0)) / 2;
@@ -359,7 +372,7 @@ class Compiler {
     }
     for (std::size_t i = 1; i < e.args.size(); ++i) {
       emit_expr(e.args[i]);
-      emit(c, 0, 0, -1);
+      emit_binary(c);
     }
   }
 
@@ -479,14 +492,12 @@ void Model::reset() {
 
 double Model::lookup(Lookup& l) {
   int base = l.first_value;
-  int index[kMaxAxes];
   double fraction[kMaxAxes];
   for (int k = 0; k < l.axes; ++k) {
     Axis& a = axes_[l.first_axis + k];
     const double* bp = breakpoints_.data() + a.first;
     double x = std::clamp(values_[a.input], a.min, a.max);
     if (a.count == 1) {
-      index[k] = 0;
       fraction[k] = 0;
       continue;
     }
@@ -506,9 +517,19 @@ double Model::lookup(Lookup& l) {
       case Interpolation::kDiscrete: f = f < 0.5 ? 0.0 : 1.0; break;
     }
     if (!(f == f)) f = 0;  // a NaN input looks up the first point rather than poisoning the model
-    index[k] = i;
     fraction[k] = f;
     base += i * a.stride;
+  }
+  const double* t = table_values_.data() + base;
+  if (l.axes == 1) {
+    const Axis& a = axes_[l.first_axis];
+    return a.count == 1 ? t[0] : t[0] + fraction[0] * (t[a.stride] - t[0]);
+  }
+  if (l.axes == 2 && axes_[l.first_axis].count > 1 && axes_[l.first_axis + 1].count > 1) {
+    const int s0 = axes_[l.first_axis].stride, s1 = axes_[l.first_axis + 1].stride;
+    const double low = t[0] + fraction[1] * (t[s1] - t[0]);
+    const double high = t[s0] + fraction[1] * (t[s0 + s1] - t[s0]);
+    return low + fraction[0] * (high - low);
   }
   // Multilinear: the weighted sum over the 2^n corners of the cell.
   double sum = 0;
@@ -528,7 +549,6 @@ double Model::lookup(Lookup& l) {
     }
     if (w != 0) sum += w * table_values_[offset];
   }
-  (void)index;
   return sum;
 }
 
@@ -572,7 +592,7 @@ void Model::evaluate() {
       case Code::kAtan: stack[top] = std::atan(stack[top]); break;
       case Code::kNot: stack[top] = truth(stack[top]) ? 0.0 : 1.0; break;
       default: {
-        const double b = stack[top--];
+        const double b = in.operand == Operand::kStack ? stack[top--] : in.operand == Operand::kSlot ? v[in.slot] : in.value;
         double& a = stack[top];
         switch (in.code) {
           case Code::kAdd: a += b; break;

@@ -60,10 +60,14 @@ class Model {
 
   // Implementation types, public so the compiler (model.cpp) can build them.
   enum class Code : std::uint8_t;
+  // A binary operator's right operand comes from the stack, or (fused, so a load does not cost
+  // a dispatch of its own) straight from a slot or a constant.
+  enum class Operand : std::uint8_t { kStack, kSlot, kConstant };
   struct Instruction {
     Code code;
     int slot;      // variable, or look-up index
     double value;  // constant
+    Operand operand = Operand::kStack;
   };
   struct Axis {
     int input = 0;            // slot of the independent variable
