@@ -134,6 +134,13 @@ Status run(const FdmCommandOptions& o) {
   fdm::Simulation& sim = **created;
   if (auto s = reset(sim, o); !s) return s;
   if (sim.trim_result()) print_trim(*sim.trim_result());
+  if (const auto& t = sim.control_law_trim()) {
+    constexpr double k = 180 / std::numbers::pi;
+    std::printf("trim (DAVE-ML control law): alpha %.4f deg, pitch %.4f deg, trimmed throttle %.6f, trimmed stick %.6f "
+                "(%d iterations); residuals %.1e m/s^2, %.1e rad/s^2\n",
+                t->alpha * k, t->pitch * k, t->law.trim_throttle, t->law.trim_long, t->iterations,
+                t->residual.head<3>().norm(), t->residual.tail<3>().norm());
+  }
 
   flight::FlightRecorder recorder(style, o.axes == "paper" ? flight::BodyAxes::kPaper : flight::BodyAxes::kModel,
                           options->earth == fdm::EarthModel::kWgs84);

@@ -63,6 +63,7 @@ Simulation::Simulation(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Simulation::~Simulation() = default;
 
 const std::optional<TrimResult>& Simulation::trim_result() const { return impl_->trim; }
+const std::optional<ControlLawTrim>& Simulation::control_law_trim() const { return impl_->control_law_trim; }
 const Controls& Simulation::controls() const { return impl_->s.pilot; }
 double Simulation::step_size() const { return impl_->dt; }
 double Simulation::time() const { return impl_->s.time; }
@@ -157,6 +158,25 @@ void Simulation::Impl::update_brake_hold(const Loads& l) {
   }
 }
 
+// A DAVE-ML vehicle's control law has its own autopilot (F16_control.dml: altitude, airspeed,
+// course). While ours is engaged its guidance (route legs, turn leads, cross-track correction)
+// sets that autopilot's commands; released, the law's autopilot is released with it.
+void Simulation::Impl::steer_control_law(const AutopilotSensors& sensed) {
+  const AutopilotStatus& st = s.autopilot.status();
+  if (!s.autopilot.engaged()) {
+    if (s.law_flown_by_autopilot) s.law.autopilot = false;
+    s.law_flown_by_autopilot = false;
+    return;
+  }
+  const double eas_ratio = std::sqrt(model.air(sensed.altitude).density_kg_m3 / model.air(0.0).density_kg_m3);
+  s.law.autopilot = s.law.stability_augmentation = true;
+  s.law.altitude_command = st.altitude_hold ? st.target_altitude : sensed.altitude;
+  s.law.airspeed_command = (st.airspeed_hold ? st.target_airspeed : sensed.airspeed) * eas_ratio;
+  s.law.course_command = st.heading_hold ? st.target_heading : sensed.euler.yaw;
+  s.law.lateral_deviation = 0;  // the course already carries our cross-track correction
+  s.law_flown_by_autopilot = true;
+}
+
 AutopilotSensors Simulation::Impl::sensors(const Loads& k, double density) const {
   AutopilotSensors a;
   const Eigen::Vector2d ne = north_east(s.x, k);
@@ -188,7 +208,13 @@ void Simulation::step() {
   m.model.kinematics(m.s.time, m.s.x, m.kin);
   m.s.applied = m.s.pilot;
   const AutopilotSensors sensed = m.sensors(m.kin, m.model.air(m.kin.geodetic.altitude).density_kg_m3);
-  m.s.autopilot.update(sensed, m.dt, m.s.applied);
+  if (m.model.has_control_law()) {
+    Controls guidance_only = m.s.applied;  // the vehicle's own control law flies the targets
+    m.s.autopilot.update(sensed, m.dt, guidance_only);
+    m.steer_control_law(sensed);
+  } else {
+    m.s.autopilot.update(sensed, m.dt, m.s.applied);
+  }
   m.s.gear_previous = m.s.actuators.gear();
   m.s.surfaces_previous = m.s.surfaces;
   m.s.actuators.advance(m.s.applied, m.dt, m.s.events.on_ground);

@@ -32,6 +32,8 @@
 #include "runtime/fdm/integrator.h"
 #include "runtime/fdm/rotation.h"
 #include "runtime/fdm/trim.h"
+#include "runtime/fdm/initial_state.h"
+#include "runtime/fdm/trim_control_law.h"
 #include "runtime/fdm/turbulence.h"
 #include "runtime/fdm/vehicle.h"
 
@@ -70,18 +72,6 @@ struct InitialCondition {
   double turn_rate = 0;          // rad/s, for kTurn, positive to the right
   bool on_ground = false;        // at rest on the terrain at (north, east), gear compressed
   Controls controls;             // initial pilot controls (the trim replaces its own axes)
-};
-
-// A full state for check cases and tools (runtime/fdm_io reads it from JSON): everything
-// explicit, nothing trimmed.
-struct InitialState {
-  Geodetic position;  // latitude/longitude used on WGS-84; on the flat Earth see north/east
-  double north = 0, east = 0;
-  EulerAngles attitude;                                   // relative to local NED
-  Eigen::Vector3d v_body = Eigen::Vector3d::Zero();       // m/s, Earth-relative, body axes
-  Eigen::Vector3d omega_body = Eigen::Vector3d::Zero();   // rad/s, w.r.t. the inertial frame
-  double engine_rpm = 0;
-  Controls controls;
 };
 
 enum class CrashReason {
@@ -192,6 +182,8 @@ class Simulation {
   Status reset(const InitialState& s);
   // The trim of the last reset (when it trimmed).
   const std::optional<TrimResult>& trim_result() const;
+  // The trim of the last reset of a vehicle with a DAVE-ML control law (trim_control_law.h).
+  const std::optional<ControlLawTrim>& control_law_trim() const;
 
   // Rejects NaN/inf; clamps values to their ranges. Axes the autopilot holds are overridden.
   Status set_controls(const Controls& c);

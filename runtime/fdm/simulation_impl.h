@@ -8,6 +8,7 @@
 #include "runtime/fdm/actuators.h"
 #include "runtime/fdm/flight_model.h"
 #include "runtime/fdm/simulation.h"
+#include "runtime/fdm/trim_control_law.h"
 
 namespace fvss::fdm {
 
@@ -35,6 +36,7 @@ struct Snapshot::Data {
   double remainder = 0;  // s of elapsed time not yet stepped
   Controls pilot, applied;
   daveml::ControlLawInputs law;  // a DAVE-ML control law's modes and commands (pilot fields from `applied`)
+  bool law_flown_by_autopilot = false;  // the autopilot below engaged the law's own autopilot
   Actuators actuators;
   std::vector<GearActuator> gear_previous;
   SurfaceDeflections surfaces, surfaces_previous;
@@ -56,6 +58,7 @@ struct Simulation::Impl {
   Eigen::Vector2d north_east(const StateVector& x, const Loads& kin) const;
   AutopilotSensors sensors(const Loads& kin, double density) const;
   void fill_inputs();
+  void steer_control_law(const AutopilotSensors& sensed);
   void detect_events(const Loads& loads);
   void update_brake_hold(const Loads& loads);
   void crash(CrashReason reason, std::string detail);
@@ -79,6 +82,7 @@ struct Simulation::Impl {
   Outputs out;
   bool outputs_valid = false;
   std::optional<TrimResult> trim;
+  std::optional<ControlLawTrim> control_law_trim;
 };
 
 }  // namespace fvss::fdm

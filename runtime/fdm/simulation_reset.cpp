@@ -8,6 +8,7 @@
 
 #include "runtime/fdm/atmosphere.h"
 #include "runtime/fdm/initial_state.h"
+#include "runtime/fdm/trim_control_law.h"
 #include "runtime/fdm/simulation_impl.h"
 
 namespace fvss::fdm {
@@ -104,6 +105,7 @@ void Simulation::Impl::start(const StateVector& x, const Controls& c) {
   std::fill(s.brake_hold.begin(), s.brake_hold.end(), 0.0);
   s.turbulence = DrydenTurbulence(options.turbulence, vehicle.aero.present ? vehicle.aero.reference.span : 1.0);
   s.autopilot = Autopilot(vehicle.autopilot);
+  s.law_flown_by_autopilot = false;
   std::fill(s.terrain_known.begin(), s.terrain_known.end(), std::numeric_limits<double>::quiet_NaN());
   model.kinematics(0, s.x, kin);
   sample_terrain(kin);
@@ -137,6 +139,37 @@ Status Simulation::reset(const InitialCondition& ic) {
     if (!attitude) return attitude.take_error();
     st.attitude = *attitude;
     st.omega_body.setZero();
+  } else if (ic.trim != TrimMode::kNone && m.model.has_control_law()) {
+    // A DAVE-ML vehicle trims through its control law's trimmed positions (trim_control_law.h).
+    if (ic.trim == TrimMode::kTurn) return Error{"a vehicle with a DAVE-ML control law trims in level or climbing flight, not in a turn"};
+    ControlLawTrimTarget target;
+    target.position = m.options.earth == EarthModel::kWgs84 ? m.map.geodetic_of(ic.north, ic.east, altitude)
+                                                            : Geodetic{0, 0, altitude};
+    target.heading = ic.heading;
+    target.airspeed = ic.airspeed;
+    target.flight_path_angle = ic.trim == TrimMode::kClimb ? ic.flight_path_angle : 0.0;
+    target.wind_ned = m.options.wind_ned;
+    auto t = trim_control_law(m.model, target);
+    if (!t) {
+      char where[96];
+      std::snprintf(where, sizeof where, "trim at %.2f m/s (%.1f km/h), %.1f m: ", ic.airspeed, ic.airspeed * 3.6, ic.altitude);
+      return Error{where + t.error()};
+    }
+    InitialState trimmed = t->state;
+    trimmed.north = ic.north;
+    trimmed.east = ic.east;
+    trimmed.controls = c;
+    trimmed.controls.elevator = trimmed.controls.aileron = trimmed.controls.rudder = trimmed.controls.throttle = 0;
+    if (auto s = reset(trimmed); !s) return s;
+    // The trimmed positions, with the stability augmentation on: the bare F-16 is for check cases.
+    m.s.law = t->law;
+    m.s.law.stability_augmentation = true;
+    m.s.law.airspeed_command = t->equivalent_airspeed;
+    m.s.law.altitude_command = altitude;
+    m.s.law.course_command = ic.heading;
+    m.control_law_trim = *t;
+    m.outputs_valid = false;
+    return Ok{};
   } else if (ic.trim != TrimMode::kNone) {
     TrimTarget target{ic.airspeed, ic.altitude, ic.heading, ic.trim == TrimMode::kClimb ? ic.flight_path_angle : 0.0,
                       ic.trim == TrimMode::kTurn ? ic.turn_rate : 0.0, c.flaps * m.vehicle.surfaces.flaps_full, c.gear_down};

@@ -26,7 +26,7 @@ InitialState state_of(const Problem& p, const Vector3& z) {
   s.attitude = EulerAngles{p.target.heading, z[kPitch], 0.0};
   const Eigen::Matrix3d c_ned_body = dcm_from_quaternion(quaternion_from_euler(s.attitude));
   s.v_body = c_ned_body.transpose() * p.v_ned;
-  s.omega_body = ned_fixed_body_rates(p.target.position, p.v_ned, c_ned_body);
+  if (p.model.earth() == EarthModel::kWgs84) s.omega_body = ned_fixed_body_rates(p.target.position, p.v_ned, c_ned_body);
   return s;
 }
 
@@ -40,7 +40,7 @@ daveml::ControlLawInputs law_of(const Vector3& z) {
 // d(v_ned)/dt along the trajectory, by a central difference of the kinematics over +-h seconds
 // (exact to O(h^2) of a smooth motion: ~1e-9 m/s^2 at h = 0.01 s), and the angular accelerations.
 Vector6 residual(Problem& p, const Vector3& z) {
-  const StateVector x = state_vector_of(state_of(p, z), EarthModel::kWgs84);
+  const StateVector x = state_vector_of(state_of(p, z), p.model.earth());
   StepInputs in;
   in.control_law = law_of(z);
   in.gear_extension.assign(p.model.leg_count(), 1.0);
@@ -59,13 +59,14 @@ Vector6 residual(Problem& p, const Vector3& z) {
 }  // namespace
 
 Result<ControlLawTrim> trim_control_law(FlightModel& model, const ControlLawTrimTarget& t) {
-  if (model.earth() != EarthModel::kWgs84) return Error{"the control-law trim runs on the WGS-84 Earth model"};
   if (!model.has_control_law()) return Error{"the control-law trim needs a vehicle with a DAVE-ML control law"};
   for (double v : {t.position.latitude, t.position.longitude, t.position.altitude, t.heading, t.airspeed, t.flight_path_angle})
     if (!std::isfinite(v)) return Error{"trim target holds a non-finite number"};
   if (!(t.airspeed > 1)) return Error{"trim airspeed must be positive"};
   const double cg = std::cos(t.flight_path_angle);
-  Problem p{model, t, t.airspeed * Vector3(cg * std::cos(t.heading), cg * std::sin(t.heading), -std::sin(t.flight_path_angle))};
+  if (!t.wind_ned.allFinite()) return Error{"trim wind holds a non-finite number"};
+  Problem p{model, t,
+            t.airspeed * Vector3(cg * std::cos(t.heading), cg * std::sin(t.heading), -std::sin(t.flight_path_angle)) + t.wind_ned};
 
   Vector3 z(0.05 + t.flight_path_angle, 0.2, 0.1);
   Vector6 r = residual(p, z);
@@ -101,8 +102,10 @@ Result<ControlLawTrim> trim_control_law(FlightModel& model, const ControlLawTrim
   out.state = state_of(p, z);
   out.law = law_of(z);
   out.pitch = z[kPitch];
-  const Vector3 v_body = c_ned_body.transpose() * p.v_ned;
-  out.alpha = std::atan2(v_body.z(), v_body.x());
+  const Vector3 v_air = c_ned_body.transpose() * (p.v_ned - t.wind_ned);
+  out.alpha = std::atan2(v_air.z(), v_air.x());
+  const double rho = model.air(t.position.altitude).density_kg_m3, rho0 = model.air(0.0).density_kg_m3;
+  out.equivalent_airspeed = t.airspeed * std::sqrt(rho / rho0);
   out.residual = r;
   out.iterations = iteration;
   return out;

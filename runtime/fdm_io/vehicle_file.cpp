@@ -215,6 +215,7 @@ struct DaveMlSection {
   std::map<std::string, std::filesystem::path> files;  // role -> path
   std::map<std::string, double> constants;
   std::set<std::string> unused;
+  double min_airspeed = 0;
 };
 
 DaveMlSection daveml_section(ObjectReader r, const std::filesystem::path& base) {
@@ -228,6 +229,7 @@ DaveMlSection daveml_section(ObjectReader r, const std::filesystem::path& base) 
     c->finish();
   }
   for (const std::string& name : r.texts_or("unused_outputs")) d.unused.insert(name);
+  d.min_airspeed = r.number_or("min_airspeed_m_s", 0, kNonNegative);
   r.finish();
   if (!r.failed() && d.files.empty()) r.fail("names no model (aerodynamics, propulsion, mass or control)");
   return d;
@@ -245,6 +247,7 @@ Result<std::shared_ptr<const fdm::daveml::Airframe>> load_airframe(const DaveMlS
   }
   models.constants = d.constants;
   models.unused_outputs = d.unused;
+  models.min_airspeed = d.min_airspeed;
   auto airframe = fdm::daveml::Airframe::create(std::move(models));
   if (!airframe) return Error{"daveml: " + airframe.error()};
   return std::make_shared<const fdm::daveml::Airframe>(std::move(*airframe));

@@ -24,12 +24,12 @@ struct CaseRun {
   std::vector<Outputs> samples;  // every 0.1 s from 0 to 30 s
 };
 
-CaseRun run_case(const std::string& vehicle, const std::string& initial, Integrator integrator, double rate = 200) {
+CaseRun run_vehicle(const Vehicle& vehicle, const std::string& initial, Integrator integrator, double rate = 200) {
   SimulationOptions o;
   o.earth = EarthModel::kWgs84;
   o.step_rate = rate;
   o.integrator = integrator;
-  auto sim = fvss::test::make_simulation(fvss::test::shipped_vehicle(vehicle), o);
+  auto sim = fvss::test::make_simulation(vehicle, o);
   const auto st = fvss::fdm_io::load_initial_state_file(std::string(FVSS_SOURCE_DIR) + "/data/checkcases/" + initial);
   EXPECT_TRUE(st.ok()) << st.error();
   const auto reset = sim->reset(*st);
@@ -41,6 +41,10 @@ CaseRun run_case(const std::string& vehicle, const std::string& initial, Integra
     for (int k = 0; k < per_sample && i < 300; ++k) sim->step();
   }
   return run;
+}
+
+CaseRun run_case(const std::string& vehicle, const std::string& initial, Integrator integrator, double rate = 200) {
+  return run_vehicle(fvss::test::shipped_vehicle(vehicle), initial, integrator, rate);
 }
 
 double angle_error_deg(double a_deg, double b_deg) {
@@ -140,4 +144,33 @@ TEST(CheckCase, Atmos02AgreesWithTheConvergedReferencesToEightDigits) {
     std::printf("Atmos_02 vs sim_%s at 30 s: yaw %.1e, pitch %.1e, roll %.1e deg\n", sim, yaw, pitch, roll);
     EXPECT_LT(std::max({yaw, pitch, roll}), 1e-6);
   }
+}
+
+// Atmos_03, the damped tumbling brick, as NASA defines it: the brick of Atmos_02 with
+// brick_aero.dml's damping moments and no aerodynamic force, flown from the DAVE-ML models
+// (data/aircraft/nasa_tumbling_brick_damped.json). ../shared holds no Atmos_03 trajectory, so the
+// DAVE-ML run is checked against the same brick written by hand in our own parametric terms
+// (Clp = Cmq = Cnr = -1 per rad, the file's S, b, c): the reader, compiler and wiring must give the
+// same loads to rounding, the forces must be zero throughout, and the tumble must decay.
+TEST(CheckCase, Atmos03DampedBrickFromDaveMlMatchesTheSameBrickWrittenByHand) {
+  FVSS_SHARED_FILE_OR_SKIP(aero, "checkcases/models/brick_aero.dml");
+  const CaseRun dml = run_case("nasa_tumbling_brick_damped.json", "atmos_02_initial.json", Integrator::kRk4);
+  Vehicle by_hand = fvss::test::shipped_vehicle("nasa_tumbling_brick.json");
+  by_hand.aero.present = true;
+  by_hand.aero.reference = {0.22222 * kFoot * kFoot, 0.33333 * kFoot, 0.66667 * kFoot, Eigen::Vector3d::Zero()};
+  by_hand.aero.roll.p = by_hand.aero.pitch.q = by_hand.aero.yaw.r = -1.0;
+  by_hand.aero.min_airspeed = 0.5 * kFoot;
+  const CaseRun hand = run_vehicle(by_hand, "atmos_02_initial.json", Integrator::kRk4);
+  ASSERT_EQ(dml.samples.size(), hand.samples.size());
+  double worst_rate = 0, worst_force = 0;
+  for (std::size_t i = 0; i < dml.samples.size(); ++i) {
+    worst_rate = std::max(worst_rate, (dml.samples[i].omega_body_inertial - hand.samples[i].omega_body_inertial).norm());
+    worst_force = std::max(worst_force, dml.samples[i].aero_force_body.norm());
+  }
+  const double start = dml.samples.front().omega_body_inertial.norm(), end = dml.samples.back().omega_body_inertial.norm();
+  std::printf("Atmos_03: |omega| %.4f -> %.4f deg/s in 30 s; DAVE-ML vs by hand: max |d omega| %.2g rad/s; max |aero force| %.2g N\n",
+              start * kDeg, end * kDeg, worst_rate, worst_force);
+  EXPECT_EQ(worst_force, 0.0);
+  EXPECT_LT(worst_rate, 1e-10);  // rounding only: the two compute the same products in another order
+  EXPECT_LT(end, 0.9 * start);   // it damps (Atmos_02, undamped, keeps its rate magnitude within 1e-6)
 }

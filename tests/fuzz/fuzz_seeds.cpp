@@ -85,6 +85,24 @@ int main(int argc, char** argv) {
   copy_json(fs::path(FVSS_SOURCE_DIR) / "data/routes", out / "app_config-seeds");  // routes overlay a config
   copy_json(fs::path(FVSS_SOURCE_DIR) / "data/routes", out / "route-seeds");
   copy_json(fs::path(FVSS_SOURCE_DIR) / "data/routes/soak", out / "route-seeds");
+  // DAVE-ML: a small model of every construct, and NASA's models when ../shared is there.
+  fs::create_directories(out / "daveml-seeds");
+  write(out / "daveml-seeds/constructs.dml", std::string, R"(<?xml version="1.0"?>
+<DAVEfunc xmlns="http://daveml.org/2010/DAVEML"><fileHeader name="seed"/>
+<variableDef name="a" varID="a" units="deg" minValue="-30" maxValue="30"><isInput/></variableDef>
+<variableDef name="y" varID="y" units="nd"><isOutput/></variableDef>
+<variableDef name="z" varID="z" units="nd"><calculation><math><apply><plus/><piecewise><piece><ci>y</ci>
+<apply><lt/><ci>a</ci><cn>0</cn></apply></piece><otherwise><apply><abs/><ci>a</ci></apply></otherwise></piecewise>
+<cn>1</cn></apply></math></calculation><isOutput/></variableDef>
+<breakpointDef bpID="B"><bpVals>-10, 0, 10</bpVals></breakpointDef>
+<function name="f"><independentVarRef varID="a" extrapolate="both"/><dependentVarRef varID="y"/>
+<functionDefn><griddedTableDef gtID="T"><breakpointRefs><bpRef bpID="B"/></breakpointRefs><dataTable>1 2 4</dataTable>
+</griddedTableDef></functionDefn></function></DAVEfunc>
+)");
+  const fs::path models = fs::path(FVSS_SOURCE_DIR) / "../shared/data/checkcases/models";
+  std::error_code ec;
+  for (const auto& e : fs::recursive_directory_iterator(models, ec))
+    if (e.path().extension() == ".dml") fs::copy_file(e.path(), out / "daveml-seeds" / e.path().filename(), fs::copy_options::overwrite_existing, ec);
   std::printf("fvss_fuzz_seeds: wrote seeds to %s\n", out.c_str());
   return 0;
 }

@@ -1,6 +1,7 @@
 #include "runtime/fdm/daveml/airframe.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <string_view>
 
@@ -68,6 +69,7 @@ Result<int> si_output(const Model& m, std::string_view name, std::string_view si
 Result<Airframe> Airframe::create(AirframeModels models) {
   Airframe a;
   a.signals_.assign(kSignalCount, 0.0);
+  a.min_airspeed_ = models.min_airspeed;
   a.models_[kControl] = std::move(models.control);
   a.models_[kAero] = std::move(models.aero);
   a.models_[kPropulsion] = std::move(models.propulsion);
@@ -242,7 +244,7 @@ double Airframe::output(int stage, int slot, double factor) const {
 
 AirframeLoads Airframe::evaluate(const FlightSignals& s, const ControlLawInputs& c) {
   double* v = signals_.data();
-  v[kAirspeed] = s.airspeed;
+  v[kAirspeed] = std::max(s.airspeed, min_airspeed_);
   v[kAlpha] = s.alpha;
   v[kBeta] = s.beta;
   v[kRollRate] = s.rates.x();

@@ -85,6 +85,9 @@ struct AirframeModels {
   std::optional<Model> aero, propulsion, mass, control;
   std::map<std::string, double> constants;  // input name -> value in the input's own units
   std::set<std::string> unused_outputs;     // outputs deliberately not connected
+  // The models read trueAirspeed as at least this (m/s): a model that divides by it (p b / 2V)
+  // stays finite from rest, while q = rho V^2 / 2 takes the true speed so the loads go to 0.
+  double min_airspeed = 0;
 };
 
 class Airframe {
@@ -132,6 +135,7 @@ class Airframe {
   std::array<int, 3> surface_{-1, -1, -1};  // elevator, aileron, rudder (control law outputs)
   std::array<double, 3> surface_factor_{};
   std::vector<double> signals_;
+  double min_airspeed_ = 0;
 };
 
 }  // namespace fvss::fdm::daveml

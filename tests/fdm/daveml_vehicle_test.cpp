@@ -1,0 +1,126 @@
+// DAVE-ML vehicles in the Simulation as the viewer and `fvss-fly fdm` use it: a trimmed start
+// through the control law's trimmed positions, level flight held by its stability augmentation,
+// our autopilot's route flown through the law's own autopilot, and vehicle files whose models
+// cannot be wired refused with the model, variable and line named.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include "runtime/fdm_io/vehicle_file.h"
+#include "tests/fdm/fdm_test_support.h"
+#include "tests/support/shared_data.h"
+
+using namespace fvss::fdm;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+std::unique_ptr<Simulation> trimmed_f16(double altitude, double speed_km_h, double heading_deg = 45) {
+  auto sim = fvss::test::make_simulation(fvss::test::shipped_vehicle("nasa_f16_s119.json"));
+  if (!sim) return nullptr;
+  InitialCondition ic;
+  ic.altitude = altitude;
+  ic.airspeed = speed_km_h / 3.6;
+  ic.heading = heading_deg * kDeg;
+  ic.trim = TrimMode::kLevel;
+  const auto reset = sim->reset(ic);
+  EXPECT_TRUE(reset.ok()) << reset.error();
+  return reset.ok() ? std::move(sim) : nullptr;
+}
+
+}  // namespace
+
+TEST(DaveMlVehicle, ATrimmedF16HoldsLevelFlightOnItsStabilityAugmentation) {
+  FVSS_SHARED_FILE_OR_SKIP(aero, "checkcases/models/F16_S119_source/F16_aero.dml");
+  auto sim = trimmed_f16(2000, 500);
+  ASSERT_TRUE(sim);
+  ASSERT_TRUE(sim->control_law_trim().has_value());
+  EXPECT_TRUE(sim->control_law_inputs().stability_augmentation);
+  const double start_altitude = sim->outputs().altitude, start_speed = sim->outputs().airspeed;
+  sim->advance(60);
+  const Outputs& o = sim->outputs();
+  ASSERT_FALSE(o.crashed) << o.crash_detail;
+  std::printf("F-16 trimmed at 2000 m, 500 km/h: after 60 s altitude %+.2f m, airspeed %+.3f m/s, roll %.3f deg\n",
+              o.altitude - start_altitude, o.airspeed - start_speed, o.euler.roll / kDeg);
+  EXPECT_NEAR(o.altitude, start_altitude, 5.0);
+  EXPECT_NEAR(o.euler.roll, 0.0, 0.5 * kDeg);
+  // The augmentation regulates about the law's design point, 287.8 KEAS (F16_README: "optimized
+  // for flight at 10,000 ft and 287 KEAS"), so from 245 KEAS it speeds up towards it.
+  constexpr double kDesignEas = 287.8 * 1852 / 3600;
+  EXPECT_GT(o.airspeed, start_speed);
+  EXPECT_LT(o.equivalent_airspeed, kDesignEas);
+}
+
+TEST(DaveMlVehicle, OurAutopilotFliesARouteThroughTheF16sOwnControlLaw) {
+  FVSS_SHARED_FILE_OR_SKIP(aero, "checkcases/models/F16_S119_source/F16_aero.dml");
+  auto sim = trimmed_f16(2000, 500, 0);
+  ASSERT_TRUE(sim);
+  // North 12 km, then east 12 km climbing 300 m: a 90-degree turn at the law's 30-degree bank.
+  sim->autopilot().follow_route({{12000, 0, 2000, 500 / 3.6}, {12000, 12000, 2300, 0}});
+  double highest_roll = 0;
+  for (int i = 0; i < 400 && !sim->autopilot().status().route_complete; ++i) {
+    sim->advance(0.5);
+    ASSERT_FALSE(sim->outputs().crashed) << sim->outputs().crash_detail;
+    highest_roll = std::max(highest_roll, std::abs(sim->outputs().euler.roll));
+  }
+  const Outputs& o = sim->outputs();
+  std::printf("F-16 route: complete at %.0f s, altitude %.1f m, course %.1f deg, highest bank %.1f deg\n", o.time,
+              o.altitude, o.course / kDeg, highest_roll / kDeg);
+  EXPECT_TRUE(sim->autopilot().status().route_complete);
+  EXPECT_TRUE(sim->control_law_inputs().autopilot);
+  EXPECT_NEAR(o.altitude, 2300, 40);
+  EXPECT_NEAR(std::remainder(o.course / kDeg - 90, 360), 0, 10);
+  EXPECT_LT(highest_roll, 31 * kDeg);  // F16_control.dml limits its bank command to 30 degrees
+  sim->autopilot().disengage();
+  sim->step();
+  EXPECT_FALSE(sim->control_law_inputs().autopilot);
+}
+
+namespace {
+
+std::string write_model(const std::filesystem::path& dir, const std::string& name, const std::string& body) {
+  std::ofstream(dir / name) << R"(<?xml version="1.0"?><DAVEfunc xmlns="http://daveml.org/2010/DAVEML"><fileHeader name="t"/>
+)" << body << "</DAVEfunc>\n";
+  return name;
+}
+
+std::string vehicle_error(const std::filesystem::path& dir, const std::string& daveml) {
+  const std::string json = R"({"format": "fvss-vehicle-1", "name": "t",
+    "mass": {"mass_kg": 1000, "inertia_kg_m2": {"xx": 1000, "yy": 2000, "zz": 2500}},
+    "daveml": )" + daveml + "}";
+  auto v = fvss::fdm_io::parse_vehicle(json, "t.json", dir);
+  return v.ok() ? "(accepted)" : v.error();
+}
+
+}  // namespace
+
+TEST(DaveMlVehicle, ModelsThatCannotBeWiredAreRefusedNamingTheModelAndVariable) {
+  const auto dir = fvss::test::scratch_dir("daveml_vehicle");
+  const std::string reference = R"(<variableDef name="referenceWingArea" varID="S" units="ft2" initialValue="300"><isOutput/></variableDef>
+<variableDef name="referenceWingSpan" varID="b" units="ft" initialValue="30"><isOutput/></variableDef>
+<variableDef name="referenceWingChord" varID="c" units="ft" initialValue="11"><isOutput/></variableDef>
+)";
+  write_model(dir, "good.dml", reference + R"(<variableDef name="angleOfAttack" varID="a" units="deg"><isInput/></variableDef>
+<variableDef name="aeroBodyForceCoefficient_Z" varID="cz" units="nd"><calculation><math><apply><times/><ci>a</ci><cn>-0.1</cn></apply></math></calculation><isOutput/></variableDef>)");
+  EXPECT_EQ(vehicle_error(dir, R"({"aerodynamics": "good.dml"})"), "(accepted)");
+  EXPECT_NE(vehicle_error(dir, R"({"aerodynamics": "missing.dml"})").find("daveml.aerodynamics"), std::string::npos);
+  write_model(dir, "unfed.dml", reference + R"(<variableDef name="tailHookAngle" varID="h" units="deg"><isInput/></variableDef>
+<variableDef name="aeroBodyForceCoefficient_Z" varID="cz" units="nd"><calculation><math><ci>h</ci></math></calculation><isOutput/></variableDef>)");
+  EXPECT_NE(vehicle_error(dir, R"({"aerodynamics": "unfed.dml"})").find("unfed.dml: 'tailHookAngle' (line 5): input is fed by nothing"),
+            std::string::npos);
+  // A constant of the vehicle file feeds it.
+  EXPECT_EQ(vehicle_error(dir, R"({"aerodynamics": "unfed.dml", "inputs": {"tailHookAngle": 2}})"), "(accepted)");
+  write_model(dir, "extra.dml", reference + R"(<variableDef name="angleOfAttack" varID="a" units="deg"><isInput/></variableDef>
+<variableDef name="buffetLevel" varID="z" units="nd"><calculation><math><ci>a</ci></math></calculation><isOutput/></variableDef>)");
+  EXPECT_NE(vehicle_error(dir, R"({"aerodynamics": "extra.dml"})").find("'buffetLevel' (line 6): the aerodynamics model's output is not connected"),
+            std::string::npos);
+  EXPECT_EQ(vehicle_error(dir, R"({"aerodynamics": "extra.dml", "unused_outputs": ["buffetLevel"]})"), "(accepted)");
+  write_model(dir, "units.dml", reference + R"(<variableDef name="angleOfAttack" varID="a" units="ft"><isInput/></variableDef>
+<variableDef name="aeroBodyForceCoefficient_Z" varID="cz" units="nd"><calculation><math><ci>a</ci></math></calculation><isOutput/></variableDef>)");
+  EXPECT_NE(vehicle_error(dir, R"({"aerodynamics": "units.dml"})").find("units 'ft' cannot take the flight model's angleOfAttack (rad)"),
+            std::string::npos);
+  EXPECT_NE(vehicle_error(dir, R"({})").find("names no model"), std::string::npos);
+}
