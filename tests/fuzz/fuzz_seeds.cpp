@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
   copy_json(fs::path(FVSS_SOURCE_DIR) / "data/routes/soak", out / "route-seeds");
   // DAVE-ML: a small model of every construct, and NASA's models when ../shared is there.
   fs::create_directories(out / "daveml-seeds");
-  write(out / "daveml-seeds/constructs.dml", std::string, R"(<?xml version="1.0"?>
+  write(out / "daveml-seeds/constructs.dml", std::string(R"(<?xml version="1.0"?>
 <DAVEfunc xmlns="http://daveml.org/2010/DAVEML"><fileHeader name="seed"/>
 <variableDef name="a" varID="a" units="deg" minValue="-30" maxValue="30"><isInput/></variableDef>
 <variableDef name="y" varID="y" units="nd"><isOutput/></variableDef>
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
 <function name="f"><independentVarRef varID="a" extrapolate="both"/><dependentVarRef varID="y"/>
 <functionDefn><griddedTableDef gtID="T"><breakpointRefs><bpRef bpID="B"/></breakpointRefs><dataTable>1 2 4</dataTable>
 </griddedTableDef></functionDefn></function></DAVEfunc>
-)");
+)"));
   const fs::path models = fs::path(FVSS_SOURCE_DIR) / "../shared/data/checkcases/models";
   std::error_code ec;
   for (const auto& e : fs::recursive_directory_iterator(models, ec))
