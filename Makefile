@@ -150,6 +150,7 @@ DEMO_CONFIG   ?= data/configs/shenyang.json
 DEMO_WORK     ?= out/db/work
 DEMO_DB       ?= out/db/shenyang
 DEMO_MODEL    ?= out/db/kitty_hawk_500.fvm
+DEMO_F16      ?= out/db/f16.fvm
 DEMO_OUT      ?= out/demo
 FVSS_DB       := $(BUILD)/bin/fvss-db
 FVSS_FLY      := $(BUILD)/bin/fvss-fly
@@ -162,12 +163,17 @@ demo: deps
 	$(MAKE) demo-database
 	$(MAKE) demo-fly
 
-demo-database: $(DEMO_DB)/manifest.json $(DEMO_MODEL)
+demo-database: $(DEMO_DB)/manifest.json $(DEMO_MODEL) $(DEMO_F16)
 
 # The aircraft the viewer draws: the parametric Kitty Hawk 500 with its moving parts.
 $(DEMO_MODEL): $(FVSS_DB)
 	@mkdir -p $(dir $@)
 	$(FVSS_DB) model --default-aircraft $@ --quiet
+
+# The F-16 of data/configs/shenyang_f16.json (its flight model is NASA's DAVE-ML F-16).
+$(DEMO_F16): $(FVSS_DB)
+	@mkdir -p $(dir $@)
+	$(FVSS_DB) model --parametric f16 $@ --quiet
 
 # ETOPO5 cropped to the region (with a margin) as ERDAS Imagine, then as a USGS DEM: the
 # paper's .img -> .dem step, each a real file of its format that the next step reads.

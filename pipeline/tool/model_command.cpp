@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pipeline/model/assimp_import.h"
+#include "pipeline/model/f16.h"
 #include "pipeline/model/kitty_hawk.h"
 #include "pipeline/model/model_file.h"
 #include "pipeline/model/model_optimiser.h"
@@ -20,6 +21,7 @@ struct ModelOptions {
   std::vector<std::string> files;  // IN OUT, or OUT with --default-aircraft
   std::string parts;
   bool default_aircraft = false;
+  std::string parametric;  // kitty_hawk_500 or f16: a generated aircraft instead of IN
   std::string forward, up;
   double scale = 0;
   int max_lods = 4;
@@ -32,7 +34,10 @@ int fail(const std::string& message) {
 }
 
 Result<SourceModel> source_model(const ModelOptions& options) {
-  if (options.default_aircraft) return make_kitty_hawk();
+  if (options.default_aircraft || options.parametric == "kitty_hawk_500") return make_kitty_hawk();
+  if (options.parametric == "f16") return make_f16();
+  if (!options.parametric.empty())
+    return Error{"--parametric '" + options.parametric + "' is not one of kitty_hawk_500, f16"};
   PartMap map;
   if (!options.parts.empty()) {
     auto read = read_part_map(options.parts);
@@ -49,9 +54,10 @@ Result<SourceModel> source_model(const ModelOptions& options) {
 }
 
 int run_model(const ModelOptions& options) {
-  const std::size_t expected = options.default_aircraft ? 1 : 2;
+  const bool generated = options.default_aircraft || !options.parametric.empty();
+  const std::size_t expected = generated ? 1 : 2;
   if (options.files.size() != expected)
-    return fail(options.default_aircraft ? "model --default-aircraft takes one argument, the output file"
+    return fail(generated ? "model --default-aircraft or --parametric takes one argument, the output file"
                                          : "model takes an input model and an output file (or --default-aircraft OUT)");
   if (options.max_lods < 1 || options.max_lods > 8) return fail("--max-lods must be 1..8");
   auto source = source_model(options);
@@ -84,6 +90,7 @@ void add_model_command(CLI::App& app, int& exit_code) {
   cmd->add_option("files", options->files, "IN OUT (or OUT with --default-aircraft)")->required();
   cmd->add_option("--parts", options->parts, "JSON map of the model's node names to its moving parts");
   cmd->add_flag("--default-aircraft", options->default_aircraft, "Write the parametric Kitty Hawk 500");
+  cmd->add_option("--parametric", options->parametric, "Write a generated aircraft: kitty_hawk_500 or f16");
   cmd->add_option("--forward", options->forward, "The source's forward axis (+x, -x, +y, ...; default +z as glTF)");
   cmd->add_option("--up", options->up, "The source's up axis (default +y as glTF)");
   cmd->add_option("--scale", options->scale, "Metres per source unit (default 1)");

@@ -43,6 +43,7 @@ Vector6 residual(Problem& p, const Vector3& z) {
   const StateVector x = state_vector_of(state_of(p, z), p.model.earth());
   StepInputs in;
   in.control_law = law_of(z);
+  in.wind_ned = p.target.wind_ned;
   in.gear_extension.assign(p.model.leg_count(), 1.0);
   in.terrain_height.assign(p.model.leg_count(), std::nan(""));  // in the air
   StateVector dx;

@@ -16,7 +16,7 @@ Result<flight::AppConfig> config_with(const flight::AppConfig& config, const std
                                       const nlohmann::json& route, const std::string& source) {
   nlohmann::json merged = nlohmann::json::parse(config_text, nullptr, false);
   if (merged.is_discarded()) return Error{config.source.filename().string() + ": not valid JSON"};
-  for (const char* section : {"initial", "autopilot"})
+  for (const char* section : {"initial", "autopilot", "aircraft"})
     if (route.contains(section)) merged[section] = route[section];
   auto parsed = flight::parse_app_config(merged.dump(), config.source.parent_path(), source);
   if (!parsed) return parsed.take_error();
@@ -58,7 +58,7 @@ Result<HeadlessRoute> parse_route(const flight::AppConfig& config, const std::st
     route.trajectory_csv = csv.is_absolute() ? csv : (route_path.parent_path() / csv).lexically_normal();
   }
   // The config's sections are checked by the config's parser below.
-  for (const char* section : {"initial", "autopilot"})
+  for (const char* section : {"initial", "autopilot", "aircraft"})
     if (r.has(section)) r.optional_object(section);
   r.finish();
   if (!sink->first && route.trajectory_csv && route.height_agl_m)

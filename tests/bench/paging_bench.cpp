@@ -141,13 +141,22 @@ int main() {
   config.database = database;
   std::map<std::string, measure::HeadlessRoute> routes;
   for (const auto& entry : fs::directory_iterator(source / "data/routes"))
-    if (entry.path().extension() == ".json")
-      routes.emplace(entry.path().filename().string(), measure::load_route(config, entry.path()).value());
+    if (entry.path().extension() == ".json") {
+      auto route = measure::load_route(config, entry.path());
+      if (!route) {
+        std::printf("paging_bench: %s not flown: %s\n", entry.path().filename().c_str(), route.error().c_str());
+        continue;
+      }
+      routes.emplace(entry.path().filename().string(), std::move(*route));
+    }
   std::printf("paging_bench: %zu routes over %s, deterministic (2 ms a tile + 100 MB/s), default budget %llu MiB\n",
               routes.size(), database.string().c_str(), static_cast<unsigned long long>(config.paging.budget_bytes >> 20));
   finest_tile_loads(database);
   routes_at_default_budget(routes);
   std::printf("\n");
   smallest_budget_at_floor(routes.at("fast_500kmh.json"), "fast_500kmh.json");
+  // The same waypoints flown by the F-16's flight model (its DAVE-ML models are in ../shared).
+  if (routes.count("fast_500kmh_f16.json"))
+    smallest_budget_at_floor(routes.at("fast_500kmh_f16.json"), "fast_500kmh_f16.json");
   return 0;
 }

@@ -34,6 +34,12 @@ TEST(ShippedRoutes, PredictiveIsNeverLaterThanReactive) {
   for (const auto& entry : fs::directory_iterator(fs::path(FVSS_SOURCE_DIR) / "data/routes")) {
     if (entry.path().extension() != ".json") continue;
     ++routes;
+    // The F-16 route flies NASA's DAVE-ML models, which are in ../shared.
+    if (entry.path().filename() == "fast_500kmh_f16.json" &&
+        !shared_file("checkcases/models/F16_S119_source/F16_aero.dml")) {
+      std::printf("fast_500kmh_f16.json: not flown: ../shared/data/checkcases (the F-16's models) is absent\n");
+      continue;
+    }
     const auto route = measure::load_route(config, entry.path());
     ASSERT_TRUE(route) << route.error();
     const auto predictive = fly(*route, paging::PagerPolicy::kPredictive);
@@ -60,7 +66,7 @@ TEST(ShippedRoutes, PredictiveIsNeverLaterThanReactive) {
                 static_cast<unsigned long long>(p.late_episodes), p.late_time_total_s,
                 static_cast<unsigned long long>(r.late_episodes), r.late_time_total_s);
   }
-  EXPECT_EQ(routes, 4);
+  EXPECT_EQ(routes, 5);
 }
 
 }  // namespace
