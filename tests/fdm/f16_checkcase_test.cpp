@@ -5,8 +5,8 @@
 // 335.2 KTAS), WGS-84 rotating Earth, J2 gravity, US 1976 atmosphere, still air; trimmed wings
 // level by pitch, throttle and stick (our trim_control_law). Case 11 flies 180 s with the
 // augmentation off; 13.1 and 13.2 engage the autopilot and at 5 s step the altitude command up
-// by 100 ft, or the airspeed command down by 5 KEAS. The heading channel is fed the lateral
-// deviation integrated from the ground track, as the reference set-up does.
+// by 100 ft, or the airspeed command down by 5 KEAS. The heading channel holds the 45-degree
+// course with no lateral deviation.
 //
 // Reference: sim_05 (NASA's simupy-flight), checked against sim_04 (another participant): the
 // tolerances are set from how closely the two agree, quoted with each.
@@ -76,11 +76,11 @@ Flight fly(const Vehicle& vehicle, const Case& c, double rate = 200) {
     run.samples.push_back(sim->outputs());
     for (int k = 0; k < per_sample && i < samples; ++k) {
       const Outputs& now = sim->outputs();
-      // The reference's step commands switch at 5 s; the lateral deviation is the integral of
-      // the ground speed across the commanded course (+ right of it).
+      // The reference's step commands switch at 5 s. Its lateral deviation input stays 0: the
+      // simupy-flight set-up's deviation integrator has no input connected (nesc_case11.py), and
+      // sim_04 agrees with it to 6e-4 deg of heading, so the cases fly with none.
       law.altitude_command = target.position.altitude + (now.time >= 5 - 1e-9 ? c.altitude_step_ft * kFoot : 0.0);
       law.airspeed_command = trimmed_eas + (now.time >= 5 - 1e-9 ? c.airspeed_step_kt * kKnot : 0.0);
-      law.lateral_deviation += sim->step_size() * now.ground_speed * std::sin(now.course - law.course_command);
       EXPECT_TRUE(sim->set_control_law_inputs(law).ok());
       sim->step();
     }
@@ -105,6 +105,9 @@ Worst compare(const Flight& run, const fvss::test::ReferenceCsv& ref) {
     w.altitude_ft = std::max(w.altitude_ft, std::abs(o.altitude / kFoot - ref["altitudeMsl_ft"][i]));
     w.pitch_deg = std::max(w.pitch_deg, std::abs(o.euler.pitch / kDeg - ref["eulerAngle_deg_Pitch"][i]));
     w.roll_deg = std::max(w.roll_deg, std::abs(o.euler.roll / kDeg - ref["eulerAngle_deg_Roll"][i]));
+    if (std::getenv("FVSS_F16_TRACE") && i % 10 == 0)
+      std::printf("t %5.1f roll %9.5f/%9.5f yaw %9.5f/%9.5f\n", 0.1 * i, o.euler.roll / kDeg, ref["eulerAngle_deg_Roll"][i],
+                  o.euler.yaw / kDeg, ref["eulerAngle_deg_Yaw"][i]);
     w.yaw_deg = std::max(w.yaw_deg, std::abs(std::remainder(o.euler.yaw / kDeg - ref["eulerAngle_deg_Yaw"][i], 360.0)));
     const double vn = ref["feVelocity_ft_s_X"][i], ve = ref["feVelocity_ft_s_Y"][i];
     w.speed_ft_s = std::max(w.speed_ft_s, std::abs(std::hypot(o.v_ned.x(), o.v_ned.y()) / kFoot - std::hypot(vn, ve)));
@@ -148,17 +151,18 @@ TEST(F16CheckCase, Atmos11TrimmedFlightHoldsFor180Seconds) {
 namespace {
 
 // The autopilot cases: sims 04 and 05 agree over 20 s to 0.25 ft, 0.145 deg of pitch (in the
-// pull-up), 0.25 ft/s of climb, 0.22 ft/s of ground speed, 1e-3 deg of roll and heading. We meet
-// the longitudinal spread (limits 1.5-2 times it); our roll and heading stay within 0.02 deg of
-// sim_05, twenty times the participants' spread (a weakness of the lateral set-up, said in the
-// issue), so their limit is 0.03 deg.
+// pull-up), 0.25 ft/s of climb, 0.22 ft/s of ground speed, 9e-4 deg of roll and 6e-4 of heading.
+// Most of the longitudinal spread is the first 5 s, before the step, where the participants
+// differ in how the autopilot takes over from the trim (sim_05 stays level, sim_04 dips 0.17 ft,
+// we rise 0.3 ft: the law's design pitch, 2.6538 deg, is not the trimmed 2.6389). We stay within
+// 1.5-2 times the spread longitudinally and within it laterally (8e-4 deg of roll, 2e-4 of heading).
 void expect_autopilot_case_close(const Worst& w) {
   EXPECT_LT(w.altitude_ft, 0.5);
   EXPECT_LT(w.pitch_deg, 0.25);
   EXPECT_LT(w.climb_ft_s, 0.4);
   EXPECT_LT(w.speed_ft_s, 0.3);
-  EXPECT_LT(w.roll_deg, 0.03);
-  EXPECT_LT(w.yaw_deg, 0.03);
+  EXPECT_LT(w.roll_deg, 2e-3);
+  EXPECT_LT(w.yaw_deg, 2e-3);
 }
 
 }  // namespace
