@@ -140,6 +140,53 @@ void BM_F16_DaveMl_Rk4_Wgs84_Autopilot(benchmark::State& state) {
 }
 BENCHMARK(BM_F16_DaveMl_Rk4_Wgs84_Autopilot);
 
+// The same F-16 on the flat Earth the viewer flies (as the Kitty Hawk's headline case), 500 km/h
+// at 2000 m on the law's autopilot.
+void BM_F16_DaveMl_Rk4_Flat_Autopilot(benchmark::State& state) {
+  if (!std::filesystem::exists(std::string(FVSS_SHARED_DATA_DIR) + "/checkcases/models/F16_S119_source/F16_aero.dml"))
+    return state.SkipWithError("../shared/data/checkcases is absent");
+  const Vehicle v = vehicle("nasa_f16_s119.json");
+  auto sim = make(v, SimulationOptions{});
+  InitialCondition ic;
+  ic.altitude = 2000;
+  ic.airspeed = 500 / 3.6;
+  ic.trim = TrimMode::kLevel;
+  if (auto r = sim->reset(ic); !r) return state.SkipWithError(r.error().c_str());
+  sim->autopilot().hold_altitude(2100);
+  sim->autopilot().hold_airspeed(ic.airspeed);
+  sim->autopilot().hold_heading(0.5);
+  run(state, *sim, sim->save());
+}
+BENCHMARK(BM_F16_DaveMl_Rk4_Flat_Autopilot);
+
+// Interpretation overhead: NASA's damped brick (Atmos_03) from brick_aero.dml, and the same
+// brick written by hand in our parametric aerodynamics (the test checks both fly the same to
+// 1e-10 rad/s). The difference per step is what the DAVE-ML plan and its wiring cost.
+void brick(benchmark::State& state, bool from_daveml) {
+  if (!std::filesystem::exists(std::string(FVSS_SHARED_DATA_DIR) + "/checkcases/models/brick_aero.dml"))
+    return state.SkipWithError("../shared/data/checkcases is absent");
+  Vehicle v = vehicle(from_daveml ? "nasa_tumbling_brick_damped.json" : "nasa_tumbling_brick.json");
+  if (!from_daveml) {
+    constexpr double ft = 0.3048;
+    v.aero.present = true;
+    v.aero.reference = {0.22222 * ft * ft, 0.33333 * ft, 0.66667 * ft, Eigen::Vector3d::Zero()};
+    v.aero.roll.p = v.aero.pitch.q = v.aero.yaw.r = -1.0;
+    v.aero.min_airspeed = 0.5 * ft;
+  }
+  SimulationOptions o;
+  o.earth = EarthModel::kWgs84;
+  auto sim = make(v, o);
+  InitialState s;
+  s.position.altitude = 9144;
+  s.omega_body = {0.1745, 0.3491, 0.5236};
+  if (auto r = sim->reset(s); !r) return state.SkipWithError(r.error().c_str());
+  run(state, *sim, sim->save(), 120 * 30);
+}
+void BM_Brick_Damped_DaveMl_Rk4_Wgs84(benchmark::State& state) { brick(state, true); }
+void BM_Brick_Damped_ByHand_Rk4_Wgs84(benchmark::State& state) { brick(state, false); }
+BENCHMARK(BM_Brick_Damped_DaveMl_Rk4_Wgs84);
+BENCHMARK(BM_Brick_Damped_ByHand_Rk4_Wgs84);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -9,7 +9,7 @@
 namespace fvss::fdm::daveml {
 
 enum class Model::Code : std::uint8_t {
-  kConst, kLoad, kStore, kLookup, kSelect, kLimit,
+  kCopy, kLookup, kSelect, kLimit,
   kNeg, kAdd, kSub, kMul, kDiv, kPow, kAbs, kSqrt, kExp, kLn, kLog10, kFloor, kCeil,
   kSin, kCos, kTan, kAsin, kAcos, kAtan, kAtan2, kMin, kMax, kQuotient, kRem,
   kLt, kGt, kLeq, kGeq, kEq, kNeq, kAnd, kOr, kNot, kXor,
@@ -57,10 +57,10 @@ const char* op_name(Op op) {
 namespace {
 
 using Code = Model::Code;
-constexpr int kMaxStack = 256;
 constexpr int kMaxAxes = 8;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kMaxTemporaries = 1024;  // intermediate results of one calculation
 
 // How many operands an operator takes: exact (min == max) or at least min (max < 0: any).
 struct Arity {
@@ -142,6 +142,7 @@ class Compiler {
   }
 
   std::vector<Model::Instruction> code;
+  std::vector<double> constants;
   std::vector<Model::Lookup> lookups;
   std::vector<Model::Axis> axes;
   std::vector<double> breakpoint_values, table_values;
@@ -322,58 +323,61 @@ class Compiler {
     return Ok{};
   }
 
-  void emit(Code c, int slot = 0, double value = 0, int depth_change = 0) {
-    code.push_back({c, slot, value});
-    depth_ += depth_change;
-    max_depth = std::max(max_depth, depth_);
+  // Slots: variables [0, n), temporaries [n, n + kMaxTemporaries), then constants. A node at
+  // depth d writes temporary d; its operands use deeper ones, so nothing live is overwritten.
+  int temporary(int depth) {
+    max_depth = std::max(max_depth, depth + 1);
+    return static_cast<int>(vars_.size()) + std::min(depth, kMaxTemporaries - 1);
+  }
+  int constant(double value) {
+    for (std::size_t i = 0; i < constants.size(); ++i)
+      if (constants[i] == value && std::signbit(constants[i]) == std::signbit(value))
+        return static_cast<int>(vars_.size()) + kMaxTemporaries + static_cast<int>(i);
+    constants.push_back(value);
+    return static_cast<int>(vars_.size()) + kMaxTemporaries + static_cast<int>(constants.size() - 1);
+  }
+  void emit(Code c, int dst, int a = 0, int b = 0) { code.push_back({c, dst, a, b}); }
+
+  // The slot holding e's value: a variable's or constant's own, or a temporary at `depth`.
+  int value_of(const Expr& e, int depth) {
+    if (e.kind == Expr::Kind::kNumber) return constant(e.number);
+    if (e.kind == Expr::Kind::kVariable) return slot_[e.variable];
+    const int dst = temporary(depth);
+    compute_into(e, dst, depth);
+    return dst;
   }
 
-  // A binary operator whose right operand was just pushed by a load or a constant takes it
-  // directly instead: one instruction less, and no stack traffic.
-  void emit_binary(Code c) {
-    Model::Instruction& last = code.back();
-    if (last.code == Code::kLoad || last.code == Code::kConst) {
-      last.operand = last.code == Code::kLoad ? Model::Operand::kSlot : Model::Operand::kConstant;
-      last.code = c;
-      depth_ -= 1;
-      return;
-    }
-    emit(c, 0, 0, -1);
-  }
-
-  void emit_expr(const Expr& e) {
+  // Writes e's value into `dst` (a temporary at `depth`, or the variable a calculation defines).
+  void compute_into(const Expr& e, int dst, int depth) {
     switch (e.kind) {
-      case Expr::Kind::kNumber: emit(Code::kConst, 0, e.number, +1); return;  // NOLINT
-      case Expr::Kind::kVariable: emit(Code::kLoad, slot_[e.variable], 0, +1); return;
+      case Expr::Kind::kNumber:
+      case Expr::Kind::kVariable: emit(Code::kCopy, dst, value_of(e, depth + 1)); return;
       case Expr::Kind::kPiecewise: {
         const std::size_t pieces = (e.args.size() - (e.has_otherwise ? 1 : 0)) / 2;
-        if (e.has_otherwise) emit_expr(e.args.back());
-        else emit(Code::kConst, 0, 0.0, +1);  // no piece true and no otherwise: 0
+        if (e.has_otherwise) compute_into(e.args.back(), dst, depth + 1);
+        else emit(Code::kCopy, dst, constant(0.0));  // no piece true and no otherwise: 0
         for (std::size_t p = pieces; p-- > 0;) {
-          emit_expr(e.args[2 * p]);
-          emit_expr(e.args[2 * p + 1]);
-          emit(Code::kSelect, 0, 0, -2);
+          const int value = value_of(e.args[2 * p], depth + 1);
+          const int condition = value_of(e.args[2 * p + 1], depth + 2);
+          emit(Code::kSelect, dst, value, condition);
         }
         return;
       }
       case Expr::Kind::kApply: break;
     }
     const Code c = code_of(e.op);
-    emit_expr(e.args[0]);
     if (e.args.size() == 1) {
-      if (e.op == Op::kMinus) emit(Code::kNeg);
-      else if (arity_of(e.op).max == 1) emit(c);
-      // a one-operand plus, times, min, max, and, or is its operand
-      else if (e.op == Op::kAnd || e.op == Op::kOr || e.op == Op::kXor) {
-        emit(Code::kConst, 0, 0.0, +1);
-        emit(Code::kNeq, 0, 0, -1);
-      }
+      const int a = value_of(e.args[0], depth + 1);
+      if (e.op == Op::kMinus) emit(Code::kNeg, dst, a);
+      else if (arity_of(e.op).max == 1) emit(c, dst, a);
+      else if (e.op == Op::kAnd || e.op == Op::kOr || e.op == Op::kXor) emit(Code::kNeq, dst, a, constant(0.0));
+      else emit(Code::kCopy, dst, a);  // a one-operand plus, times, min or max is its operand
       return;
     }
-    for (std::size_t i = 1; i < e.args.size(); ++i) {
-      emit_expr(e.args[i]);
-      emit_binary(c);
-    }
+    const int first = value_of(e.args[0], depth + 1);
+    const int second = value_of(e.args[1], depth + 2);
+    emit(c, dst, first, second);
+    for (std::size_t i = 2; i < e.args.size(); ++i) emit(c, dst, dst, value_of(e.args[i], depth + 1));
   }
 
   bool limited(int slot) const { return vars_[slot].min > -kInf || vars_[slot].max < kInf; }
@@ -381,7 +385,7 @@ class Compiler {
   Status sort(Model&) {
     // Inputs and constants with limits are limited before anything reads them.
     for (int v = 0; v < static_cast<int>(vars_.size()); ++v)
-      if (!vars_[v].computed && limited(v)) emit(Code::kLimit, v);
+      if (!vars_[v].computed && limited(v)) emit(Code::kLimit, v);  // NOLINT
     std::vector<int> state(vars_.size(), 0);  // 0 new, 1 on the path, 2 done
     for (int root = 0; root < static_cast<int>(vars_.size()); ++root) {
       if (state[root] != 0) continue;
@@ -403,16 +407,15 @@ class Compiler {
         }
         state[v] = 2;
         if (nodes_[v].calculation) {
-          emit_expr(*nodes_[v].calculation);
-          emit(Code::kStore, v, 0, -1);
+          compute_into(*nodes_[v].calculation, v, 0);
         } else if (nodes_[v].function >= 0) {
-          emit(Code::kLookup, lookup_of_function(nodes_[v].function));
+          emit(Code::kLookup, v, lookup_of_function(nodes_[v].function));
         }
         if (vars_[v].computed && limited(v)) emit(Code::kLimit, v);
         path.pop_back();
       }
     }
-    if (max_depth > kMaxStack) return Error{s_.file + ": a calculation nests deeper than 256 operands"};
+    if (max_depth >= kMaxTemporaries) return Error{s_.file + ": a calculation nests deeper than 1000 operands"};
     return Ok{};
   }
 
@@ -449,7 +452,6 @@ class Compiler {
   std::unordered_map<std::string, const GriddedTable*> gridded_;
   std::unordered_map<std::string, const UngriddedTable*> ungridded_;
   std::vector<Node> nodes_;
-  int depth_ = 0;
 };
 
 bool truth(double v) { return v != 0.0; }
@@ -468,7 +470,8 @@ Result<Model> Model::compile(const ModelSource& source) {
   m.axes_ = std::move(c.axes);
   m.breakpoints_ = std::move(c.breakpoint_values);
   m.table_values_ = std::move(c.table_values);
-  m.stack_depth_ = c.max_depth;
+  m.constants_ = std::move(c.constants);
+  m.temporaries_ = kMaxTemporaries;
   for (int i = 0; i < m.size(); ++i) {
     if (m.variables_[i].is_input) m.inputs_.push_back(i);
     if (m.variables_[i].is_output) m.outputs_.push_back(i);
@@ -486,8 +489,9 @@ std::optional<int> Model::find(std::string_view name_or_id) const {
 }
 
 void Model::reset() {
-  values_.resize(variables_.size());
+  values_.assign(variables_.size() + static_cast<std::size_t>(temporaries_), 0.0);
   for (std::size_t i = 0; i < variables_.size(); ++i) values_[i] = variables_[i].initial;
+  values_.insert(values_.end(), constants_.begin(), constants_.end());
 }
 
 double Model::lookup(Lookup& l) {
@@ -553,70 +557,49 @@ double Model::lookup(Lookup& l) {
 }
 
 void Model::evaluate() {
-  double stack[kMaxStack];
-  int top = -1;
   double* v = values_.data();
   for (const Instruction& in : code_) {
+    const double a = v[in.a];
+    double& out = v[in.dst];
     switch (in.code) {
-      case Code::kConst: stack[++top] = in.value; break;
-      case Code::kLoad: stack[++top] = v[in.slot]; break;
-      case Code::kStore: v[in.slot] = stack[top--]; break;
-      case Code::kLookup: {
-        Lookup& l = lookups_[in.slot];
-        v[l.output] = lookup(l);
-        break;
-      }
-      case Code::kLimit: {
-        const Variable& var = variables_[in.slot];
-        v[in.slot] = std::clamp(v[in.slot], var.min, var.max);
-        break;
-      }
-      case Code::kSelect: {
-        const double c = stack[top--], a = stack[top--];
-        if (truth(c)) stack[top] = a;
-        break;
-      }
-      case Code::kNeg: stack[top] = -stack[top]; break;
-      case Code::kAbs: stack[top] = std::abs(stack[top]); break;
-      case Code::kSqrt: stack[top] = std::sqrt(stack[top]); break;
-      case Code::kExp: stack[top] = std::exp(stack[top]); break;
-      case Code::kLn: stack[top] = std::log(stack[top]); break;
-      case Code::kLog10: stack[top] = std::log10(stack[top]); break;
-      case Code::kFloor: stack[top] = std::floor(stack[top]); break;
-      case Code::kCeil: stack[top] = std::ceil(stack[top]); break;
-      case Code::kSin: stack[top] = std::sin(stack[top]); break;
-      case Code::kCos: stack[top] = std::cos(stack[top]); break;
-      case Code::kTan: stack[top] = std::tan(stack[top]); break;
-      case Code::kAsin: stack[top] = std::asin(stack[top]); break;
-      case Code::kAcos: stack[top] = std::acos(stack[top]); break;
-      case Code::kAtan: stack[top] = std::atan(stack[top]); break;
-      case Code::kNot: stack[top] = truth(stack[top]) ? 0.0 : 1.0; break;
-      default: {
-        const double b = in.operand == Operand::kStack ? stack[top--] : in.operand == Operand::kSlot ? v[in.slot] : in.value;
-        double& a = stack[top];
-        switch (in.code) {
-          case Code::kAdd: a += b; break;
-          case Code::kSub: a -= b; break;
-          case Code::kMul: a *= b; break;
-          case Code::kDiv: a /= b; break;
-          case Code::kPow: a = std::pow(a, b); break;
-          case Code::kAtan2: a = std::atan2(a, b); break;
-          case Code::kMin: a = std::min(a, b); break;
-          case Code::kMax: a = std::max(a, b); break;
-          case Code::kQuotient: a = std::trunc(a / b); break;
-          case Code::kRem: a = std::fmod(a, b); break;
-          case Code::kLt: a = a < b ? 1.0 : 0.0; break;
-          case Code::kGt: a = a > b ? 1.0 : 0.0; break;
-          case Code::kLeq: a = a <= b ? 1.0 : 0.0; break;
-          case Code::kGeq: a = a >= b ? 1.0 : 0.0; break;
-          case Code::kEq: a = a == b ? 1.0 : 0.0; break;
-          case Code::kNeq: a = a != b ? 1.0 : 0.0; break;
-          case Code::kAnd: a = truth(a) && truth(b) ? 1.0 : 0.0; break;
-          case Code::kOr: a = truth(a) || truth(b) ? 1.0 : 0.0; break;
-          case Code::kXor: a = truth(a) != truth(b) ? 1.0 : 0.0; break;
-          default: break;
-        }
-      }
+      case Code::kCopy: out = a; break;
+      case Code::kLookup: out = lookup(lookups_[in.a]); break;
+      case Code::kSelect: if (truth(v[in.b])) out = a; break;
+      case Code::kLimit: out = std::clamp(out, variables_[in.dst].min, variables_[in.dst].max); break;
+      case Code::kNeg: out = -a; break;
+      case Code::kAbs: out = std::abs(a); break;
+      case Code::kSqrt: out = std::sqrt(a); break;
+      case Code::kExp: out = std::exp(a); break;
+      case Code::kLn: out = std::log(a); break;
+      case Code::kLog10: out = std::log10(a); break;
+      case Code::kFloor: out = std::floor(a); break;
+      case Code::kCeil: out = std::ceil(a); break;
+      case Code::kSin: out = std::sin(a); break;
+      case Code::kCos: out = std::cos(a); break;
+      case Code::kTan: out = std::tan(a); break;
+      case Code::kAsin: out = std::asin(a); break;
+      case Code::kAcos: out = std::acos(a); break;
+      case Code::kAtan: out = std::atan(a); break;
+      case Code::kNot: out = truth(a) ? 0.0 : 1.0; break;
+      case Code::kAdd: out = a + v[in.b]; break;
+      case Code::kSub: out = a - v[in.b]; break;
+      case Code::kMul: out = a * v[in.b]; break;
+      case Code::kDiv: out = a / v[in.b]; break;
+      case Code::kPow: out = std::pow(a, v[in.b]); break;
+      case Code::kAtan2: out = std::atan2(a, v[in.b]); break;
+      case Code::kMin: out = std::min(a, v[in.b]); break;
+      case Code::kMax: out = std::max(a, v[in.b]); break;
+      case Code::kQuotient: out = std::trunc(a / v[in.b]); break;
+      case Code::kRem: out = std::fmod(a, v[in.b]); break;
+      case Code::kLt: out = a < v[in.b] ? 1.0 : 0.0; break;
+      case Code::kGt: out = a > v[in.b] ? 1.0 : 0.0; break;
+      case Code::kLeq: out = a <= v[in.b] ? 1.0 : 0.0; break;
+      case Code::kGeq: out = a >= v[in.b] ? 1.0 : 0.0; break;
+      case Code::kEq: out = a == v[in.b] ? 1.0 : 0.0; break;
+      case Code::kNeq: out = a != v[in.b] ? 1.0 : 0.0; break;
+      case Code::kAnd: out = truth(a) && truth(v[in.b]) ? 1.0 : 0.0; break;
+      case Code::kOr: out = truth(a) || truth(v[in.b]) ? 1.0 : 0.0; break;
+      case Code::kXor: out = truth(a) != truth(v[in.b]) ? 1.0 : 0.0; break;
     }
   }
 }

@@ -1,7 +1,9 @@
-// A DAVE-ML model compiled once into a flat evaluation plan: every variable is a slot of one
-// array of doubles, and the calculations and table look-ups run, in dependency order, as one
-// stream of stack-machine instructions. Evaluating it does no XML, string or map look-up and
-// never allocates, so a flight model can call it four times a step.
+// A DAVE-ML model compiled once into a flat evaluation plan: every variable, intermediate result
+// and constant is a slot of one array of doubles, and the calculations and table look-ups run,
+// in dependency order, as one stream of three-address instructions (slot = slot op slot).
+// Evaluating it does no XML, string or map look-up and never allocates, so a flight model can
+// call it four times a step. Variables that are neither inputs nor computed are constants of the
+// plan: set() is for inputs.
 //
 //   auto model = daveml::Model::compile(source);        // errors name the variable and line
 //   const int alpha = *model->find("angleOfAttack");    // S-119 name or varID
@@ -41,7 +43,7 @@ class Model {
   static Result<Model> compile(const ModelSource& source);
 
   const std::string& file() const { return file_; }
-  int size() const { return static_cast<int>(variables_.size()); }
+  int size() const { return static_cast<int>(variables_.size()); }  // variables; slots beyond are the plan's
   const Variable& variable(int slot) const { return variables_[slot]; }
   // By S-119 name first, then by varID.
   std::optional<int> find(std::string_view name_or_id) const;
@@ -60,14 +62,11 @@ class Model {
 
   // Implementation types, public so the compiler (model.cpp) can build them.
   enum class Code : std::uint8_t;
-  // A binary operator's right operand comes from the stack, or (fused, so a load does not cost
-  // a dispatch of its own) straight from a slot or a constant.
-  enum class Operand : std::uint8_t { kStack, kSlot, kConstant };
+  // values_[dst] = values_[a] op values_[b] (a alone for unary operators; for kLookup, `a` is
+  // the look-up's index; for kSelect, dst = a when values_[b] is true).
   struct Instruction {
     Code code;
-    int slot;      // variable, or look-up index
-    double value;  // constant
-    Operand operand = Operand::kStack;
+    int dst = 0, a = 0, b = 0;
   };
   struct Axis {
     int input = 0;            // slot of the independent variable
@@ -97,7 +96,8 @@ class Model {
   std::vector<Axis> axes_;
   std::vector<double> breakpoints_;
   std::vector<double> table_values_;
-  int stack_depth_ = 0;
+  std::vector<double> constants_;  // slots [size() + temporaries_, ...)
+  int temporaries_ = 0;
 };
 
 }  // namespace fvss::fdm::daveml
