@@ -3,7 +3,9 @@
 // against the terrain callback every step, steady wind and light Dryden turbulence. The
 // counters give steps/s and the real-time factor at 120 Hz; Google Benchmark's repetitions
 // give the median. Others: the autopilot flying a route, a take-off roll (all three wheels in
-// contact), and NASA's sphere on the rotating WGS-84 Earth.
+// contact), NASA's sphere on the rotating WGS-84 Earth, NASA's F-16 from its DAVE-ML models
+// (control law, aerodynamics and engine evaluated at every RK4 stage) on either Earth, and the
+// damped brick from DAVE-ML against the same brick written by hand (the interpretation's cost).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>

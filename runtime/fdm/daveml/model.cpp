@@ -145,6 +145,7 @@ class Compiler {
   std::vector<double> constants;
   std::vector<Model::Lookup> lookups;
   std::vector<Model::Axis> axes;
+  std::vector<Model::AxisUse> axis_uses;
   std::vector<double> breakpoint_values, table_values;
   int max_depth = 0;
 
@@ -222,12 +223,22 @@ class Compiler {
     a.min = in.min.value_or(-kInf);
     a.max = in.max.value_or(kInf);
     if (a.min > a.max) return Error{at(s_, in.line) + "min is above max for '" + in.variable + "'"};
-    a.extrapolate = in.extrapolate;
+    a.below = in.extrapolate == Extrapolate::kMin || in.extrapolate == Extrapolate::kBoth;
+    a.above = in.extrapolate == Extrapolate::kMax || in.extrapolate == Extrapolate::kBoth;
     a.interpolation = in.interpolation;
-    a.first = static_cast<int>(breakpoint_values.size());
     a.count = static_cast<int>(bp.size());
-    a.stride = stride;
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      const Model::Axis& b = axes[k];
+      if (b.input == a.input && b.min == a.min && b.max == a.max && b.below == a.below && b.above == a.above &&
+          b.interpolation == a.interpolation && b.count == a.count &&
+          std::equal(bp.begin(), bp.end(), breakpoint_values.begin() + b.first)) {
+        axis_uses.push_back({static_cast<int>(k), stride});
+        return Ok{};
+      }
+    }
+    a.first = static_cast<int>(breakpoint_values.size());
     breakpoint_values.insert(breakpoint_values.end(), bp.begin(), bp.end());
+    axis_uses.push_back({static_cast<int>(axes.size()), stride});
     axes.push_back(a);
     return Ok{};
   }
@@ -235,7 +246,7 @@ class Compiler {
   Status lookup(const FunctionDef& fn, int output) {
     Model::Lookup l;
     l.output = output;
-    l.first_axis = static_cast<int>(axes.size());
+    l.first_axis = static_cast<int>(axis_uses.size());
     l.axes = static_cast<int>(fn.inputs.size());
     l.first_value = static_cast<int>(table_values.size());
     const std::string where = at(s_, fn.line) + "function '" + fn.name + "': ";
@@ -375,6 +386,11 @@ class Compiler {
       return;
     }
     const int first = value_of(e.args[0], depth + 1);
+    // x^2, as the F-16's beta^2, is a product: pow costs ten times more.
+    if (e.op == Op::kPower && e.args[1].kind == Expr::Kind::kNumber && e.args[1].number == 2) {
+      emit(Code::kMul, dst, first, first);
+      return;
+    }
     const int second = value_of(e.args[1], depth + 2);
     emit(c, dst, first, second);
     for (std::size_t i = 2; i < e.args.size(); ++i) emit(c, dst, dst, value_of(e.args[i], depth + 1));
@@ -468,6 +484,7 @@ Result<Model> Model::compile(const ModelSource& source) {
   m.code_ = std::move(c.code);
   m.lookups_ = std::move(c.lookups);
   m.axes_ = std::move(c.axes);
+  m.axis_uses_ = std::move(c.axis_uses);
   m.breakpoints_ = std::move(c.breakpoint_values);
   m.table_values_ = std::move(c.table_values);
   m.constants_ = std::move(c.constants);
@@ -497,40 +514,44 @@ void Model::reset() {
 double Model::lookup(Lookup& l) {
   int base = l.first_value;
   double fraction[kMaxAxes];
+  const AxisUse* uses = axis_uses_.data() + l.first_axis;
   for (int k = 0; k < l.axes; ++k) {
-    Axis& a = axes_[l.first_axis + k];
-    const double* bp = breakpoints_.data() + a.first;
-    double x = std::clamp(values_[a.input], a.min, a.max);
-    if (a.count == 1) {
-      fraction[k] = 0;
-      continue;
+    Axis& a = axes_[uses[k].axis];
+    if (a.epoch != epoch_) {
+      a.epoch = epoch_;
+      a.fraction = 0;
+      if (a.count > 1) {
+        const double* bp = breakpoints_.data() + a.first;
+        const double x = std::clamp(values_[a.input], a.min, a.max);
+        int i = std::clamp(a.cursor, 0, a.count - 2);
+        while (i > 0 && x < bp[i]) --i;
+        while (i < a.count - 2 && x >= bp[i + 1]) ++i;
+        a.cursor = i;
+        double f = (x - bp[i]) / (bp[i + 1] - bp[i]);
+        if (f < 0 && !a.below) f = 0;
+        if (f > 1 && !a.above) f = 1;
+        switch (a.interpolation) {
+          case Interpolation::kLinear: break;
+          case Interpolation::kFloor: f = f >= 1 ? 1.0 : 0.0; break;
+          case Interpolation::kCeiling: f = f <= 0 ? 0.0 : 1.0; break;
+          case Interpolation::kDiscrete: f = f < 0.5 ? 0.0 : 1.0; break;
+        }
+        if (!(f == f)) f = 0;  // a NaN input looks up the first point rather than poisoning the model
+        a.fraction = f;
+      } else {
+        a.cursor = 0;
+      }
     }
-    int i = std::clamp(a.cursor, 0, a.count - 2);
-    while (i > 0 && x < bp[i]) --i;
-    while (i < a.count - 2 && x >= bp[i + 1]) ++i;
-    a.cursor = i;
-    double f = (x - bp[i]) / (bp[i + 1] - bp[i]);
-    const bool below_ok = a.extrapolate == Extrapolate::kMin || a.extrapolate == Extrapolate::kBoth;
-    const bool above_ok = a.extrapolate == Extrapolate::kMax || a.extrapolate == Extrapolate::kBoth;
-    if (f < 0 && !below_ok) f = 0;
-    if (f > 1 && !above_ok) f = 1;
-    switch (a.interpolation) {
-      case Interpolation::kLinear: break;
-      case Interpolation::kFloor: f = f >= 1 ? 1.0 : 0.0; break;
-      case Interpolation::kCeiling: f = f <= 0 ? 0.0 : 1.0; break;
-      case Interpolation::kDiscrete: f = f < 0.5 ? 0.0 : 1.0; break;
-    }
-    if (!(f == f)) f = 0;  // a NaN input looks up the first point rather than poisoning the model
-    fraction[k] = f;
-    base += i * a.stride;
+    fraction[k] = a.fraction;
+    base += a.cursor * uses[k].stride;
   }
   const double* t = table_values_.data() + base;
   if (l.axes == 1) {
-    const Axis& a = axes_[l.first_axis];
-    return a.count == 1 ? t[0] : t[0] + fraction[0] * (t[a.stride] - t[0]);
+    const Axis& a = axes_[uses[0].axis];
+    return a.count == 1 ? t[0] : t[0] + fraction[0] * (t[uses[0].stride] - t[0]);
   }
-  if (l.axes == 2 && axes_[l.first_axis].count > 1 && axes_[l.first_axis + 1].count > 1) {
-    const int s0 = axes_[l.first_axis].stride, s1 = axes_[l.first_axis + 1].stride;
+  if (l.axes == 2 && axes_[uses[0].axis].count > 1 && axes_[uses[1].axis].count > 1) {
+    const int s0 = uses[0].stride, s1 = uses[1].stride;
     const double low = t[0] + fraction[1] * (t[s1] - t[0]);
     const double high = t[s0] + fraction[1] * (t[s0 + s1] - t[s0]);
     return low + fraction[0] * (high - low);
@@ -542,11 +563,11 @@ double Model::lookup(Lookup& l) {
     double w = 1;
     int offset = base;
     for (int k = 0; k < l.axes; ++k) {
-      const Axis& a = axes_[l.first_axis + k];
+      const Axis& a = axes_[uses[k].axis];
       if (c & (1 << k)) {
         if (a.count == 1) { w = 0; break; }
         w *= fraction[k];
-        offset += a.stride;
+        offset += uses[k].stride;
       } else {
         w *= 1 - fraction[k];
       }
@@ -557,6 +578,7 @@ double Model::lookup(Lookup& l) {
 }
 
 void Model::evaluate() {
+  ++epoch_;  // every shared axis is found afresh, once
   double* v = values_.data();
   for (const Instruction& in : code_) {
     const double a = v[in.a];

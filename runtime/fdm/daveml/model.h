@@ -68,19 +68,27 @@ class Model {
     Code code;
     int dst = 0, a = 0, b = 0;
   };
+  // One independent variable on one breakpoint set with its rules: shared by every table that
+  // looks it up the same way (the F-16's tables mostly share alpha), so its interval and
+  // fraction are found once per evaluation.
   struct Axis {
     int input = 0;            // slot of the independent variable
     double min = 0, max = 0;  // limits applied first (+-inf when none)
-    Extrapolate extrapolate = Extrapolate::kNeither;
     Interpolation interpolation = Interpolation::kLinear;
     int first = 0, count = 0;  // breakpoints_[first, first + count)
-    int stride = 1;            // in the table's values
-    int cursor = 0;            // the last interval used
+    bool below = false, above = false;  // extrapolation allowed beyond the first / last breakpoint
+    int cursor = 0;            // the interval found, kept between evaluations as the start of the search
+    double fraction = 0;
+    unsigned epoch = 0;        // the evaluation `cursor` and `fraction` belong to
+  };
+  struct AxisUse {
+    int axis = 0;
+    int stride = 1;  // in the table's values
   };
   struct Lookup {
     int output = 0;
     int first_value = 0;  // table_values_ offset
-    int first_axis = 0, axes = 0;
+    int first_axis = 0, axes = 0;  // axis_uses_[first_axis, first_axis + axes)
     bool ungridded = false;  // 1-D scattered points sorted into breakpoints at compile time
   };
 
@@ -94,6 +102,8 @@ class Model {
   std::vector<Instruction> code_;
   std::vector<Lookup> lookups_;
   std::vector<Axis> axes_;
+  std::vector<AxisUse> axis_uses_;
+  unsigned epoch_ = 0;
   std::vector<double> breakpoints_;
   std::vector<double> table_values_;
   std::vector<double> constants_;  // slots [size() + temporaries_, ...)
