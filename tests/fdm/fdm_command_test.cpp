@@ -105,3 +105,31 @@ TEST(FdmCommand, MistakesAreOneLineAndWriteNothing) {
     EXPECT_FALSE(std::filesystem::exists(csv)) << r.err;
   }
 }
+
+// A DAVE-ML vehicle from the command line: NASA's F-16 trimmed through its control law's trimmed
+// positions at case 11's condition (10,013 ft, 565.7 ft/s, heading 45 deg over Kill Devil Hills)
+// on the rotating Earth, flown 20 s on its stability augmentation, written in NASA's columns.
+TEST(FdmCommand, ADaveMlF16TrimsAndFliesFromTheCommandLine) {
+  FVSS_SHARED_FILE_OR_SKIP(aero, "checkcases/models/F16_S119_source/F16_aero.dml");
+  const auto dir = fvss::test::scratch_dir("fdm_f16");
+  const auto csv = dir / "f16.csv";
+  const auto r = run_process(FVSS_FLY_EXE, {"fdm", "--vehicle", kData + "aircraft/nasa_f16_s119.json", "--trim",
+                                            "620.6,3052.0", "--heading", "45", "--earth", "wgs84", "--origin",
+                                            "36.01916667,-75.67444444", "--duration", "20", "--rate", "200",
+                                            "--sample", "0.1", "--csv", csv.string(), "--csv-style", "nasa"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("trim (DAVE-ML control law): alpha 2.6"), std::string::npos) << r.out;
+  const auto table = fvss::test::read_reference_csv(csv);
+  ASSERT_EQ(table.rows, 201u);
+  EXPECT_NEAR(table["altitudeMsl_ft"].front(), 10013.1, 0.1);
+  EXPECT_NEAR(table["altitudeMsl_ft"].back(), table["altitudeMsl_ft"].front(), 3.0);
+  EXPECT_NEAR(table["eulerAngle_deg_Roll"].back(), 0.0, 0.5);
+  // A turn is not a trim this control law's positions can hold: one line, no file.
+  const auto csv2 = dir / "turn.csv";
+  const auto bad = run_process(FVSS_FLY_EXE, {"fdm", "--vehicle", kData + "aircraft/nasa_f16_s119.json", "--trim",
+                                              "620,3000", "--turn", "3", "--csv", csv2.string()});
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("trims in level or climbing flight, not in a turn"), std::string::npos) << bad.err;
+  EXPECT_EQ(count_lines(bad.err), 1);
+  EXPECT_FALSE(std::filesystem::exists(csv2));
+}
