@@ -131,7 +131,8 @@ void FlightModel::derivatives(double t, const StateVector& x, const StepInputs& 
   }
 
   AeroInput ain{l.v_air_body, l.omega_earth_body - in.gust_rate_body, l.density, in.surfaces, gear_extension};
-  l.aero = aerodynamic_loads(vehicle_.aero, ain, aero_cursors_);
+  // A DAVE-ML vehicle has no parametric aerodynamics: its air data come from the airframe below.
+  l.aero = airframe_ && !vehicle_.aero.present ? AeroOutput{} : aerodynamic_loads(vehicle_.aero, ain, aero_cursors_);
   force += l.aero.force_body;
   if (airframe_) {
     // Rates relative to the air mass (the Earth in still air), for the damping terms and the SAS

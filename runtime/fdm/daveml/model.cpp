@@ -8,12 +8,51 @@
 
 namespace fvss::fdm::daveml {
 
-enum class Model::Code : std::uint8_t {
-  kCopy, kLookup, kSelect, kLimit,
-  kNeg, kAdd, kSub, kMul, kDiv, kPow, kAbs, kSqrt, kExp, kLn, kLog10, kFloor, kCeil,
-  kSin, kCos, kTan, kAsin, kAcos, kAtan, kAtan2, kMin, kMax, kQuotient, kRem,
-  kLt, kGt, kLeq, kGeq, kEq, kNeq, kAnd, kOr, kNot, kXor,
-};
+// Every instruction and what it does to its slots (`a`, `B` the operands, `out` the result), in
+// one list: the enum and the evaluator's dispatch are made from it, so they cannot disagree.
+#define FVSS_DAVEML_CODES(X)                                                          \
+  X(kCopy, out = a)                                                                   \
+  X(kLookup, out = lookup(lookups_[in->a]))                                           \
+  X(kSelect, if (truth(B)) out = a)                                                   \
+  X(kLimit, out = std::clamp(out, variables_[in->dst].min, variables_[in->dst].max))  \
+  X(kNeg, out = -a)                                                                   \
+  X(kAdd, out = a + B)                                                                \
+  X(kSub, out = a - B)                                                                \
+  X(kMul, out = a * B)                                                                \
+  X(kDiv, out = a / B)                                                                \
+  X(kPow, out = std::pow(a, B))                                                       \
+  X(kAbs, out = std::abs(a))                                                          \
+  X(kSqrt, out = std::sqrt(a))                                                        \
+  X(kExp, out = std::exp(a))                                                          \
+  X(kLn, out = std::log(a))                                                           \
+  X(kLog10, out = std::log10(a))                                                      \
+  X(kFloor, out = std::floor(a))                                                      \
+  X(kCeil, out = std::ceil(a))                                                        \
+  X(kSin, out = std::sin(a))                                                          \
+  X(kCos, out = std::cos(a))                                                          \
+  X(kTan, out = std::tan(a))                                                          \
+  X(kAsin, out = std::asin(a))                                                        \
+  X(kAcos, out = std::acos(a))                                                        \
+  X(kAtan, out = std::atan(a))                                                        \
+  X(kAtan2, out = std::atan2(a, B))                                                   \
+  X(kMin, out = std::min(a, B))                                                       \
+  X(kMax, out = std::max(a, B))                                                       \
+  X(kQuotient, out = std::trunc(a / B))                                               \
+  X(kRem, out = std::fmod(a, B))                                                      \
+  X(kLt, out = a < B ? 1.0 : 0.0)                                                     \
+  X(kGt, out = a > B ? 1.0 : 0.0)                                                     \
+  X(kLeq, out = a <= B ? 1.0 : 0.0)                                                   \
+  X(kGeq, out = a >= B ? 1.0 : 0.0)                                                   \
+  X(kEq, out = a == B ? 1.0 : 0.0)                                                    \
+  X(kNeq, out = a != B ? 1.0 : 0.0)                                                   \
+  X(kAnd, out = truth(a) && truth(B) ? 1.0 : 0.0)                                     \
+  X(kOr, out = truth(a) || truth(B) ? 1.0 : 0.0)                                      \
+  X(kNot, out = truth(a) ? 0.0 : 1.0)                                                 \
+  X(kXor, out = truth(a) != truth(B) ? 1.0 : 0.0)
+
+#define FVSS_DAVEML_ENUM(name, body) name,
+enum class Model::Code : std::uint8_t { FVSS_DAVEML_CODES(FVSS_DAVEML_ENUM) };
+#undef FVSS_DAVEML_ENUM
 
 const char* op_name(Op op) {
   switch (op) {
@@ -577,53 +616,54 @@ double Model::lookup(Lookup& l) {
   return sum;
 }
 
+// Threaded dispatch (GCC's and Clang's labels as values): each handler jumps straight to the
+// next instruction's, an indirect jump per handler instead of the switch's single shared one,
+// which the branch predictor follows better (measured with the parametric aerodynamics' call
+// skipped for DAVE-ML vehicles: the flat-Earth F-16 step 2.38 -> 2.25 us).
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpedantic"
+#if defined(__clang__)
+#pragma clang diagnostic ignored "-Wgnu-label-as-value"
+#endif
 void Model::evaluate() {
   ++epoch_;  // every shared axis is found afresh, once
   double* v = values_.data();
-  for (const Instruction& in : code_) {
-    const double a = v[in.a];
-    double& out = v[in.dst];
-    switch (in.code) {
-      case Code::kCopy: out = a; break;
-      case Code::kLookup: out = lookup(lookups_[in.a]); break;
-      case Code::kSelect: if (truth(v[in.b])) out = a; break;
-      case Code::kLimit: out = std::clamp(out, variables_[in.dst].min, variables_[in.dst].max); break;
-      case Code::kNeg: out = -a; break;
-      case Code::kAbs: out = std::abs(a); break;
-      case Code::kSqrt: out = std::sqrt(a); break;
-      case Code::kExp: out = std::exp(a); break;
-      case Code::kLn: out = std::log(a); break;
-      case Code::kLog10: out = std::log10(a); break;
-      case Code::kFloor: out = std::floor(a); break;
-      case Code::kCeil: out = std::ceil(a); break;
-      case Code::kSin: out = std::sin(a); break;
-      case Code::kCos: out = std::cos(a); break;
-      case Code::kTan: out = std::tan(a); break;
-      case Code::kAsin: out = std::asin(a); break;
-      case Code::kAcos: out = std::acos(a); break;
-      case Code::kAtan: out = std::atan(a); break;
-      case Code::kNot: out = truth(a) ? 0.0 : 1.0; break;
-      case Code::kAdd: out = a + v[in.b]; break;
-      case Code::kSub: out = a - v[in.b]; break;
-      case Code::kMul: out = a * v[in.b]; break;
-      case Code::kDiv: out = a / v[in.b]; break;
-      case Code::kPow: out = std::pow(a, v[in.b]); break;
-      case Code::kAtan2: out = std::atan2(a, v[in.b]); break;
-      case Code::kMin: out = std::min(a, v[in.b]); break;
-      case Code::kMax: out = std::max(a, v[in.b]); break;
-      case Code::kQuotient: out = std::trunc(a / v[in.b]); break;
-      case Code::kRem: out = std::fmod(a, v[in.b]); break;
-      case Code::kLt: out = a < v[in.b] ? 1.0 : 0.0; break;
-      case Code::kGt: out = a > v[in.b] ? 1.0 : 0.0; break;
-      case Code::kLeq: out = a <= v[in.b] ? 1.0 : 0.0; break;
-      case Code::kGeq: out = a >= v[in.b] ? 1.0 : 0.0; break;
-      case Code::kEq: out = a == v[in.b] ? 1.0 : 0.0; break;
-      case Code::kNeq: out = a != v[in.b] ? 1.0 : 0.0; break;
-      case Code::kAnd: out = truth(a) && truth(v[in.b]) ? 1.0 : 0.0; break;
-      case Code::kOr: out = truth(a) || truth(v[in.b]) ? 1.0 : 0.0; break;
-      case Code::kXor: out = truth(a) != truth(v[in.b]) ? 1.0 : 0.0; break;
-    }
+  const Instruction* in = code_.data();
+  const Instruction* const end = in + code_.size();
+  if (in == end) return;
+#define FVSS_DAVEML_LABEL(name, body) &&label_##name,
+  static const void* const kHandlers[] = {FVSS_DAVEML_CODES(FVSS_DAVEML_LABEL)};
+#undef FVSS_DAVEML_LABEL
+#define B v[in->b]
+#define FVSS_DAVEML_HANDLER(name, body)                   \
+  label_##name : {                                        \
+    [[maybe_unused]] const double a = v[in->a];           \
+    [[maybe_unused]] double& out = v[in->dst];            \
+    body;                                                 \
+    if (++in == end) return;                              \
+    goto* kHandlers[static_cast<int>(in->code)];          \
+  }
+  goto* kHandlers[static_cast<int>(in->code)];
+  FVSS_DAVEML_CODES(FVSS_DAVEML_HANDLER)
+#undef FVSS_DAVEML_HANDLER
+#undef B
+}
+#pragma GCC diagnostic pop
+#else
+void Model::evaluate() {
+  ++epoch_;
+  double* v = values_.data();
+  for (const Instruction* in = code_.data(), *end = in + code_.size(); in != end; ++in) {
+    [[maybe_unused]] const double a = v[in->a];
+    [[maybe_unused]] double& out = v[in->dst];
+#define B v[in->b]
+#define FVSS_DAVEML_CASE(name, body) case Code::name: body; break;
+    switch (in->code) { FVSS_DAVEML_CODES(FVSS_DAVEML_CASE) }
+#undef FVSS_DAVEML_CASE
+#undef B
   }
 }
+#endif
 
 }  // namespace fvss::fdm::daveml
