@@ -136,7 +136,8 @@ struct Outputs {
   double propeller_angle = 0;     // rad, [0, 2 pi): spin the propeller model with it
   double advance_ratio = 0;
   SurfaceDeflections surfaces;    // rad, aerodynamic convention (controls.h)
-  Controls controls;              // what is applied (pilot or autopilot), clamped
+  Controls controls;              // what is applied (pilot or autopilot), clamped; with a DAVE-ML
+                                  // control law, throttle is its power lever (0..1 of its range)
   std::vector<GearLegOutput> gear;  // per leg, in the vehicle's order
   bool on_ground = false;         // some wheel bears load
   bool touchdown = false;         // a touchdown happened during the last step

@@ -161,6 +161,8 @@ void Simulation::Impl::compute_outputs() {
   o.advance_ratio = l.propulsion.advance_ratio;
   o.surfaces = vehicle.daveml ? l.airframe.surfaces : s.surfaces;
   o.controls = s.applied;
+  // A DAVE-ML control law sets the engine itself (trimmed position plus its autopilot): show that.
+  if (l.airframe.power_lever) o.controls.throttle = *l.airframe.power_lever;
   o.on_ground = false;
   for (std::size_t i = 0; i < o.gear.size(); ++i) {
     const GearActuator& g = s.actuators.gear()[i];

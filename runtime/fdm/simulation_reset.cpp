@@ -168,6 +168,10 @@ Status Simulation::reset(const InitialCondition& ic) {
     m.s.law.altitude_command = altitude;
     m.s.law.course_command = ic.heading;
     m.control_law_trim = *t;
+    // The loads the outputs show were evaluated by start() before the law was set: again, with it.
+    m.fill_inputs();
+    StateVector dx;
+    m.model.derivatives(0, m.s.x, m.inputs, dx, &m.loads);
     m.outputs_valid = false;
     return Ok{};
   } else if (ic.trim != TrimMode::kNone) {

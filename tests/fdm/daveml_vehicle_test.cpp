@@ -40,6 +40,9 @@ TEST(DaveMlVehicle, ATrimmedF16HoldsLevelFlightOnItsStabilityAugmentation) {
   ASSERT_TRUE(sim->control_law_trim().has_value());
   EXPECT_TRUE(sim->control_law_inputs().stability_augmentation);
   const double start_altitude = sim->outputs().altitude, start_speed = sim->outputs().airspeed;
+  // What the viewer shows as the throttle is the law's power lever, not the centred pilot lever:
+  // 43 knots below its design speed the augmentation's speed loop asks for all of it.
+  EXPECT_EQ(sim->outputs().controls.throttle, 1.0);
   sim->advance(60);
   const Outputs& o = sim->outputs();
   ASSERT_FALSE(o.crashed) << o.crash_detail;

@@ -225,6 +225,9 @@ Status Airframe::take_outputs(std::set<std::string>& unused) {
       if (!slot) return slot.take_error();
       surface_[k] = *slot;  // shown as the surfaces' deflections; consumed only if a model reads it
     }
+    auto pla = si_output(m, "powerLeverAngle", "frac", power_lever_factor_);
+    if (!pla) return pla.take_error();
+    power_lever_ = *pla;
   }
   for (int stage = 0; stage < kStages; ++stage) {
     if (!models_[stage]) continue;
@@ -314,6 +317,7 @@ AirframeLoads Airframe::evaluate(const FlightSignals& s, const ControlLawInputs&
     out.surfaces.elevator = output(kControl, surface_[0], surface_factor_[0]);
     out.surfaces.aileron = output(kControl, surface_[1], surface_factor_[1]);
     out.surfaces.rudder = output(kControl, surface_[2], surface_factor_[2]);
+    if (power_lever_ >= 0) out.power_lever = output(kControl, power_lever_, power_lever_factor_);
   }
   return out;
 }

@@ -72,6 +72,7 @@ struct AirframeLoads {
   Eigen::Vector3d aero_force = Eigen::Vector3d::Zero(), aero_moment = Eigen::Vector3d::Zero();  // part of the above
   SurfaceDeflections surfaces;  // rad, from the control law's outputs (0 without one)
   double thrust = 0;            // N along body x
+  std::optional<double> power_lever;  // the control law's powerLeverAngle, 0..1 of its range, when it has one
 };
 
 struct MassFromModel {
@@ -134,6 +135,8 @@ class Airframe {
   std::array<double, 6> thrust_factor_{};
   std::array<int, 3> surface_{-1, -1, -1};  // elevator, aileron, rudder (control law outputs)
   std::array<double, 3> surface_factor_{};
+  int power_lever_ = -1;  // control law output slot
+  double power_lever_factor_ = 1;
   std::vector<double> signals_;
   double min_airspeed_ = 0;
 };
