@@ -7,9 +7,11 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <string>
 
 #include "runtime/fdm/daveml/model.h"
+#include "runtime/fdm/daveml/scattered.h"
 #include "runtime/fdm/daveml/units.h"
 #include "runtime/fdm_io/daveml_file.h"
 #include "tests/support/shared_data.h"
@@ -337,4 +339,62 @@ TEST(DaveMl, MinValueAndMaxValueLimitInputsAndResults) {
   EXPECT_NE(error_of(R"(<variableDef varID="y" units="nd" scale="2" initialValue="1"><isOutput/></variableDef>)")
                 .find("unsupported attribute scale=\"2\" of <variableDef>"),
             std::string::npos);
+}
+
+TEST(DaveMl, TwoVariableUngriddedTablesInterpolateOverTheirTriangulation) {
+  // Scattered points of the plane z = 2x + 3y + 1 (x in degrees, y in Mach: different scales),
+  // in no order: linear interpolation over any triangulation reproduces a plane exactly.
+  std::string points;
+  const double xs[] = {0, 10, 0, 10, 4, 7, 2, 9, 5};
+  const double ys[] = {0, 0, 1, 1, 0.3, 0.8, 0.6, 0.2, 0.5};
+  for (int i = 0; i < 9; ++i)
+    points += "<dataPoint>" + std::to_string(xs[i]) + ", " + std::to_string(ys[i]) + ", " +
+              std::to_string(2 * xs[i] + 3 * ys[i] + 1) + "</dataPoint>";
+  auto m = compile_text(R"(<variableDef name="x" varID="x" units="deg"><isInput/></variableDef>
+<variableDef name="y" varID="y" units="nd"><isInput/></variableDef>
+<variableDef name="z" varID="z" units="nd"><isOutput/></variableDef>
+<ungriddedTableDef utID="U">)" + points + R"(</ungriddedTableDef>
+<function name="f"><independentVarRef varID="x"/><independentVarRef varID="y"/><dependentVarRef varID="z"/>
+<functionDefn><ungriddedTableRef utID="U"/></functionDefn></function>
+)");
+  ASSERT_TRUE(m.ok()) << m.error();
+  auto at = [&](double x, double y) {
+    m->set(*m->find("x"), x);
+    m->set(*m->find("y"), y);
+    m->evaluate();
+    return m->get(*m->find("z"));
+  };
+  for (const auto& [x, y] : {std::pair{3.3, 0.41}, {8.8, 0.95}, {0.1, 0.05}, {5, 0.5}, {10, 1}})
+    EXPECT_NEAR(at(x, y), 2 * x + 3 * y + 1, 1e-9) << x << ", " << y;
+  // Outside the points' hull: the nearest point of the hull, no extrapolation.
+  EXPECT_NEAR(at(15, 0.5), 2 * 10 + 3 * 0.5 + 1, 1e-9);
+  EXPECT_NEAR(at(-5, -1), 1, 1e-9);
+  // Three points on a line cannot be triangulated; three variables are not supported.
+  EXPECT_NE(error_of(R"(<variableDef varID="x" units="nd"><isInput/></variableDef><variableDef varID="y" units="nd"><isInput/></variableDef>
+<variableDef varID="z" units="nd"><isOutput/></variableDef>
+<ungriddedTableDef utID="U"><dataPoint>0 0 1</dataPoint><dataPoint>1 1 2</dataPoint><dataPoint>2 2 3</dataPoint></ungriddedTableDef>
+<function name="f"><independentVarRef varID="x"/><independentVarRef varID="y"/><dependentVarRef varID="z"/>
+<functionDefn><ungriddedTableRef utID="U"/></functionDefn></function>)")
+                .find("all lie on one line"),
+            std::string::npos);
+}
+
+TEST(DaveMl, ATriangulationOfHundredsOfRandomPointsReproducesAPlaneEverywhereInside) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<std::array<double, 3>> points;
+  for (int i = 0; i < 400; ++i) {
+    const double x = -20 + 60 * unit(rng), y = 0.1 + 0.8 * unit(rng);
+    points.push_back({x, y, 0.5 * x - 4 * y + 2});
+  }
+  auto table = Scattered2D::build(points);
+  ASSERT_TRUE(table.ok()) << table.error();
+  EXPECT_GT(table->triangles(), 700u);  // a triangulation of n points in general position has about 2n triangles
+  double worst = 0;
+  for (int i = 0; i < 2000; ++i) {
+    // Inside the hull of the points: the middle of the sampled rectangle.
+    const double x = -10 + 40 * unit(rng), y = 0.2 + 0.6 * unit(rng);
+    worst = std::max(worst, std::abs((*table)(x, y) - (0.5 * x - 4 * y + 2)));
+  }
+  EXPECT_LT(worst, 1e-9);
 }

@@ -185,6 +185,7 @@ class Compiler {
   std::vector<Model::Lookup> lookups;
   std::vector<Model::Axis> axes;
   std::vector<Model::AxisUse> axis_uses;
+  std::vector<Scattered2D> scattered;
   std::vector<double> breakpoint_values, table_values;
   int max_depth = 0;
 
@@ -282,6 +283,29 @@ class Compiler {
     return Ok{};
   }
 
+  Status scattered_lookup(const FunctionDef& fn, const UngriddedTable& t, Model::Lookup& l, const std::string& where) {
+    std::vector<std::array<double, 3>> points;
+    for (const auto& p : t.points) {
+      if (p.size() != 3) return Error{where + "each point of ungridded table '" + t.id + "' needs 3 values"};
+      points.push_back({p[0], p[1], p[2]});
+    }
+    auto table = Scattered2D::build(points);
+    if (!table) return Error{where + "ungridded table '" + t.id + "': " + table.error()};
+    l.scattered = static_cast<int>(scattered.size());
+    scattered.push_back(std::move(*table));
+    for (int k = 0; k < 2; ++k) {
+      const IndependentVar& in = fn.inputs[k];
+      l.inputs[k] = slot_[in.variable];
+      l.min[k] = in.min.value_or(-kInf);
+      l.max[k] = in.max.value_or(kInf);
+      if (in.extrapolate != Extrapolate::kNeither || in.interpolation != Interpolation::kLinear)
+        return Error{at(s_, in.line) + "an ungridded table interpolates linearly and never extrapolates: extrapolate and "
+                                       "interpolate cannot be set on '" + in.variable + "'"};
+    }
+    lookups.push_back(l);
+    return Ok{};
+  }
+
   Status lookup(const FunctionDef& fn, int output) {
     Model::Lookup l;
     l.output = output;
@@ -292,8 +316,9 @@ class Compiler {
     if (fn.ungridded) {
       const auto it = ungridded_.find(fn.table);
       if (it == ungridded_.end()) return Error{where + "ungridded table '" + fn.table + "' is not defined"};
+      if (fn.inputs.size() == 2) return scattered_lookup(fn, *it->second, l, where);
       if (fn.inputs.size() != 1)
-        return Error{where + "ungridded tables of more than one independent variable are not supported"};
+        return Error{where + "ungridded tables of more than two independent variables are not supported"};
       std::vector<std::vector<double>> points = it->second->points;
       for (const auto& p : points)
         if (p.size() != 2) return Error{where + "each point of ungridded table '" + fn.table + "' needs 2 values"};
@@ -524,6 +549,7 @@ Result<Model> Model::compile(const ModelSource& source) {
   m.lookups_ = std::move(c.lookups);
   m.axes_ = std::move(c.axes);
   m.axis_uses_ = std::move(c.axis_uses);
+  m.scattered_ = std::move(c.scattered);
   m.breakpoints_ = std::move(c.breakpoint_values);
   m.table_values_ = std::move(c.table_values);
   m.constants_ = std::move(c.constants);
@@ -551,6 +577,9 @@ void Model::reset() {
 }
 
 double Model::lookup(Lookup& l) {
+  if (l.scattered >= 0)
+    return scattered_[l.scattered](std::clamp(values_[l.inputs[0]], l.min[0], l.max[0]),
+                                   std::clamp(values_[l.inputs[1]], l.min[1], l.max[1]));
   int base = l.first_value;
   double fraction[kMaxAxes];
   const AxisUse* uses = axis_uses_.data() + l.first_axis;

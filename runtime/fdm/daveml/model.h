@@ -15,6 +15,7 @@
 // A model is a value: copies evaluate independently (each flight model owns one).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "formats/result.h"
+#include "runtime/fdm/daveml/scattered.h"
 #include "runtime/fdm/daveml/source.h"
 
 namespace fvss::fdm::daveml {
@@ -90,6 +92,9 @@ class Model {
     int first_value = 0;  // table_values_ offset
     int first_axis = 0, axes = 0;  // axis_uses_[first_axis, first_axis + axes)
     bool ungridded = false;  // 1-D scattered points sorted into breakpoints at compile time
+    int scattered = -1;      // a 2-D ungridded table: scattered_ index, reading the inputs below
+    std::array<int, 2> inputs{};
+    std::array<double, 2> min{}, max{};  // the independent variables' limits
   };
 
  private:
@@ -102,6 +107,7 @@ class Model {
   std::vector<Instruction> code_;
   std::vector<Lookup> lookups_;
   std::vector<Axis> axes_;
+  std::vector<Scattered2D> scattered_;
   std::vector<AxisUse> axis_uses_;
   unsigned epoch_ = 0;
   std::vector<double> breakpoints_;

@@ -59,7 +59,8 @@ struct GriddedTable {
   int line = 0;
 };
 
-// Scattered points: each row holds one value per independent variable, then the dependent one.
+// Scattered points: each row holds one value per independent variable, then the dependent one
+// (one or two independent variables: daveml/scattered.h).
 struct UngriddedTable {
   std::string id;
   std::vector<std::vector<double>> points;
