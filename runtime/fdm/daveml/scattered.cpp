@@ -26,6 +26,9 @@ bool in_circumcircle(const Point& a, const Point& b, const Point& c, const Point
 
 Result<Scattered2D> Scattered2D::build(const std::vector<std::array<double, 3>>& points) {
   if (points.size() < 3) return Error{"a two-variable ungridded table needs at least 3 points"};
+  // The triangulation is O(n^2): 10,000 points take about a second; beyond, refuse rather than hang.
+  if (points.size() > 10000)
+    return Error{"a two-variable ungridded table of " + std::to_string(points.size()) + " points is more than the 10000 supported"};
   Scattered2D s;
   double x1 = points[0][0], y1 = points[0][1];
   s.x0_ = x1, s.y0_ = y1;
