@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "pipeline/model/kitty_hawk_parts.h"
+#include "pipeline/model/generated_parts.h"
 #include "pipeline/model/shape_builder.h"
 
 namespace fvss::pipeline {
@@ -11,18 +11,6 @@ namespace {
 
 constexpr float kDeg = std::numbers::pi_v<float> / 180;
 enum Material : std::uint32_t { kGrey, kDarkGrey, kGlass, kMetal, kRadome, kWhite, kMaterialCount };
-
-formats::ModelMaterial material(const char* name, std::array<float, 4> rgba, float specular, float shininess,
-                                formats::AlphaMode alpha = formats::AlphaMode::kOpaque, bool double_sided = false) {
-  formats::ModelMaterial m;
-  m.name = name;
-  m.base_color = rgba;
-  m.specular = specular;
-  m.shininess = shininess;
-  m.alpha_mode = alpha;
-  m.double_sided = double_sided;
-  return m;
-}
 
 // Two-tone air superiority grey, a gold-tinted canopy, a bare metal nozzle.
 std::vector<formats::ModelMaterial> materials() {

@@ -1,10 +1,12 @@
 // Inside the parametric Kitty Hawk 500 (kitty_hawk.h): its dimensions, materials and the
-// builders of its parts, one file per group (airframe, lifting surfaces, propeller and gear).
+// builders of its parts, one file per group (airframe, lifting surfaces, propeller and gear);
+// the part and material helpers it shares with the F-16 are in generated_parts.h.
 #pragma once
 
 #include <numbers>
 #include <vector>
 
+#include "pipeline/model/generated_parts.h"
 #include "pipeline/model/source_model.h"
 
 namespace fvss::pipeline::kitty_hawk {
@@ -48,17 +50,3 @@ void add_propeller(SourceModel& model, std::uint32_t parent);
 void add_landing_gear(SourceModel& model, std::uint32_t parent);
 
 }  // namespace fvss::pipeline::kitty_hawk
-
-namespace fvss::pipeline {
-
-// A rotation about the hinge line from a to b (model frame): motion = offset + gain * value,
-// clamped to [min, max].
-formats::PartMotion hinge_motion(formats::PartChannel channel, std::uint8_t index, const Vec3f& a, const Vec3f& b,
-                                 float offset, float gain, float min_rad, float max_rad);
-// Appends a node with its meshes (empty meshes are dropped); returns its index.
-std::uint32_t add_part(SourceModel& model, const char* name, std::int32_t parent, std::vector<SourceMesh> meshes,
-                       const formats::PartMotion& motion);
-std::uint32_t add_part(SourceModel& model, const char* name, std::int32_t parent, SourceMesh mesh,
-                       const formats::PartMotion& motion);
-
-}  // namespace fvss::pipeline
