@@ -44,6 +44,17 @@ TEST(AppConfig, ShippedShenyangConfigIsThePapersExperiment) {
   EXPECT_DOUBLE_EQ(c->weather.time_unix_s, 1718937000.0);
 }
 
+TEST(AppConfig, ShippedF16ConfigFliesTheDaveMlF16At500KmH) {
+  auto c = load_app_config(std::string(FVSS_SOURCE_DIR) + "/data/configs/shenyang_f16.json");
+  ASSERT_TRUE(c) << c.error();
+  EXPECT_EQ(c->aircraft.vehicle, std::filesystem::path(FVSS_SOURCE_DIR) / "data/aircraft/nasa_f16_s119.json");
+  EXPECT_EQ(c->aircraft.model.value_or(""), std::filesystem::path(FVSS_SOURCE_DIR) / "out/db/f16.fvm");
+  EXPECT_DOUBLE_EQ(c->initial.altitude_msl, 2000);
+  EXPECT_DOUBLE_EQ(c->initial.airspeed, 500 / 3.6);
+  EXPECT_TRUE(c->autopilot.engaged_at_start);
+  EXPECT_EQ(c->autopilot.route.size(), 5u);
+}
+
 TEST(AppConfig, DefaultsAndUnitsOfAMinimalConfig) {
   auto c = parse_app_config(kMinimal, "/cfg", "m.json");
   ASSERT_TRUE(c) << c.error();
