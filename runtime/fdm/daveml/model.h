@@ -1,6 +1,7 @@
-// A DAVE-ML model compiled once (compile.cpp) into a flat evaluation plan (model.cpp): every variable, intermediate result
-// and constant is a slot of one array of doubles, and the calculations and table look-ups run,
-// in dependency order, as one stream of three-address instructions (slot = slot op slot).
+// A DAVE-ML model compiled once (compile.cpp) into a flat evaluation plan (model.cpp): every
+// variable, intermediate result and constant is a slot of one array of doubles, and the
+// calculations and table look-ups run, in dependency order, as one stream of three-address
+// instructions (slot = slot op slot).
 // Evaluating it does no XML, string or map look-up and never allocates, so a flight model can
 // call it four times a step. Variables that are neither inputs nor computed are constants of the
 // plan: set() is for inputs.
