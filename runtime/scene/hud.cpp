@@ -121,7 +121,8 @@ void Hud::text_blocks(int width, int height, const FlightInformation& f, const S
       format("PITCH %+5.1f  ROLL %+6.1f deg", f.pitch * 57.29578, f.roll * 57.29578),
       format("ALPHA %+5.1f  BETA %+5.1f deg", f.alpha_deg, f.beta_deg),
       format("MACH %5.3f    Q %6.2f kPa", f.mach, f.dynamic_pressure_pa / 1000.0),
-      format("THR %4.0f %%    RPM %5.0f", f.throttle * 100, f.rpm),
+      f.thrust_n ? format("THR %4.0f %%    THRUST %5.1f kN", f.throttle * 100, *f.thrust_n / 1000.0)
+                 : format("THR %4.0f %%    RPM %5.0f", f.throttle * 100, f.rpm),
       format("FLAPS %3.0f %%  GEAR %s%s", f.flaps * 100, gear.c_str(), f.brakes ? "  BRAKES" : ""),
       // Trims in percent of travel, the pilot's sense: elevator + nose up, aileron + right.
       format("TRIM  E %+4.0f  A %+4.0f  R %+4.0f %%", f.elevator_trim * 100, f.aileron_trim * 100, f.rudder_trim * 100),

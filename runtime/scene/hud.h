@@ -30,6 +30,7 @@ struct FlightInformation {
   double dynamic_pressure_pa = 0;
   double throttle = 0;           // 0..1
   double rpm = 0;
+  std::optional<double> thrust_n;  // a jet's thrust (N), shown instead of the piston engine's rpm
   double flaps = 0;              // 0..1 of full
   double gear = 0;               // 0 up .. 1 down
   bool brakes = false;
