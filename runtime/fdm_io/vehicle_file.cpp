@@ -16,7 +16,6 @@ namespace {
 using fdm::Table1D;
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kRpm = 2 * std::numbers::pi / 60.0;
-constexpr Range kAngleDeg{-360, 360};
 
 // A table given as two arrays of the same object: x (converted by x_scale) and y.
 Table1D table(ObjectReader& r, const char* x_key, double x_scale, const char* y_key) {
