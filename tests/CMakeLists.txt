@@ -38,7 +38,10 @@ function(fvss_add_test name)
   else()
     target_link_libraries(${name} PRIVATE GTest::gtest_main)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${T_LABELS}")
+  # The lists are made when ctest starts. Twice, on a loaded machine, ctest ran a shorter suite
+  # (437 and 438 of the 480-odd tests) without failing; the default 5 s for listing a binary's
+  # tests is the likely cause, so listing gets 120 s.
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
 add_subdirectory(formats)
