@@ -160,19 +160,19 @@ Status Simulation::reset(const InitialCondition& ic) {
     trimmed.east = ic.east;
     trimmed.controls = c;
     trimmed.controls.elevator = trimmed.controls.aileron = trimmed.controls.rudder = trimmed.controls.throttle = 0;
-    if (auto s = reset(trimmed); !s) return s;
-    // The trimmed positions, with the stability augmentation on: the bare F-16 is for check cases.
+    // The trimmed positions, with the stability augmentation on (the bare F-16 is for check
+    // cases), set before the start so its first loads already fly them.
+    const daveml::ControlLawInputs before = m.s.law;
     m.s.law = t->law;
     m.s.law.stability_augmentation = true;
     m.s.law.airspeed_command = t->equivalent_airspeed;
     m.s.law.altitude_command = altitude;
     m.s.law.course_command = ic.heading;
+    if (auto s = reset(trimmed); !s) {
+      m.s.law = before;
+      return s;
+    }
     m.control_law_trim = *t;
-    // The loads the outputs show were evaluated by start() before the law was set: again, with it.
-    m.fill_inputs();
-    StateVector dx;
-    m.model.derivatives(0, m.s.x, m.inputs, dx, &m.loads);
-    m.outputs_valid = false;
     return Ok{};
   } else if (ic.trim != TrimMode::kNone) {
     TrimTarget target{ic.airspeed, ic.altitude, ic.heading, ic.trim == TrimMode::kClimb ? ic.flight_path_angle : 0.0,

@@ -88,7 +88,9 @@ Result<ControlLawTrim> trim_control_law(FlightModel& model, const ControlLawTrim
     if (dz.cwiseAbs().maxCoeff() > limit) dz *= limit / dz.cwiseAbs().maxCoeff();
     z += dz;
     r = residual(p, z);
-    if (dz.cwiseAbs().maxCoeff() < 1e-12) break;
+    // 1e-10 rad of pitch, 1e-10 of a control's travel: below, the finite differences on the rotating
+    // Earth only trade rounding (the F-16 of case 11 would take all 50 iterations for nothing).
+    if (dz.cwiseAbs().maxCoeff() < 1e-10) break;
   }
   // Longitudinal accelerations (along track and vertical) and pitch acceleration must vanish.
   const Eigen::Matrix3d c_ned_body = dcm_from_quaternion(quaternion_from_euler({t.heading, z[kPitch], 0.0}));

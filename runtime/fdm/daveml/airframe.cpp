@@ -64,6 +64,57 @@ Result<int> si_output(const Model& m, std::string_view name, std::string_view si
   return *slot;
 }
 
+// Sets the vehicle file's constants on a model's inputs of those names.
+void apply_constants(Model& m, const std::map<std::string, double>& constants) {
+  for (const auto& [name, value] : constants)
+    if (const auto slot = m.find(name); slot && m.variable(*slot).is_input) m.set(*slot, value);
+}
+
+// The mass model, evaluated once: its inputs must all be constants.
+Result<MassFromModel> mass_of(Model& m, const AirframeModels& models) {
+  apply_constants(m, models.constants);
+  for (int slot : m.inputs())
+    if (!models.constants.count(m.variable(slot).name) && std::isnan(m.get(slot)))
+      return Error{label(m, slot) + ": the mass model is evaluated once, so this input needs a constant in the vehicle file"};
+  m.evaluate();
+  std::set<int> used;
+  auto take = [&](std::string_view name, std::string_view units, bool required) -> Result<double> {
+    double f = 1;
+    auto slot = si_output(m, name, units, f);
+    if (!slot) return slot.take_error();
+    if (*slot < 0) {
+      if (required) return Error{m.file() + ": the mass model has no output " + std::string(name)};
+      return 0.0;
+    }
+    used.insert(*slot);
+    return m.get(*slot) * f;
+  };
+  const char* inertia_names[6] = {"bodyMomentOfInertia_Roll", "bodyMomentOfInertia_Pitch", "bodyMomentOfInertia_Yaw",
+                                  "bodyProductOfInertia_XY", "bodyProductOfInertia_ZX", "bodyProductOfInertia_YZ"};
+  double i[6];
+  for (int k = 0; k < 6; ++k) {
+    auto v = take(inertia_names[k], "kgm2", k < 3);
+    if (!v) return v.take_error();
+    i[k] = *v;
+  }
+  MassFromModel out;
+  auto mass = take("totalMass", "kg", true);
+  if (!mass) return mass.take_error();
+  out.mass = *mass;
+  // S-119 products of inertia are the integrals (Ixz = int x z dm); the tensor holds them negated.
+  out.inertia << i[0], -i[3], -i[4], -i[3], i[1], -i[5], -i[4], -i[5], i[2];
+  const char* cm_names[3] = {"bodyPositionOfCmWrtMrc_X", "bodyPositionOfCmWrtMrc_Y", "bodyPositionOfCmWrtMrc_Z"};
+  for (int k = 0; k < 3; ++k) {
+    auto v = take(cm_names[k], "m", false);
+    if (!v) return v.take_error();
+    out.cm_from_mrc[k] = *v;
+  }
+  for (int slot : m.outputs())
+    if (!used.count(slot) && !models.unused_outputs.count(m.variable(slot).name))
+      return Error{label(m, slot) + ": output is not connected to the flight model (name it in daveml.unused_outputs to leave it)"};
+  return out;
+}
+
 }  // namespace
 
 Result<Airframe> Airframe::create(AirframeModels models) {
@@ -75,67 +126,23 @@ Result<Airframe> Airframe::create(AirframeModels models) {
   a.models_[kPropulsion] = std::move(models.propulsion);
   if (!a.models_[kAero] && !a.models_[kPropulsion] && !models.mass)
     return Error{"a DAVE-ML vehicle needs at least one model"};
-
   // Constants first: they are set once and never fed.
-  auto apply_constants = [&](Model& m) -> Status {
-    for (const auto& [name, value] : models.constants)
-      if (const auto slot = m.find(name); slot && m.variable(*slot).is_input) m.set(*slot, value);
-    return Ok{};
-  };
   for (auto& m : a.models_)
-    if (m) (void)apply_constants(*m);
-
+    if (m) apply_constants(*m, models.constants);
   if (models.mass) {
-    Model& m = *models.mass;
-    (void)apply_constants(m);
-    for (int slot : m.inputs())
-      if (!models.constants.count(m.variable(slot).name) && std::isnan(m.get(slot)))
-        return Error{label(m, slot) + ": the mass model is evaluated once, so this input needs a constant in the vehicle file"};
-    m.evaluate();
-    std::set<int> used;
-    auto take = [&](std::string_view name, std::string_view units, bool required) -> Result<double> {
-      double f = 1;
-      auto slot = si_output(m, name, units, f);
-      if (!slot) return slot.take_error();
-      if (*slot < 0) {
-        if (required) return Error{m.file() + ": the mass model has no output " + std::string(name)};
-        return 0.0;
-      }
-      used.insert(*slot);
-      return m.get(*slot) * f;
-    };
-    const char* inertia_names[6] = {"bodyMomentOfInertia_Roll", "bodyMomentOfInertia_Pitch", "bodyMomentOfInertia_Yaw",
-                                    "bodyProductOfInertia_XY", "bodyProductOfInertia_ZX", "bodyProductOfInertia_YZ"};
-    double i[6];
-    for (int k = 0; k < 6; ++k) {
-      auto v = take(inertia_names[k], "kgm2", k < 3);
-      if (!v) return v.take_error();
-      i[k] = *v;
-    }
-    auto mass = take("totalMass", "kg", true);
+    auto mass = mass_of(*models.mass, models);
     if (!mass) return mass.take_error();
-    a.mass_.mass = *mass;
-    // S-119 products of inertia are the integrals (Ixz = int x z dm); the tensor holds them negated.
-    a.mass_.inertia << i[0], -i[3], -i[4], -i[3], i[1], -i[5], -i[4], -i[5], i[2];
-    const char* cm_names[3] = {"bodyPositionOfCmWrtMrc_X", "bodyPositionOfCmWrtMrc_Y", "bodyPositionOfCmWrtMrc_Z"};
-    for (int k = 0; k < 3; ++k) {
-      auto v = take(cm_names[k], "m", false);
-      if (!v) return v.take_error();
-      a.mass_.cm_from_mrc[k] = *v;
-    }
-    for (int slot : m.outputs())
-      if (!used.count(slot) && !models.unused_outputs.count(m.variable(slot).name))
-        return Error{label(m, slot) + ": output is not connected to the flight model (name it in daveml.unused_outputs to leave it)"};
+    a.mass_ = *mass;
   }
-
+  Consumed consumed;
   for (int stage = 0; stage < kStages; ++stage)
     if (a.models_[stage])
-      if (auto st = a.wire(stage, models); !st) return st.take_error();
-  if (auto st = a.take_outputs(models.unused_outputs); !st) return st.take_error();
+      if (auto st = a.wire(stage, models, consumed); !st) return st.take_error();
+  if (auto st = a.take_outputs(models.unused_outputs, consumed); !st) return st.take_error();
   return a;
 }
 
-Status Airframe::wire(int stage, const AirframeModels& all) {
+Status Airframe::wire(int stage, const AirframeModels& all, Consumed& consumed) {
   Model& m = *models_[stage];
   for (int slot : m.inputs()) {
     const Variable& v = m.variable(slot);
@@ -155,7 +162,7 @@ Status Airframe::wire(int stage, const AirframeModels& all) {
       feed.from_model = earlier;
       feed.from_slot = *out;
       feed.factor = *f;
-      consumed_.insert({earlier, *out});
+      consumed.insert({earlier, *out});
       fed = true;
     }
     for (int s = 0; s < kSignalCount && !fed; ++s) {
@@ -178,7 +185,7 @@ Status Airframe::wire(int stage, const AirframeModels& all) {
   return Ok{};
 }
 
-Status Airframe::take_outputs(std::set<std::string>& unused) {
+Status Airframe::take_outputs(const std::set<std::string>& unused, Consumed& consumed) {
   if (models_[kAero]) {
     const Model& m = *models_[kAero];
     for (int k = 0; k < 6; ++k) {
@@ -207,7 +214,7 @@ Status Airframe::take_outputs(std::set<std::string>& unused) {
       return Error{m.file() + ": an aerodynamic model needs the outputs referenceWingArea, referenceWingSpan and referenceWingChord"};
     for (int s : {coefficient_[0], coefficient_[1], coefficient_[2], coefficient_[3], coefficient_[4], coefficient_[5],
                   lift_, drag_, area_, span_, chord_})
-      if (s >= 0) consumed_.insert({kAero, s});
+      if (s >= 0) consumed.insert({kAero, s});
   }
   if (models_[kPropulsion]) {
     const Model& m = *models_[kPropulsion];
@@ -215,7 +222,7 @@ Status Airframe::take_outputs(std::set<std::string>& unused) {
       auto slot = si_output(m, kThrust[k], k < 3 ? "N" : "Nm", thrust_factor_[k]);
       if (!slot) return slot.take_error();
       thrust_[k] = *slot;
-      if (*slot >= 0) consumed_.insert({kPropulsion, *slot});
+      if (*slot >= 0) consumed.insert({kPropulsion, *slot});
     }
   }
   if (models_[kControl]) {
@@ -233,7 +240,7 @@ Status Airframe::take_outputs(std::set<std::string>& unused) {
     if (!models_[stage]) continue;
     const Model& m = *models_[stage];
     for (int slot : m.outputs())
-      if (!consumed_.count({stage, slot}) && !unused.count(m.variable(slot).name))
+      if (!consumed.count({stage, slot}) && !unused.count(m.variable(slot).name))
         return Error{label(m, slot) + ": the " + kStageNames[stage] +
                      " model's output is not connected to the flight model or another model (name it in "
                      "daveml.unused_outputs to leave it)"};

@@ -118,13 +118,13 @@ class Airframe {
 
  private:
   enum Stage { kControl, kAero, kPropulsion, kStages };
-  Status wire(int stage, const AirframeModels& all);
-  Status take_outputs(std::set<std::string>& unused);
+  using Consumed = std::set<std::pair<int, int>>;  // (stage, slot) of outputs something reads
+  Status wire(int stage, const AirframeModels& all, Consumed& consumed);
+  Status take_outputs(const std::set<std::string>& unused, Consumed& consumed);
   double output(int stage, int slot, double factor) const;
 
   std::array<std::optional<Model>, kStages> models_;
   std::array<std::vector<Feed>, kStages> feeds_;
-  std::set<std::pair<int, int>> consumed_;  // (stage, slot) of outputs something reads
   MassFromModel mass_;
   // Output slots (-1: absent) and their factors to SI.
   std::array<int, 6> coefficient_{-1, -1, -1, -1, -1, -1};  // CX CY CZ Cl Cm Cn

@@ -124,14 +124,15 @@ class Compiler {
  public:
   explicit Compiler(const ModelSource& s) : s_(s) {}
 
-  Result<Model> run(Model& m) {
-    if (auto st = variables(m); !st) return st.take_error();
-    if (auto st = tables(); !st) return st.take_error();
-    if (auto st = functions(m); !st) return st.take_error();
-    if (auto st = calculations(m); !st) return st.take_error();
-    if (auto st = sort(m); !st) return st.take_error();
-    if (auto st = connected(m); !st) return st.take_error();
-    return std::move(m);
+  Status run() {
+    if (auto st = variables(); !st) return st;
+    if (auto st = tables(); !st) return st;
+    if (auto st = functions(); !st) return st;
+    if (auto st = calculations(); !st) return st;
+    if (auto st = sort(); !st) return st;
+    if (auto st = connected(); !st) return st;
+    pack_constants();
+    return Ok{};
   }
 
   std::vector<Model::Instruction> code;
@@ -144,7 +145,7 @@ class Compiler {
   int max_depth = 0;
 
  private:
-  Status variables(Model& m) {
+  Status variables() {
     for (const VariableDef& v : s_.variables) {
       if (v.id.empty()) return Error{at(s_, v.line) + "variableDef without a varID"};
       if (!slot_.emplace(v.id, static_cast<int>(vars_.size())).second)
@@ -155,7 +156,6 @@ class Compiler {
       vars_.push_back(out);
     }
     nodes_.resize(vars_.size());
-    (void)m;
     return Ok{};
   }
 
@@ -190,7 +190,7 @@ class Compiler {
     return it->second;
   }
 
-  Status functions(Model&) {
+  Status functions() {
     for (std::size_t f = 0; f < s_.functions.size(); ++f) {
       const FunctionDef& fn = s_.functions[f];
       auto out = slot_of(fn.output, fn.line, ("function '" + fn.name + "': dependent variable").c_str());
@@ -285,7 +285,6 @@ class Compiler {
         table_values.push_back(p[1]);
       }
       if (bp.empty()) return Error{where + "ungridded table '" + fn.table + "' has no points"};
-      l.ungridded = true;
       if (auto st = add_axis(fn.inputs[0], bp, 1); !st) return st;
       lookups.push_back(l);
       return Ok{};
@@ -341,7 +340,7 @@ class Compiler {
     return Ok{};
   }
 
-  Status calculations(Model&) {
+  Status calculations() {
     for (const VariableDef& v : s_.variables) {
       if (!v.calculation) continue;
       const int slot = slot_[v.id];
@@ -352,8 +351,10 @@ class Compiler {
     return Ok{};
   }
 
-  // Slots: variables [0, n), temporaries [n, n + kMaxTemporaries), then constants. A node at
-  // depth d writes temporary d; its operands use deeper ones, so nothing live is overwritten.
+  // Slots: variables [0, n), temporaries [n, n + kMaxTemporaries), then constants, while the
+  // code is emitted; pack_constants() then moves the constants down behind the temporaries used.
+  // A node at depth d writes temporary d; its operands use deeper ones, so nothing live is
+  // overwritten.
   int temporary(int depth) {
     max_depth = std::max(max_depth, depth + 1);
     return static_cast<int>(vars_.size()) + std::min(depth, kMaxTemporaries - 1);
@@ -414,9 +415,21 @@ class Compiler {
     for (std::size_t i = 2; i < e.args.size(); ++i) emit(c, dst, dst, value_of(e.args[i], depth + 1));
   }
 
+  // The constants sit right after the `max_depth` temporaries the code uses, not after all
+  // kMaxTemporaries: a plan's slots then fit in a few cache lines.
+  void pack_constants() {
+    const int from = static_cast<int>(vars_.size()) + kMaxTemporaries;
+    const int shift = kMaxTemporaries - max_depth;
+    for (Model::Instruction& in : code) {
+      if (in.code == Code::kLookup) continue;  // its `a` is a look-up, not a slot
+      for (int* slot : {&in.dst, &in.a, &in.b})
+        if (*slot >= from) *slot -= shift;
+    }
+  }
+
   bool limited(int slot) const { return vars_[slot].min > -kInf || vars_[slot].max < kInf; }
 
-  Status sort(Model&) {
+  Status sort() {
     // Inputs and constants with limits are limited before anything reads them.
     for (int v = 0; v < static_cast<int>(vars_.size()); ++v)
       if (!vars_[v].computed && limited(v)) emit(Code::kLimit, v);  // NOLINT
@@ -443,7 +456,7 @@ class Compiler {
         if (nodes_[v].calculation) {
           compute_into(*nodes_[v].calculation, v, 0);
         } else if (nodes_[v].function >= 0) {
-          emit(Code::kLookup, v, lookup_of_function(nodes_[v].function));
+          emit(Code::kLookup, v, nodes_[v].function);  // one look-up per function, in the functions' order
         }
         if (vars_[v].computed && limited(v)) emit(Code::kLimit, v);
         path.pop_back();
@@ -453,10 +466,8 @@ class Compiler {
     return Ok{};
   }
 
-  int lookup_of_function(int function) const { return function; }  // one look-up per function, in order
-
   // Every output has a value, and every variable a calculation reads has one.
-  Status connected(Model&) {
+  Status connected() {
     for (const Variable& v : vars_) {
       const VariableDef& def = s_.variables[slot_.at(v.id)];
       if (v.is_output && !v.computed && !v.is_input && !def.initial)
@@ -491,10 +502,9 @@ class Compiler {
 }  // namespace
 
 Result<Model> Model::compile(const ModelSource& source) {
-  Model m;
   Compiler c(source);
-  auto r = c.run(m);
-  if (!r) return r.take_error();
+  if (auto st = c.run(); !st) return st.take_error();
+  Model m;
   m.file_ = source.file;
   m.variables_ = std::move(c.vars_);
   m.code_ = std::move(c.code);
@@ -505,7 +515,7 @@ Result<Model> Model::compile(const ModelSource& source) {
   m.breakpoints_ = std::move(c.breakpoint_values);
   m.table_values_ = std::move(c.table_values);
   m.constants_ = std::move(c.constants);
-  m.temporaries_ = kMaxTemporaries;
+  m.temporaries_ = c.max_depth;
   for (int i = 0; i < m.size(); ++i) {
     if (m.variables_[i].is_input) m.inputs_.push_back(i);
     if (m.variables_[i].is_output) m.outputs_.push_back(i);

@@ -92,7 +92,6 @@ class Model {
     int output = 0;
     int first_value = 0;  // table_values_ offset
     int first_axis = 0, axes = 0;  // axis_uses_[first_axis, first_axis + axes)
-    bool ungridded = false;  // 1-D scattered points sorted into breakpoints at compile time
     int scattered = -1;      // a 2-D ungridded table: scattered_ index, reading the inputs below
     std::array<int, 2> inputs{};
     std::array<double, 2> min{}, max{};  // the independent variables' limits
