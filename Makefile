@@ -17,7 +17,8 @@ DEBIAN_PACKAGES := \
   nlohmann-json3-dev libcli11-dev libpng-dev libexpat1-dev zlib1g-dev libzstd-dev libssl-dev \
   xvfb xauth xdotool libgl1-mesa-dri fonts-dejavu-core \
   ferret-datasets gnuplot-nox \
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev \
+  nodejs chromium
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
@@ -25,16 +26,27 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 all: build
 
-# Idempotent: one dpkg-query when everything is present; apt-get only for what is missing.
+# Idempotent: one dpkg-query when everything is present; apt-get only for what is missing. Then
+# the npm packages of the web clients the export tests use (tests/web/package.json: the glTF
+# validator, CesiumJS, puppeteer-core), pinned by its lock file, installed again only when the
+# lock file changed. npm comes with Node.js from some sources and as its own package in Debian.
+WEB_CLIENTS := tests/web
 deps:
 	@installed=$$(dpkg-query -W -f='$${db:Status-Status} $${Package}\n' $(DEBIAN_PACKAGES) 2>/dev/null \
 	    | awk '$$1 == "installed" { print $$2 }'); \
 	missing=""; \
 	for p in $(DEBIAN_PACKAGES); do echo "$$installed" | grep -qx "$$p" || missing="$$missing $$p"; done; \
+	command -v npm >/dev/null || missing="$$missing npm"; \
 	if [ -z "$$missing" ]; then echo "make deps: all $(words $(DEBIAN_PACKAGES)) packages present"; exit 0; fi; \
 	echo "make deps: installing$$missing"; \
 	$(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get update -q && \
 	$(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$missing
+	@if [ $(WEB_CLIENTS)/node_modules/.package-lock.json -nt $(WEB_CLIENTS)/package-lock.json ]; then \
+	  echo "make deps: the web clients' npm packages are present"; \
+	else \
+	  echo "make deps: installing the web clients' npm packages"; \
+	  npm ci --prefix $(WEB_CLIENTS) --no-audit --no-fund --loglevel=error; \
+	fi
 
 $(BUILD)/CMakeCache.txt:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS)

@@ -18,7 +18,10 @@
 #include "formats/database.h"
 #include "formats/model_codec.h"
 #include "pipeline/export/export_scene.h"
-#include "pipeline/export/glb_export.h"
+#include "formats/file_write.h"
+#include "pipeline/export/gltf_model.h"
+#include "pipeline/export/tileset_export.h"
+#include "pipeline/export/tile_names.h"
 #include "pipeline/model/lod_chain.h"
 
 namespace fvss::pipeline {
@@ -27,10 +30,6 @@ namespace fs = std::filesystem;
 using namespace exporting;
 
 namespace {
-
-std::string flat_name(const formats::TileKey& key) {
-  return std::to_string(key.level) + "_" + std::to_string(key.x) + "_" + std::to_string(key.y);
-}
 
 std::string model_stem(const std::string& path) { return fs::path(path).stem().string(); }
 
@@ -59,7 +58,9 @@ Result<Walk> walk(const formats::Database& db) {
 }
 
 // Where a tile's error is one pixel on the reference display, reached from anywhere over it.
+// A finest tile has nothing finer to give way to: it is drawn from any distance.
 double split_distance_m(const formats::Tile& tile) {
+  if (tile.child_paths.empty()) return 0;
   const double pixels_per_radian = reference_pixels_per_radian(LodOptions{});
   return tile.error_budget_m * pixels_per_radian + tile.size_m() * std::sqrt(0.5);
 }
@@ -244,8 +245,14 @@ Result<ExportReport> export_database(const std::string& database, ExportFormat f
   if (fs::exists(out, ec) && !fs::is_empty(out, ec))
     return Error{"export output " + output + " exists and is not empty (give a new folder)"};
   for (const char* sub : {"tiles", "models"}) {
+    if (format == ExportFormat::k3dTiles && std::string(sub) == "models") continue;  // models are in the tiles
     fs::create_directories(out / sub, ec);
     if (ec) return Error{"cannot create " + (out / sub).string() + ": " + ec.message()};
+  }
+  if (format == ExportFormat::k3dTiles) {
+    ExportReport report;
+    if (Status s = export_tileset(*db, out, report); !s) return s.take_error();
+    return report;
   }
   auto w = walk(*db);
   if (!w) return w.take_error();
@@ -258,10 +265,19 @@ Result<ExportReport> export_database(const std::string& database, ExportFormat f
   switch (format) {
     case ExportFormat::kOsgb: status = export_osgb(*db, *w, *models, out, report); break;
     case ExportFormat::kOpenFlight: status = export_flt(*w, *models, out, report); break;
-    case ExportFormat::kGltf: status = export_glb(w->tiles, *models, db->manifest(), out, report); break;
+    case ExportFormat::k3dTiles: break;  // written above, tile by tile
   }
   if (!status) return status.take_error();
   return report;
+}
+
+Status export_model_glb(const std::string& model_file, const std::string& output) {
+  std::ifstream in(model_file, std::ios::binary);
+  if (!in) return Error{"cannot read model " + model_file};
+  const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  auto model = formats::decode_model(bytes);
+  if (!model) return Error{model_file + ": " + model.error()};
+  return formats::write_file_atomically(output, model_glb(*model, "fvss-db export --format glb"));
 }
 
 }  // namespace fvss::pipeline

@@ -1,4 +1,5 @@
-// fvss-db export DB --format osgb|flt|gltf OUT: a database for other image generators.
+// fvss-db export DB --format osgb|flt|3dtiles OUT: a database for other image generators, and
+// fvss-db export MODEL.fvm --format glb OUT.glb: a model (the aircraft) for glTF tools.
 //  osgb: OUT/root.osgb, an OpenSceneGraph PagedLOD tree that `osgviewer OUT/root.osgb` pages:
 //        each tile's geometry (textured, BC1 kept compressed) sits in its parent's file with the
 //        file of its own children (tiles/L_X_Y.osgb) as the finer range; culture as transforms
@@ -8,9 +9,9 @@
 //        references with matrices to OUT/models/*.flt, textures as PNG files next to them
 //        (OSG's OpenFlight writer keeps LOD and external references; it has no PagedLOD, and
 //        writes trees as plain faces: it does not export billboards).
-//  gltf: one binary glTF per tile (OUT/tiles/L_X_Y.glb), y up, its texture and the culture
-//        models it uses embedded once (glTF has no external references), instances as nodes
-//        sharing one mesh. OUT/tileset.json lists the tiles with their bounds and errors.
+//  3dtiles: an OGC 3D Tiles 1.1 tileset for CesiumJS and other globe clients
+//        (pipeline/export/tileset_export.h): OUT/tileset.json, one .glb per tile placed on
+//        WGS-84, textures embedded, culture instanced (EXT_mesh_gpu_instancing).
 // The level switch distance of a tile is where its error projects to one pixel of a
 // 1080-line, 60-degree display, plus the tile's radius.
 #pragma once
@@ -21,7 +22,7 @@
 
 namespace fvss::pipeline {
 
-enum class ExportFormat { kOsgb, kOpenFlight, kGltf };
+enum class ExportFormat { kOsgb, kOpenFlight, k3dTiles };
 
 struct ExportReport {
   std::size_t tiles = 0;
@@ -33,5 +34,9 @@ struct ExportReport {
 // Fails with one line (unreadable database or tile, unwritable output). OUT must not exist or
 // be empty; an export that fails leaves OUT without its root file.
 Result<ExportReport> export_database(const std::string& database, ExportFormat format, const std::string& output);
+
+// A model file as one binary glTF, its nodes named as its parts (pipeline/export/gltf_model.h).
+// Fails with one line (unreadable model, unwritable output); OUT is written atomically.
+Status export_model_glb(const std::string& model_file, const std::string& output);
 
 }  // namespace fvss::pipeline

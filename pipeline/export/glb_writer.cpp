@@ -2,8 +2,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <osg/Image>
+#include <osgDB/Registry>
+
 #include <algorithm>
+#include <cassert>
 #include <cstring>
+#include <sstream>
 
 namespace fvss::pipeline::exporting {
 
@@ -88,6 +93,21 @@ int GlbWriter::add_node(const GlbNode& node) {
   return static_cast<int>(nodes_.size() - 1);
 }
 
+int GlbWriter::add_instanced_node(const std::string& name, int mesh, const GlbInstances& instances) {
+  const std::size_t n = instances.translations.size();
+  assert(n > 0 && instances.rotations.size() == n && instances.scales.size() == n);
+  GlbNode node;
+  node.name = name;
+  node.mesh = mesh;
+  // Instance attributes are not vertex data: their views carry no target.
+  node.instance_accessors = {
+      add_accessor(add_view(instances.translations.data(), n * 12, 0), kFloat, n, "VEC3", std::nullopt, std::nullopt),
+      add_accessor(add_view(instances.rotations.data(), n * 16, 0), kFloat, n, "VEC4", std::nullopt, std::nullopt),
+      add_accessor(add_view(instances.scales.data(), n * 12, 0), kFloat, n, "VEC3", std::nullopt, std::nullopt)};
+  instanced_ = true;
+  return add_node(node);
+}
+
 void GlbWriter::add_child(int parent, int child) { nodes_[static_cast<std::size_t>(parent)].children.push_back(child); }
 
 std::vector<std::uint8_t> GlbWriter::finish(const std::vector<int>& roots, const std::string& generator) {
@@ -98,6 +118,7 @@ std::vector<std::uint8_t> GlbWriter::finish(const std::vector<int>& roots, const
   };
   nlohmann::json doc;
   doc["asset"] = {{"version", "2.0"}, {"generator", generator}};
+  if (instanced_) doc["extensionsUsed"] = doc["extensionsRequired"] = {"EXT_mesh_gpu_instancing"};
   doc["scene"] = 0;
   doc["scenes"] = nlohmann::json::array({{{"nodes", roots}}});
   nlohmann::json nodes = nlohmann::json::array();
@@ -105,6 +126,10 @@ std::vector<std::uint8_t> GlbWriter::finish(const std::vector<int>& roots, const
     nlohmann::json node = {{"name", n.name}, {"translation", n.translation}, {"rotation", n.rotation}, {"scale", n.scale}};
     if (n.mesh >= 0) node["mesh"] = n.mesh;
     if (!n.children.empty()) node["children"] = n.children;
+    if (n.instance_accessors[0] >= 0)
+      node["extensions"]["EXT_mesh_gpu_instancing"]["attributes"] = {{"TRANSLATION", n.instance_accessors[0]},
+                                                                      {"ROTATION", n.instance_accessors[1]},
+                                                                      {"SCALE", n.instance_accessors[2]}};
     nodes.push_back(node);
   }
   doc["nodes"] = nodes;
@@ -132,6 +157,18 @@ std::vector<std::uint8_t> GlbWriter::finish(const std::vector<int>& roots, const
   put_u32(out, 0x004E4942);  // "BIN\0"
   out.insert(out.end(), binary_.begin(), binary_.end());
   return out;
+}
+
+std::vector<std::uint8_t> png_bytes(const std::vector<std::uint8_t>& rgba, std::uint32_t width, std::uint32_t height) {
+  osg::ref_ptr<osg::Image> image = new osg::Image;
+  image->allocateImage(static_cast<int>(width), static_cast<int>(height), 1, GL_RGBA, GL_UNSIGNED_BYTE);
+  std::copy(rgba.begin(), rgba.end(), image->data());
+  // Row 0 is the bottom, as in OpenGL and the formats; OSG's PNG writer writes the top row first.
+  std::ostringstream out;
+  osgDB::ReaderWriter* png = osgDB::Registry::instance()->getReaderWriterForExtension("png");
+  if (!png || !png->writeImage(*image, out).success()) return {};
+  const std::string bytes = out.str();
+  return {bytes.begin(), bytes.end()};
 }
 
 }  // namespace fvss::pipeline::exporting

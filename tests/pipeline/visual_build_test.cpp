@@ -1,7 +1,7 @@
 // The database build with its visual step, and the exports that read it back: every tile of a
 // build carries its texture (texels as large as its posts), the finest tiles their culture,
 // whose model references all resolve to files under models/; rebuilding gives the same bytes;
-// and the osgb, OpenFlight and glTF exports read back with OSG's and assimp's own readers show
+// and the osgb, OpenFlight and 3D Tiles exports read back with OSG's and assimp's own readers show
 // the same tiles, triangles, textures and culture instances.
 #include <gtest/gtest.h>
 
@@ -18,6 +18,7 @@
 #include <assimp/Importer.hpp>
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include "formats/culture_section.h"
 #include "formats/database.h"
@@ -251,9 +252,12 @@ TEST(Export, OpenFlightTilesHaveLodAndExternalReferenceRecords) {
   EXPECT_TRUE(fs::exists(out / "root.flt"));
 }
 
-TEST(Export, GltfTilesReadBackWithAssimp) {
-  const fs::path out = test::scratch_dir("export_gltf") / "out";
-  auto report = export_database(database().string(), ExportFormat::kGltf, out.string());
+// The 3D Tiles content read back by assimp, a glTF reader of its own (the validator, CesiumJS
+// and the placement on the globe are tests/clients): each tile's terrain with its triangles and
+// texture, and a mesh for each culture model the tile instances.
+TEST(Export, ThreeDTilesContentReadsBackWithAssimp) {
+  const fs::path out = test::scratch_dir("export_3dtiles") / "out";
+  auto report = export_database(database().string(), ExportFormat::k3dTiles, out.string());
   ASSERT_TRUE(report.ok()) << report.error();
   auto db = formats::Database::open(database());
   ASSERT_TRUE(db.ok());
@@ -269,23 +273,35 @@ TEST(Export, GltfTilesReadBackWithAssimp) {
                                static_cast<std::uint32_t>(std::stoul(stem.substr(b + 1)))};
     auto tile = db->read_tile(key);
     ASSERT_TRUE(tile.ok());
+    std::set<std::string> meshes;
     const aiMesh* terrain = nullptr;
-    for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+      meshes.insert(scene->mMeshes[m]->mName.C_Str());
       if (std::string(scene->mMeshes[m]->mName.C_Str()) == formats::tile_path(key)) terrain = scene->mMeshes[m];
+    }
     ASSERT_NE(terrain, nullptr) << entry.path() << " has its terrain mesh";
     EXPECT_EQ(terrain->mNumFaces, tile->mesh.indices.size() / 3) << entry.path();
     EXPECT_GE(scene->mNumTextures, 1u) << "the terrain texture is embedded";
-    std::size_t culture_nodes = 0;
-    const aiNode* tile_root = scene->mRootNode->mNumChildren == 1 ? scene->mRootNode->mChildren[0] : scene->mRootNode;
-    for (unsigned c = 0; c < tile_root->mNumChildren; ++c) culture_nodes += 1;
-    instances += culture_nodes;
-    // The tile's origin is where the manifest says: glTF x east, -z north.
-    const aiMatrix4x4& t = tile_root->mTransformation;
-    EXPECT_NEAR(t.a4, tile->origin_x_m, 1e-3);
-    EXPECT_NEAR(-t.c4, tile->origin_y_m, 1e-3);
+    if (const auto* section = formats::find_section(*tile, formats::kSectionCulture)) {
+      auto culture = formats::decode_culture_section(section->bytes);
+      ASSERT_TRUE(culture.ok());
+      instances += culture->instances.size();
+      std::set<std::uint16_t> used;
+      for (const auto& i : culture->instances) used.insert(i.model);
+      for (std::uint16_t m : used) {
+        auto bytes = db->read_file(culture->models[m].path);
+        ASSERT_TRUE(bytes.ok());
+        auto model = formats::decode_model(*bytes);
+        ASSERT_TRUE(model.ok());
+        // assimp names a glTF mesh's primitives NAME-0, NAME-1, ... when it has several.
+        const auto found = meshes.lower_bound(model->name);
+        EXPECT_TRUE(found != meshes.end() && found->rfind(model->name, 0) == 0)
+            << entry.path() << " has the mesh of " << model->name;
+      }
+    }
   }
   EXPECT_EQ(files, db->manifest().tile_count);
-  EXPECT_EQ(instances, report->instances) << "every culture instance is a node";
+  EXPECT_EQ(instances, report->instances) << "every culture instance is exported";
   EXPECT_TRUE(fs::exists(out / "tileset.json"));
 }
 
@@ -296,7 +312,7 @@ TEST(Export, BadArgumentsAreOneLine) {
   const std::vector<std::vector<std::string>> runs = {
       {"export", database().string(), "--format", "obj", (busy.parent_path() / "new").string()},
       {"export", database().string(), "--format", "osgb", busy.string()},
-      {"export", (busy.parent_path() / "nothing").string(), "--format", "gltf", (busy.parent_path() / "new2").string()}};
+      {"export", (busy.parent_path() / "nothing").string(), "--format", "3dtiles", (busy.parent_path() / "new2").string()}};
   for (const auto& args : runs) {
     auto run = test::run_process(FVSS_DB_EXE, args);
     EXPECT_NE(run.exit_code, 0);
