@@ -22,7 +22,7 @@ DEBIAN_PACKAGES := \
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build install test bench bench-fly soak fly-interactive sanitize tsan fuzz demo demo-database demo-fly clean FORCE
+.PHONY: all deps build install test bench bench-fly bench-export soak fly-interactive sanitize tsan fuzz demo demo-database demo-fly clean FORCE
 
 all: build
 
@@ -81,6 +81,17 @@ bench: build
 	$(MAKE) demo-database
 	cmake --build $(BUILD) --target bench -j 1
 	$(MAKE) bench-fly
+	$(MAKE) bench-export
+
+# The exports' figures (tests/bench/export_bench.sh): the 16385 x 16385 synthetic database
+# (5,461 tiles, built once into $(BUILD)/bench-export) exported to osgb, flt and 3D Tiles
+# EXPORT_BENCH_RUNS times each (median seconds, bytes), then CesiumJS's time to its first
+# finest-level tile, median of as many runs.
+EXPORT_BENCH_RUNS ?= 3
+EXPORT_BENCH_SIZE ?= 16385
+bench-export: build
+	tests/bench/export_bench.sh $(FVSS_DB) $(CURDIR)/tests/web $(BUILD)/bench-export $(EXPORT_BENCH_RUNS) \
+	  $(EXPORT_BENCH_SIZE)
 
 bench-fly:
 	$(MAKE) demo-database

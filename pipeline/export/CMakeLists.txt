@@ -1,6 +1,6 @@
 # Exports to the tools people use: OpenSceneGraph .osgb and OpenFlight .flt (through OSG), 3D Tiles (glTF).
 fvss_room(fvss_export FOLDER pipeline/export
-  SOURCES database_export.cpp export_scene.cpp globe_placement.cpp gltf_model.cpp glb_writer.cpp tile_content.cpp
+  SOURCES database_export.cpp export_scene.cpp gltf_model.cpp glb_writer.cpp tile_content.cpp
     tileset_export.cpp
   USES fvss_formats fvss_ingest fvss_model
   LINKS nlohmann_json::nlohmann_json Eigen3::Eigen

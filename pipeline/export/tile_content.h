@@ -14,7 +14,7 @@
 #include "formats/model.h"
 #include "formats/result.h"
 #include "formats/tile.h"
-#include "pipeline/export/globe_placement.h"
+#include "pipeline/ingest/globe_placement.h"
 
 namespace fvss::pipeline::exporting {
 

@@ -8,17 +8,14 @@ namespace fvss::test {
 
 namespace fs = std::filesystem;
 
-std::optional<fs::path> st_helens_database() {
+std::optional<fs::path> st_helens_database(const std::string& name) {
   const auto dem = shared_file("dem/usgsdem/SainteHelens.dem");
   if (!dem) return std::nullopt;
-  static const fs::path db = [&] {
-    const fs::path dir = scratch_dir("clients_st_helens") / "db";
-    const auto r = run_process(FVSS_DB_EXE, {"build", dem->string(), "-o", dir.string(), "-q", "--city",
-                                             "Toutle,46.21,-122.14"});
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    return dir;
-  }();
-  return db;
+  const fs::path dir = scratch_dir(name) / "db";
+  const auto r = run_process(FVSS_DB_EXE, {"build", dem->string(), "-o", dir.string(), "-q", "--city",
+                                           "Toutle,46.21,-122.14"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return dir;
 }
 
 fs::path export_database(const fs::path& db, const std::string& format, const std::string& name) {

@@ -1,5 +1,5 @@
-// What the client tests share: the St Helens database they export (built once per test
-// program, textures and culture on), and running the node scripts of tests/web.
+// What the client tests share: the St Helens database they export (textures and culture on),
+// and running the node scripts of tests/web.
 #pragma once
 
 #include <filesystem>
@@ -12,8 +12,9 @@
 namespace fvss::test {
 
 // The St Helens database (../shared/data/dem/usgsdem/SainteHelens.dem, its 30 m posts, a city
-// on its east flank for culture), or nullopt when ../shared is absent.
-std::optional<std::filesystem::path> st_helens_database();
+// on its east flank for culture) built in a scratch folder of the test's own (ctest runs the
+// tests as parallel processes; the build takes a second), or nullopt when ../shared is absent.
+std::optional<std::filesystem::path> st_helens_database(const std::string& name);
 
 // fvss-db export DB --format FORMAT into a fresh folder named `name`; asserts it succeeded.
 std::filesystem::path export_database(const std::filesystem::path& db, const std::string& format, const std::string& name);

@@ -66,7 +66,7 @@ PixelStats stats_of(const osg::Image& image) {
 }
 
 TEST(Osgviewer, PagesTheOsgbExportAlongACameraPathAndShowsTexturedTerrain) {
-  const auto db_found = test::st_helens_database();
+  const auto db_found = test::st_helens_database("clients_db_osgviewer");
   if (!db_found) GTEST_SKIP() << "../shared/data/dem/usgsdem/SainteHelens.dem is absent: this test exports it";
   if (!fs::exists("/usr/bin/osgviewer")) GTEST_FAIL() << "osgviewer is missing: make deps installs openscenegraph";
   const fs::path out = test::export_database(*db_found, "osgb", "clients_osgviewer");

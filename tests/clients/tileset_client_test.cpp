@@ -34,7 +34,8 @@ namespace fs = std::filesystem;
 using Matrix = std::array<double, 16>;  // column-major, as 3D Tiles writes them
 
 #define NEED_ST_HELENS(db)                                                                         \
-  const auto db##_found = test::st_helens_database();                                              \
+  const auto db##_found = test::st_helens_database(                                                \
+      std::string("clients_db_") + ::testing::UnitTest::GetInstance()->current_test_info()->name()); \
   if (!db##_found) GTEST_SKIP() << "../shared/data/dem/usgsdem/SainteHelens.dem is absent: these " \
                                    "tests export the St Helens database";                           \
   const fs::path db = *db##_found

@@ -4,6 +4,11 @@
 // a screenshot of the close view with its pixel statistics.
 //
 //   node cesium_view.mjs --tileset DIR --finest-level N --screenshot OUT.png [--chromium PATH]
+//        [--close-level L --close-range-m R]
+//
+// The close view looks down 30 degrees at the tileset's centre from 0.45 of its radius, or with
+// --close-level down 45 degrees from R metres at the first tile of level L (for databases too
+// large for the first).
 //
 // Prints one JSON object (console errors, tiles requested per level, time to the first finest
 // tile, pixel statistics) and exits 0 when the client raised no error, loaded finest-level tiles
@@ -25,6 +30,8 @@ const finestLevel = Number(arg('finest-level'));
 const screenshot = path.resolve(arg('screenshot'));
 const chromium = arg('chromium', '/usr/bin/chromium');
 const timeoutMs = Number(arg('timeout-s', '240')) * 1000;
+const closeLevel = arg('close-level') === undefined ? -1 : Number(arg('close-level'));
+const closeRangeM = Number(arg('close-range-m', '0'));
 const cesiumDir = path.join(here, 'node_modules', 'cesium', 'Build', 'Cesium');
 
 const page_html = `<!DOCTYPE html><html><head><meta charset="utf-8">
@@ -119,16 +126,24 @@ try {
     }, { polling: 200 });
   };
   // The whole tileset in view, then close over it, looking down 30 degrees.
-  const look = async (rangeFactor, pitchDeg) => page.evaluate((f, p) => {
+  // level < 0: the tileset's bounding sphere, range its radius times `range`; otherwise the first
+  // tile of that level, `range` metres.
+  const look = async (level, range, pitchDeg) => page.evaluate((l, r, p) => {
     const { viewer, tileset } = window.fvss;
-    const s = tileset.boundingSphere;
-    viewer.camera.lookAt(s.center, new Cesium.HeadingPitchRange(0.6, Cesium.Math.toRadians(p), s.radius * f));
+    let s = tileset.boundingSphere, metres = s.radius * r;
+    if (l >= 0) {
+      let tile = tileset.root;
+      for (let i = 0; i < l && tile.children.length; i++) tile = tile.children[0];
+      s = tile.boundingSphere;
+      metres = r;
+    }
+    viewer.camera.lookAt(s.center, new Cesium.HeadingPitchRange(0.6, Cesium.Math.toRadians(p), metres));
     viewer.camera.lookAtTransform(Cesium.Matrix4.IDENTITY);
     return performance.now();
-  }, rangeFactor, pitchDeg);
-  await look(2.5, -60);
+  }, level, range, pitchDeg);
+  await look(-1, 2.5, -60);
   await settle();
-  const closeAt = await look(0.45, -30);
+  const closeAt = closeLevel >= 0 ? await look(closeLevel, closeRangeM, -45) : await look(-1, 0.45, -30);
   await settle();
   await new Promise((r) => setTimeout(r, 1000));  // frames after the last load
   const view = await page.evaluate(() => {

@@ -1,4 +1,4 @@
-#include "pipeline/export/globe_placement.h"
+#include "pipeline/ingest/globe_placement.h"
 
 #include <ogr_spatialref.h>
 
@@ -7,7 +7,7 @@
 
 #include "pipeline/ingest/local_frame.h"
 
-namespace fvss::pipeline::exporting {
+namespace fvss::pipeline {
 
 namespace {
 
@@ -104,4 +104,4 @@ Status GlobePlacement::to_ecef(std::vector<Vec3d>& points) const {
   return Ok{};
 }
 
-}  // namespace fvss::pipeline::exporting
+}  // namespace fvss::pipeline

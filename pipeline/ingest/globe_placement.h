@@ -22,7 +22,7 @@
 
 class OGRCoordinateTransformation;
 
-namespace fvss::pipeline::exporting {
+namespace fvss::pipeline {
 
 using Vec3d = std::array<double, 3>;
 
@@ -61,4 +61,4 @@ class GlobePlacement {
   std::unique_ptr<OGRCoordinateTransformation> to_ellipsoidal_;   // EGM96 heights to WGS-84 ellipsoidal
 };
 
-}  // namespace fvss::pipeline::exporting
+}  // namespace fvss::pipeline
