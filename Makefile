@@ -84,14 +84,15 @@ bench: build
 	$(MAKE) bench-export
 
 # The exports' figures (tests/bench/export_bench.sh): the 16385 x 16385 synthetic database
-# (5,461 tiles, built once into $(BUILD)/bench-export) exported to osgb, flt and 3D Tiles
-# EXPORT_BENCH_RUNS times each (median seconds, bytes), then CesiumJS's time to its first
-# finest-level tile, median of as many runs.
+# (5,461 tiles, built once into $(BUILD)/bench-export) exported to 3D Tiles EXPORT_BENCH_RUNS
+# times and to osgb and flt EXPORT_BENCH_OSG_RUNS times (tens of minutes each), median seconds
+# and bytes, then CesiumJS's time to its first finest-level tile, median of EXPORT_BENCH_RUNS.
 EXPORT_BENCH_RUNS ?= 3
+EXPORT_BENCH_OSG_RUNS ?= 1
 EXPORT_BENCH_SIZE ?= 16385
 bench-export: build
 	tests/bench/export_bench.sh $(FVSS_DB) $(CURDIR)/tests/web $(BUILD)/bench-export $(EXPORT_BENCH_RUNS) \
-	  $(EXPORT_BENCH_SIZE)
+	  $(EXPORT_BENCH_SIZE) $(EXPORT_BENCH_OSG_RUNS)
 
 bench-fly:
 	$(MAKE) demo-database

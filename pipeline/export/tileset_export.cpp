@@ -6,9 +6,11 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <mutex>
 
 #include "formats/file_write.h"
 #include "formats/model_codec.h"
+#include "pipeline/common/worker_pool.h"
 #include "pipeline/export/tile_content.h"
 #include "pipeline/export/tile_names.h"
 
@@ -26,11 +28,12 @@ struct PlacedTile {
   std::vector<std::size_t> children;
 };
 
-// Culture models read on first use, kept for the export.
+// Culture models read on first use, kept for the export; shared by the workers.
 class ModelCache {
  public:
   explicit ModelCache(const formats::Database& db) : db_(db) {}
   Result<const formats::Model*> get(const std::string& path) {
+    const std::lock_guard<std::mutex> lock(mutex_);
     if (auto found = models_.find(path); found != models_.end()) return found->second.get();
     auto bytes = db_.read_file(path);
     if (!bytes) return bytes.take_error();
@@ -38,11 +41,44 @@ class ModelCache {
     if (!model) return Error{path + ": " + model.error()};
     return models_.emplace(path, std::make_unique<formats::Model>(std::move(*model))).first->second.get();
   }
-  std::size_t size() const { return models_.size(); }
+  std::size_t size() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return models_.size();
+  }
 
  private:
   const formats::Database& db_;
+  mutable std::mutex mutex_;
   std::map<std::string, std::unique_ptr<formats::Model>> models_;
+};
+
+// OGR transformations are not thread-safe: each tile's work takes one of its own from here and
+// gives it back, so a worker reuses one instead of paying PROJ's search (tens of milliseconds).
+class Placements {
+ public:
+  explicit Placements(const formats::Frame& frame) : frame_(frame) {}
+  Result<std::unique_ptr<GlobePlacement>> take() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (!free_.empty()) {
+        auto p = std::move(free_.back());
+        free_.pop_back();
+        return p;
+      }
+    }
+    auto made = GlobePlacement::create(frame_);
+    if (!made) return made.take_error();
+    return std::make_unique<GlobePlacement>(std::move(*made));
+  }
+  void give(std::unique_ptr<GlobePlacement> p) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    free_.push_back(std::move(p));
+  }
+
+ private:
+  const formats::Frame& frame_;
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<GlobePlacement>> free_;
 };
 
 Vec3d ecef_of_local(const TangentFrame& f, const Vec3d& local) {
@@ -97,31 +133,64 @@ Status write_bytes(const fs::path& path, const std::vector<std::uint8_t>& bytes)
   return Ok{};
 }
 
+// One tile: its content written to OUT/tiles, its placement kept; `children` gets its
+// children's files.
+Result<PlacedTile> place_tile(const formats::Database& db, const std::string& path, const fs::path& out,
+                              Placements& placements, const ModelLookup& model_of, std::vector<std::string>& children,
+                              std::size_t& instances) {
+  auto tile = db.read_tile(path);
+  if (!tile) return tile.take_error();
+  auto globe = placements.take();
+  if (!globe) return globe.take_error();
+  auto frame = tile_tangent_frame(*tile, **globe);
+  auto content = frame ? tile_content(*tile, *frame, **globe, model_of) : Result<TileContent>(frame.take_error());
+  placements.give(std::move(*globe));
+  if (!content) return content.take_error();
+  PlacedTile placed{*frame, content->min_enu, content->max_enu, tile->measured_error_m,
+                    "tiles/" + flat_name(tile->key) + ".glb", {}};
+  if (Status s = write_bytes(out / placed.uri, content->glb); !s) return s.take_error();
+  children = tile->child_paths;
+  instances = content->instances;
+  return placed;
+}
+
 }  // namespace
 
 Status export_tileset(const formats::Database& db, const fs::path& out, ExportReport& report) {
-  auto globe = GlobePlacement::create(db.manifest().frame);
-  if (!globe) return globe.take_error();
+  Placements placements(db.manifest().frame);
   ModelCache models(db);
   const ModelLookup model_of = [&](const std::string& path) { return models.get(path); };
-  // Breadth first, parents before children: each entry is a tile file and its parent's index.
+  WorkerPool pool(0);
+  // Level by level, the workers sharing each level's tiles; tiles[] is in breadth-first order
+  // (parents before children) whatever the threads do.
+  struct Pending {
+    std::string path;
+    std::size_t parent;
+  };
   std::vector<PlacedTile> tiles;
-  std::vector<std::pair<std::string, std::size_t>> queue{{db.manifest().root_tile, 0}};
-  for (std::size_t next = 0; next < queue.size(); ++next) {
-    auto tile = db.read_tile(queue[next].first);
-    if (!tile) return tile.take_error();
-    auto frame = tile_tangent_frame(*tile, *globe);
-    if (!frame) return frame.take_error();
-    auto content = tile_content(*tile, *frame, *globe, model_of);
-    if (!content) return content.take_error();
-    PlacedTile placed{*frame, content->min_enu, content->max_enu, tile->measured_error_m,
-                      "tiles/" + flat_name(tile->key) + ".glb", {}};
-    if (Status s = write_bytes(out / placed.uri, content->glb); !s) return s;
-    report.instances += content->instances;
-    ++report.files;
-    if (next > 0) tiles[queue[next].second].children.push_back(tiles.size());
-    for (const auto& child : tile->child_paths) queue.emplace_back(child, tiles.size());
-    tiles.push_back(std::move(placed));
+  std::vector<Pending> level{{db.manifest().root_tile, 0}};
+  while (!level.empty()) {
+    std::vector<PlacedTile> placed(level.size());
+    std::vector<std::vector<std::string>> children(level.size());
+    std::vector<std::size_t> instances(level.size());
+    Status s = pool.run(static_cast<std::int64_t>(level.size()), [&](std::int64_t i) -> Status {
+      const auto n = static_cast<std::size_t>(i);
+      auto tile = place_tile(db, level[n].path, out, placements, model_of, children[n], instances[n]);
+      if (!tile) return tile.take_error();
+      placed[n] = std::move(*tile);
+      return Ok{};
+    });
+    if (!s) return s;
+    std::vector<Pending> next;
+    for (std::size_t n = 0; n < level.size(); ++n) {
+      const std::size_t index = tiles.size();
+      if (index > 0) tiles[level[n].parent].children.push_back(index);
+      for (const auto& child : children[n]) next.push_back({child, index});
+      report.instances += instances[n];
+      ++report.files;
+      tiles.push_back(std::move(placed[n]));
+    }
+    level = std::move(next);
   }
   // Children before parents: boxes enclose and errors dominate every descendant.
   for (std::size_t i = tiles.size(); i-- > 0;)
