@@ -1,5 +1,6 @@
 #include "runtime/fdm/earth.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace fvss::fdm {
@@ -24,23 +25,40 @@ Eigen::Vector3d ecef_from_geodetic(const Geodetic& g) {
           (n * (1.0 - kEccentricity2) + g.altitude) * sl};
 }
 
+// Heikkinen's closed form (M. Heikkinen, "Geschlossene Formeln zur Berechnung raeumlicher
+// geodaetischer Koordinaten aus rechtwinkligen Koordinaten", Z. Vermessungswesen 107 (1982)
+// 207-211, as written by J. Zhu, IEEE Trans. Aerospace and Electronic Systems 30 (1994) 957-961):
+// exact, one cube root, two arc tangents and a sine and cosine where the fixed-point iteration
+// it replaces took five arc tangents and ten sines and cosines (half the WGS-84 F-16's step time went to that
+// geometry). tests/fdm/earth_test.cpp checks it round trip against ecef_from_geodetic.
 Geodetic geodetic_from_ecef(const Eigen::Vector3d& r) {
-  Geodetic g;
-  g.longitude = std::atan2(r.y(), r.x());
+  constexpr double a = kSemiMajor, b = kSemiMajor * (1.0 - kFlattening);
+  constexpr double e2 = kEccentricity2, ep2 = (a * a - b * b) / (b * b);
+  const double z = r.z();
   const double p = std::hypot(r.x(), r.y());
-  double lat = std::atan2(r.z(), p * (1.0 - kEccentricity2));
-  for (int i = 0; i < 5; ++i) {
-    const double s = std::sin(lat);
-    const double n = prime_vertical_radius(lat);
-    // This form of h stays well conditioned at the poles (no division by cos(lat)).
-    const double h = p * std::cos(lat) + r.z() * s - kSemiMajor * std::sqrt(1.0 - kEccentricity2 * s * s);
-    lat = std::atan2(r.z(), p * (1.0 - kEccentricity2 * n / (n + h)));
-    g.altitude = h;
-  }
-  g.latitude = lat;
-  const double s = std::sin(lat);
-  g.altitude = p * std::cos(lat) + r.z() * s - kSemiMajor * std::sqrt(1.0 - kEccentricity2 * s * s);
-  return g;
+  const double f = 54.0 * b * b * z * z;
+  const double g = p * p + (1.0 - e2) * z * z - e2 * (a * a - b * b);
+  const double c = e2 * e2 * f * p * p / (g * g * g);
+  const double s = std::cbrt(1.0 + c + std::sqrt(c * c + 2.0 * c));
+  const double k = s + 1.0 + 1.0 / s;
+  const double pp = f / (3.0 * k * k * g * g);
+  const double q = std::sqrt(1.0 + 2.0 * e2 * e2 * pp);
+  const double r0 = -(pp * e2 * p) / (1.0 + q) +
+                    std::sqrt(std::max(0.5 * a * a * (1.0 + 1.0 / q) - pp * (1.0 - e2) * z * z / (q * (1.0 + q)) -
+                                           0.5 * pp * p * p,
+                                       0.0));
+  const double d = p - e2 * r0;
+  const double v = std::sqrt(d * d + (1.0 - e2) * z * z);
+  const double z0 = b * b * z / (a * v);
+  Geodetic out;
+  out.latitude = std::atan2(z + ep2 * z0, p);
+  // The height from the latitude by the form that stays well conditioned (Heikkinen's own,
+  // U (1 - b^2 / (a V)), subtracts nearly equal numbers: the control-law trim, which
+  // differentiates through it, then took 14 iterations instead of 8).
+  const double sl = std::sin(out.latitude);
+  out.altitude = p * std::cos(out.latitude) + z * sl - a * std::sqrt(1.0 - e2 * sl * sl);
+  out.longitude = std::atan2(r.y(), r.x());
+  return out;
 }
 
 Eigen::Matrix3d ecef_from_ned(double lat, double lon) {

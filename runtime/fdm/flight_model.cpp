@@ -139,7 +139,7 @@ void FlightModel::derivatives(double t, const StateVector& x, const StepInputs& 
     // alike. Measured: so fed, the bare F-16 follows NASA's reference of case 11 to 2e-5 deg of
     // pitch over 180 s; fed the NED-relative rates (less the transport rate) it drifts 0.08 deg.
     const daveml::FlightSignals signals = airframe_signals(l, ain.omega_air_body);
-    l.airframe = airframe_->evaluate(signals, in.control_law);
+    l.airframe = airframe_->evaluate(signals, in.control_law, in.hold_control_law);
     l.aero.airspeed = signals.airspeed;
     l.aero.alpha = signals.alpha;
     l.aero.beta = signals.beta;

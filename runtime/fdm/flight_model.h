@@ -37,6 +37,11 @@ struct StepInputs {
   std::vector<double> terrain_height;  // per leg, m MSL under the wheel; NaN: unknown (no contact)
   std::vector<double> brake_hold;      // per leg, m: a stopped braked wheel's patch travel (gear.h); may be empty
   daveml::ControlLawInputs control_law;  // pilot and autopilot inputs of a DAVE-ML control law
+  // The DAVE-ML control law keeps the outputs of its last evaluation instead of running again.
+  // The simulation sets it for a step's later integration stages: the law runs once a step, at
+  // its start, as a flight control computer samples its inputs once a frame, and holds its
+  // commands through the step (the aerodynamics still see every stage's state).
+  bool hold_control_law = false;
 };
 
 // The intermediate quantities of one evaluation, for outputs and event detection.

@@ -229,7 +229,9 @@ void Simulation::step() {
   if (m.s.events.crashed) return;
   m.update_brake_hold(m.loads);
   const StateVector before = m.s.x;
+  m.inputs.hold_control_law = true;  // k1 ran the law; the later stages hold its commands
   integrate_step(m.options.integrator, m.model, m.inputs, m.s.time, m.dt, k1, m.s.x);
+  m.inputs.hold_control_law = false;
   if (!m.s.x.allFinite()) {
     m.s.x = before;
     m.crash(CrashReason::kNumericalFailure, "the state stopped being finite; the flight was stopped");

@@ -252,7 +252,7 @@ double Airframe::output(int stage, int slot, double factor) const {
   return slot < 0 ? 0.0 : models_[stage]->get(slot) * factor;
 }
 
-AirframeLoads Airframe::evaluate(const FlightSignals& s, const ControlLawInputs& c) {
+AirframeLoads Airframe::evaluate(const FlightSignals& s, const ControlLawInputs& c, bool hold_control_law) {
   double* v = signals_.data();
   v[kAirspeed] = std::max(s.airspeed, min_airspeed_);
   v[kAlpha] = s.alpha;
@@ -283,7 +283,7 @@ AirframeLoads Airframe::evaluate(const FlightSignals& s, const ControlLawInputs&
   v[kLateralDeviation] = c.lateral_deviation;
 
   for (int stage = 0; stage < kStages; ++stage) {
-    if (!models_[stage]) continue;
+    if (!models_[stage] || (hold_control_law && stage == kControl)) continue;
     Model& m = *models_[stage];
     for (const Feed& f : feeds_[stage])
       m.set(f.slot, (f.signal >= 0 ? v[f.signal] : models_[f.from_model]->get(f.from_slot)) * f.factor);

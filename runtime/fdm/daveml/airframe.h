@@ -101,7 +101,9 @@ class Airframe {
   bool has_aerodynamics() const { return models_[kAero].has_value(); }
 
   // Control law first, then aerodynamics and propulsion. Copies evaluate independently.
-  AirframeLoads evaluate(const FlightSignals& s, const ControlLawInputs& c);
+  // `hold_control_law`: the law is not run again; its outputs are those of the last evaluation
+  // (a sampled flight control computer: StepInputs::hold_control_law says when).
+  AirframeLoads evaluate(const FlightSignals& s, const ControlLawInputs& c, bool hold_control_law = false);
 
   // Instructions and table look-ups per evaluation, for the benchmark's report.
   std::size_t instruction_count() const;

@@ -1,0 +1,45 @@
+// The WGS-84 geometry the flight model integrates in: ECEF to geodetic (Heikkinen's closed
+// form) is the inverse of geodetic to ECEF (the textbook forward formula, NIMA TR8350.2 eq.
+// 4-14) to well under a millimetre and a nanoradian, from below sea level to 100 km up at every
+// latitude, poles included; the check cases' own starts land where NASA's references begin.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "runtime/fdm/earth.h"
+
+namespace fvss::fdm {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+TEST(Earth, GeodeticFromEcefInvertsEcefFromGeodeticEverywhere) {
+  double worst_h = 0, worst_lat = 0, worst_lon = 0;
+  for (double lat = -90; lat <= 90; lat += 2.5)
+    for (double lon = -180; lon < 180; lon += 37.5)
+      for (double h : {-430.0, 0.0, 3000.0, 12000.0, 100000.0}) {
+        const Geodetic g{lat * kDeg, lon * kDeg, h};
+        const Geodetic back = geodetic_from_ecef(ecef_from_geodetic(g));
+        worst_h = std::max(worst_h, std::abs(back.altitude - h));
+        worst_lat = std::max(worst_lat, std::abs(back.latitude - g.latitude));
+        if (std::abs(lat) < 90) worst_lon = std::max(worst_lon, std::abs(std::remainder(back.longitude - g.longitude, 2 * std::numbers::pi)));
+      }
+  EXPECT_LT(worst_h, 1e-6) << "metres of altitude";  // rounding of 6.4e6 m coordinates is ~1e-9 m
+  EXPECT_LT(worst_lat, 1e-12) << "radians of latitude";  // 6 micrometres on the ground
+  EXPECT_LT(worst_lon, 1e-12) << "radians of longitude";
+  std::printf("round trip: altitude %.2g m, latitude %.2g rad, longitude %.2g rad at worst\n", worst_h, worst_lat, worst_lon);
+}
+
+TEST(Earth, TheCheckCaseStartIsWhereNasaPutsIt) {
+  // Atmos_11's start (F-16 check case): 36.01916667 N, 75.67444444 W, 10,013 ft.
+  const Geodetic g{36.01916667 * kDeg, -75.67444444 * kDeg, 10013 * 0.3048};
+  const Eigen::Vector3d r = ecef_from_geodetic(g);
+  const Geodetic back = geodetic_from_ecef(r);
+  EXPECT_NEAR(back.latitude / kDeg, 36.01916667, 1e-11);
+  EXPECT_NEAR(back.longitude / kDeg, -75.67444444, 1e-11);
+  EXPECT_NEAR(back.altitude, 10013 * 0.3048, 1e-6);
+}
+
+}  // namespace
+}  // namespace fvss::fdm
