@@ -52,10 +52,10 @@ const fs::path& test_dir() {
   return it->second;
 }
 
-fs::path write_config(const std::string& initial) {
+fs::path write_config(const std::string& initial, const std::string& vehicle = "kitty_hawk_500.json") {
   const fs::path path = test_dir() / "flight.json";
   std::ofstream(path) << R"({"format": "fvss-app-1", "database": ")" << hills_database().string() << R"(",
-    "aircraft": {"vehicle": ")" << FVSS_SOURCE_DIR << R"(/data/aircraft/kitty_hawk_500.json"},
+    "aircraft": {"vehicle": ")" << FVSS_SOURCE_DIR << "/data/aircraft/" << vehicle << R"("},
     "initial": )" << initial << R"(,
     "window": {"width_px": 640, "height_px": 360},
     "weather": {"visibility_m": 30000, "time": "2024-06-21T10:30:00+08:00"}})";
@@ -68,9 +68,10 @@ struct Viewer {
 };
 
 // The viewer on `initial`, its view's terrain loaded (the aircraft held meanwhile).
-std::unique_ptr<Viewer> open_viewer(const std::string& initial, app::ViewerOptions options = {}) {
+std::unique_ptr<Viewer> open_viewer(const std::string& initial, app::ViewerOptions options = {},
+                                    const std::string& vehicle = "kitty_hawk_500.json") {
   auto v = std::make_unique<Viewer>();
-  auto config = flight::load_app_config(write_config(initial));
+  auto config = flight::load_app_config(write_config(initial, vehicle));
   EXPECT_TRUE(config.ok()) << config.error();
   if (!config) return nullptr;
   options.screenshot_folder = test_dir();
@@ -181,6 +182,35 @@ TEST(ViewerInput, StickAndPedalKeysMoveTheControlsInThePilotsSense) {
   EXPECT_EQ(controls(f).throttle, 0.0);
   frames(f, 10);
   EXPECT_EQ(f.flight().outputs().controls.throttle, 0.0);  // what the flight model flies
+}
+
+// The F-16 of NASA's check cases in the viewer, flown from its DAVE-ML models (../shared): the
+// keys move its pilot controls as for any aircraft, and those reach its own control law
+// (tests/fdm/daveml_vehicle_test.cpp shows the surfaces answer); the law's stability
+// augmentation, an LQR regulator about its design point (pitch 2.654 deg, 287.8 KEAS, wings
+// level), pulls the attitude back there hands off and holds it against the stick.
+TEST(ViewerInput, TheF16sKeysMoveItsControlsAndItsLawHoldsItsDesignAttitude) {
+  FVSS_SHARED_FILE_OR_SKIP(aero, "checkcases/models/F16_S119_source/F16_aero.dml");
+  auto v = open_viewer(R"({"north_m": -3000, "east_m": 0, "altitude_m": 3048, "heading_deg": 20, "airspeed_km_h": 620})",
+                       {}, "nasa_f16_s119.json");
+  ASSERT_TRUE(v);
+  FlightViewer& f = *v->viewer;
+  const double design_pitch = 2.653813535191715 * kDeg;  // F16_control.dml, trimmedTheta
+  const double start_off = std::abs(f.flight().outputs().euler.pitch - design_pitch);
+  frames(f, 60);  // 2 s hands off
+  EXPECT_LT(std::abs(f.flight().outputs().euler.pitch - design_pitch), std::max(start_off, 0.1 * kDeg));
+  const fdm::Controls trim = controls(f);
+  hold(f, Key::KEY_Down, 15);
+  EXPECT_NEAR(f.flight().outputs().controls.elevator, trim.elevator + 0.25, 1e-9) << "stick back, as for any aircraft";
+  tap(f, 'c');
+  f.event_queue()->keyPress(Key::KEY_Right);
+  frames(f, 15);
+  EXPECT_NEAR(f.flight().outputs().controls.aileron, trim.aileron + 0.5, 1e-9);
+  f.event_queue()->keyRelease(Key::KEY_Right);
+  frames(f, 60);
+  EXPECT_NEAR(f.flight().outputs().euler.roll, 0.0, 2 * kDeg) << "wings held level";
+  EXPECT_NEAR(f.flight().outputs().euler.pitch, design_pitch, 1.5 * kDeg);
+  EXPECT_FALSE(f.flight().outputs().crashed);
 }
 
 TEST(ViewerInput, FlapsAndGearStepAndBrakesToggle) {

@@ -57,6 +57,36 @@ TEST(DaveMlVehicle, ATrimmedF16HoldsLevelFlightOnItsStabilityAugmentation) {
   EXPECT_LT(o.equivalent_airspeed, kDesignEas);
 }
 
+// The pilot's stick and pedals reach the law (F16_control.dml adds them to its trimmed
+// positions, then its mixer: elevator -25 deg per unit of aft stick, aileron -21.5 deg per unit
+// right, rudder -30 deg per unit right pedal): in the first step the surfaces move in the
+// pilot's sense (by part of the mixer's gain: the pilot's controls reach the law through their
+// actuators' rates). Then the law's stability augmentation, an LQR regulator about its design
+// point (10,000 ft, 287.8 KEAS, pitch 2.654 deg, wings level), answers the motion the
+// surfaces start and cancels a held stick within a few tenths of a second: with it on, the
+// F-16 holds its design attitude rather than flying the stick. At the design point (620 km/h
+// true at 10,000 ft): far from it the regulator's speed loop saturates the longitudinal
+// command at its limit and the stick adds nothing at all.
+TEST(DaveMlVehicle, ThePilotsStickAndPedalsReachTheF16sControlLaw) {
+  FVSS_SHARED_FILE_OR_SKIP(aero, "checkcases/models/F16_S119_source/F16_aero.dml");
+  auto sim = trimmed_f16(3048, 620, 20);
+  ASSERT_TRUE(sim);
+  sim->advance(0.1);
+  const SurfaceDeflections before = sim->outputs().surfaces;
+  Controls c = sim->controls();
+  c.elevator = c.aileron = c.rudder = 0.2;
+  ASSERT_TRUE(sim->set_controls(c).ok());
+  sim->advance(1.0 / 120);
+  const SurfaceDeflections first = sim->outputs().surfaces;
+  EXPECT_LT(first.elevator - before.elevator, -1.5 * kDeg) << "aft stick: trailing edge up";
+  EXPECT_LT(first.aileron - before.aileron, -1.5 * kDeg) << "right stick: right aileron up";
+  EXPECT_LT(first.rudder - before.rudder, -1.5 * kDeg) << "right pedal: trailing edge right";
+  const double pitch = sim->outputs().euler.pitch;
+  sim->advance(1.0);
+  EXPECT_NEAR(sim->outputs().euler.pitch, pitch, 1.0 * kDeg) << "the regulator holds the attitude against the stick";
+  EXPECT_NEAR(sim->outputs().surfaces.elevator, before.elevator, 1.0 * kDeg);
+}
+
 TEST(DaveMlVehicle, OurAutopilotFliesARouteThroughTheF16sOwnControlLaw) {
   FVSS_SHARED_FILE_OR_SKIP(aero, "checkcases/models/F16_S119_source/F16_aero.dml");
   auto sim = trimmed_f16(2000, 500, 0);
