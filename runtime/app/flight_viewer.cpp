@@ -279,6 +279,17 @@ void FlightViewer::update() {
   update_hud(camera);
 }
 
+// A DAVE-ML control law's stability augmentation on or off (the F-16's is an LQR regulator that
+// holds its design attitude against the stick: off, the stick flies the bare airframe through
+// the law's mixer). Our autopilot, while engaged, keeps it on. Nothing for other vehicles.
+void FlightViewer::toggle_stability_augmentation() {
+  fdm::Simulation& sim = flight_->simulation();
+  if (!sim.control_law_trim()) return;
+  fdm::daveml::ControlLawInputs law = sim.control_law_inputs();
+  law.stability_augmentation = !law.stability_augmentation;
+  if (auto s = sim.set_control_law_inputs(law); !s && options_.warn) options_.warn(s.error());
+}
+
 void FlightViewer::handle(const ViewerCommands& c) {
   for (Command command : c.commands) {
     switch (command) {
@@ -293,6 +304,7 @@ void FlightViewer::handle(const ViewerCommands& c) {
         // Off: the surfaces stay where the autopilot left them, as the pilot's trim.
         if (!flight_->autopilot_engaged()) controls_ = flight::PilotControls::trimmed_at(flight_->pilot_controls());
         break;
+      case Command::kStabilityAugmentation: toggle_stability_augmentation(); break;
       case Command::kNextView: set_view(static_cast<flight::ViewMode>((static_cast<int>(view_) + 1) % flight::kViewModeCount)); break;
       case Command::kToggleHud: hud_visible_ = !hud_visible_; break;
       case Command::kQuit: quit_ = true; break;

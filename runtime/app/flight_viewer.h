@@ -82,6 +82,7 @@ class FlightViewer {
   void build_scene(const flight::AppConfig& config);
   void update();  // the update traversal
   void handle(const ViewerCommands& commands);
+  void toggle_stability_augmentation();
   scene::CameraPose camera_pose(const scene::AircraftPlacement& aircraft, double dt);
   void update_hud(const scene::CameraPose& camera);
 

@@ -82,6 +82,7 @@ void Keyboard::key_down(int key, flight::PilotControls& p) {
     case 'p': pending_.commands.push_back(Command::kPause); break;
     case 'r': pending_.commands.push_back(Command::kReset); break;
     case 'a': pending_.commands.push_back(Command::kAutopilot); break;
+    case 's': pending_.commands.push_back(Command::kStabilityAugmentation); break;
     case 'v': pending_.commands.push_back(Command::kNextView); break;
     case 'h': pending_.commands.push_back(Command::kToggleHud); break;
     case 'k':

@@ -27,7 +27,7 @@
 
 namespace fvss::app {
 
-enum class Command { kReset, kPause, kAutopilot, kScreenshot, kNextView, kToggleHud, kQuit };
+enum class Command { kReset, kPause, kAutopilot, kStabilityAugmentation, kScreenshot, kNextView, kToggleHud, kQuit };
 
 struct ViewerCommands {
   std::vector<Command> commands;

@@ -188,7 +188,8 @@ TEST(ViewerInput, StickAndPedalKeysMoveTheControlsInThePilotsSense) {
 // keys move its pilot controls as for any aircraft, and those reach its own control law
 // (tests/fdm/daveml_vehicle_test.cpp shows the surfaces answer); the law's stability
 // augmentation, an LQR regulator about its design point (pitch 2.654 deg, 287.8 KEAS, wings
-// level), pulls the attitude back there hands off and holds it against the stick.
+// level), pulls the attitude back there hands off and holds it against the stick. S turns the
+// augmentation off, and then the stick pitches the bare airframe.
 TEST(ViewerInput, TheF16sKeysMoveItsControlsAndItsLawHoldsItsDesignAttitude) {
   FVSS_SHARED_FILE_OR_SKIP(aero, "checkcases/models/F16_S119_source/F16_aero.dml");
   auto v = open_viewer(R"({"north_m": -3000, "east_m": 0, "altitude_m": 3048, "heading_deg": 20, "airspeed_km_h": 620})",
@@ -210,6 +211,16 @@ TEST(ViewerInput, TheF16sKeysMoveItsControlsAndItsLawHoldsItsDesignAttitude) {
   frames(f, 60);
   EXPECT_NEAR(f.flight().outputs().euler.roll, 0.0, 2 * kDeg) << "wings held level";
   EXPECT_NEAR(f.flight().outputs().euler.pitch, design_pitch, 1.5 * kDeg);
+
+  // S: the augmentation off, the stick flies the bare airframe through the law's mixer.
+  tap(f, 's');
+  EXPECT_FALSE(f.flight().simulation().control_law_inputs().stability_augmentation);
+  const double pitch = f.flight().outputs().euler.pitch;
+  hold(f, Key::KEY_Down, 9);  // 0.3 s of stick back: 0.15 of aft stick, held
+  frames(f, 30);
+  EXPECT_GT(f.flight().outputs().euler.pitch, pitch + 3 * kDeg) << "stick back: the nose comes up";
+  tap(f, 's');
+  EXPECT_TRUE(f.flight().simulation().control_law_inputs().stability_augmentation);
   EXPECT_FALSE(f.flight().outputs().crashed);
 }
 
