@@ -364,6 +364,8 @@ void FlightViewer::update_hud(const scene::CameraPose&) {
   f.throttle = o.controls.throttle;
   f.rpm = o.engine_rpm;
   if (!flight_->simulation().vehicle().powerplant && flight_->simulation().vehicle().daveml) f.thrust_n = o.thrust;
+  if (flight_->simulation().control_law_trim())
+    f.stability_augmentation = flight_->simulation().control_law_inputs().stability_augmentation;
   const double flaps_full = flight_->simulation().vehicle().surfaces.flaps_full;
   f.flaps = flaps_full > 0 ? o.surfaces.flaps / flaps_full : 0;
   f.gear = o.gear.empty() ? 0 : o.gear.front().extension;

@@ -126,7 +126,8 @@ void Hud::text_blocks(int width, int height, const FlightInformation& f, const S
       format("FLAPS %3.0f %%  GEAR %s%s", f.flaps * 100, gear.c_str(), f.brakes ? "  BRAKES" : ""),
       // Trims in percent of travel, the pilot's sense: elevator + nose up, aileron + right.
       format("TRIM  E %+4.0f  A %+4.0f  R %+4.0f %%", f.elevator_trim * 100, f.aileron_trim * 100, f.rudder_trim * 100),
-      format("AP %s", f.autopilot.c_str()),
+      format("AP %s%s", f.autopilot.c_str(),
+             !f.stability_augmentation ? "" : *f.stability_augmentation ? "  SAS ON" : "  SAS OFF"),
   };
   float y = h - line * 1.2f;
   block_panel(frame_, size, y, size, line, std::size(flight), longest(flight, std::size(flight)), false);

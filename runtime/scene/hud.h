@@ -31,6 +31,7 @@ struct FlightInformation {
   double throttle = 0;           // 0..1
   double rpm = 0;
   std::optional<double> thrust_n;  // a jet's thrust (N), shown instead of the piston engine's rpm
+  std::optional<bool> stability_augmentation;  // a DAVE-ML control law's (key S), when it has one
   double flaps = 0;              // 0..1 of full
   double gear = 0;               // 0 up .. 1 down
   bool brakes = false;
