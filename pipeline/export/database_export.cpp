@@ -244,13 +244,15 @@ Result<ExportReport> export_database(const std::string& database, ExportFormat f
   std::error_code ec;
   if (fs::exists(out, ec) && !fs::is_empty(out, ec))
     return Error{"export output " + output + " exists and is not empty (give a new folder)"};
-  for (const char* sub : {"tiles", "models"}) {
-    if (format == ExportFormat::k3dTiles && std::string(sub) == "models") continue;  // models are in the tiles
+  // 3D Tiles embeds the models in its tiles: it has no models/ folder.
+  const std::vector<std::string> folders =
+      format == ExportFormat::k3dTiles ? std::vector<std::string>{"tiles"} : std::vector<std::string>{"tiles", "models"};
+  for (const std::string& sub : folders) {
     fs::create_directories(out / sub, ec);
     if (ec) return Error{"cannot create " + (out / sub).string() + ": " + ec.message()};
   }
-  if (format == ExportFormat::k3dTiles) {
-    ExportReport report;
+  ExportReport report;
+  if (format == ExportFormat::k3dTiles) {  // tile by tile, never holding the database
     if (Status s = export_tileset(*db, out, report); !s) return s.take_error();
     return report;
   }
@@ -258,14 +260,13 @@ Result<ExportReport> export_database(const std::string& database, ExportFormat f
   if (!w) return w.take_error();
   auto models = read_models(*db, w->models);
   if (!models) return models.take_error();
-  ExportReport report;
   report.tiles = w->tiles.size();
   report.models = models->size();
   Status status = Ok{};
   switch (format) {
     case ExportFormat::kOsgb: status = export_osgb(*db, *w, *models, out, report); break;
     case ExportFormat::kOpenFlight: status = export_flt(*w, *models, out, report); break;
-    case ExportFormat::k3dTiles: break;  // written above, tile by tile
+    case ExportFormat::k3dTiles: break;  // returned above
   }
   if (!status) return status.take_error();
   return report;

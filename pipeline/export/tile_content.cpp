@@ -69,7 +69,7 @@ int terrain_mesh(GlbWriter& glb, const formats::Tile& tile, const std::vector<Ve
     const Eigen::Vector3d turned = (normal_matrix * Eigen::Vector3d(n[0], n[1], n[2])).normalized();
     p.normals.push_back(gltf_of_enu(turned.x(), turned.y(), turned.z()));
     if (texture) {
-      const double x = v.u * tile.sample_spacing_m, y = v.v * tile.sample_spacing_m;
+      const auto [x, y, z] = formats::vertex_local_position_m(tile, v);
       const double su = texture->texel_size_m * texture->width, sv = texture->texel_size_m * texture->height;
       // glTF's texture origin is the image's top-left: t runs down.
       p.uvs.push_back({static_cast<float>((x - texture->texel_origin_x_m) / su + 0.5 / texture->width),
@@ -114,9 +114,10 @@ Result<TileContent> tile_content(const formats::Tile& tile, const TangentFrame& 
   // Vertices, then culture instances, placed in one pass through PROJ.
   std::vector<Vec3d> points;
   points.reserve(tile.mesh.vertices.size() + culture.instances.size());
-  for (const formats::MeshVertex& v : tile.mesh.vertices)
-    points.push_back({tile.origin_x_m + v.u * tile.sample_spacing_m, tile.origin_y_m + v.v * tile.sample_spacing_m,
-                      formats::vertex_height_m(tile.mesh, v)});
+  for (const formats::MeshVertex& v : tile.mesh.vertices) {
+    const auto local = formats::vertex_local_position_m(tile, v);
+    points.push_back({tile.origin_x_m + local[0], tile.origin_y_m + local[1], local[2]});
+  }
   for (const formats::CultureInstance& i : culture.instances)
     points.push_back({tile.origin_x_m + i.position_m[0], tile.origin_y_m + i.position_m[1], i.position_m[2]});
   if (Status s = to_tangent(points, frame, globe); !s) return s.take_error();

@@ -29,8 +29,9 @@ Eigen::Vector3d ecef_from_geodetic(const Geodetic& g) {
 // geodaetischer Koordinaten aus rechtwinkligen Koordinaten", Z. Vermessungswesen 107 (1982)
 // 207-211, as written by J. Zhu, IEEE Trans. Aerospace and Electronic Systems 30 (1994) 957-961):
 // exact, one cube root, two arc tangents and a sine and cosine where the fixed-point iteration
-// it replaces took five arc tangents and ten sines and cosines (half the WGS-84 F-16's step time went to that
-// geometry). tests/fdm/earth_test.cpp checks it round trip against ecef_from_geodetic.
+// it replaces took five arc tangents and ten sines and cosines (half the WGS-84 F-16's step
+// time went to that geometry). tests/fdm/earth_test.cpp checks it round trip against
+// ecef_from_geodetic.
 Geodetic geodetic_from_ecef(const Eigen::Vector3d& r) {
   constexpr double a = kSemiMajor, b = kSemiMajor * (1.0 - kFlattening);
   constexpr double e2 = kEccentricity2, ep2 = (a * a - b * b) / (b * b);

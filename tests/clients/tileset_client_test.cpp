@@ -161,9 +161,8 @@ TEST(ThreeDTiles, EveryVertexIsWhereProjPutsItOnTheGlobe) {
     const auto positions = terrain_positions(out / uri);
     ASSERT_EQ(positions.size(), tile->mesh.vertices.size()) << uri;
     for (std::size_t i = 0; i < positions.size(); i += 5) {
-      const auto& v = tile->mesh.vertices[i];
-      points << tile->origin_x_m + v.u * tile->sample_spacing_m << ' ' << tile->origin_y_m + v.v * tile->sample_spacing_m
-             << ' ' << formats::vertex_height_m(tile->mesh, v) << '\n';
+      const auto local = formats::vertex_local_position_m(*tile, tile->mesh.vertices[i]);
+      points << tile->origin_x_m + local[0] << ' ' << tile->origin_y_m + local[1] << ' ' << local[2] << '\n';
       // glTF y up to 3D Tiles z up: (x, y, z) -> (x, -z, y).
       const auto& p = positions[i];
       exported.push_back(apply(m, {p[0], -double{p[2]}, p[1]}));
