@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "runtime/fdm/fast_math.h"
+
 namespace fvss::fdm {
 
 using namespace wgs84;
@@ -25,45 +27,99 @@ Eigen::Vector3d ecef_from_geodetic(const Geodetic& g) {
           (n * (1.0 - kEccentricity2) + g.altitude) * sl};
 }
 
-// Heikkinen's closed form (M. Heikkinen, "Geschlossene Formeln zur Berechnung raeumlicher
-// geodaetischer Koordinaten aus rechtwinkligen Koordinaten", Z. Vermessungswesen 107 (1982)
-// 207-211, as written by J. Zhu, IEEE Trans. Aerospace and Electronic Systems 30 (1994) 957-961):
-// exact, one cube root, two arc tangents and a sine and cosine where the fixed-point iteration
-// it replaces took five arc tangents and ten sines and cosines (half the WGS-84 F-16's step
-// time went to that geometry). tests/fdm/earth_test.cpp checks it round trip against
-// ecef_from_geodetic.
-Geodetic geodetic_from_ecef(const Eigen::Vector3d& r) {
+namespace {
+
+// Bowring's start (B. R. Bowring, "Transformation from spatial to geographical coordinates",
+// Survey Review 23 (1976) 323-327): tan(lat) from the reduced latitude of the point's direction,
+// tan(beta) = a z / (b p), in one step without trigonometry. Within about 1e-13 of the tangent
+// at an aircraft's heights, so that Newton's first step already meets the stopping rule. Written
+// with sin(beta)^3 and cos(beta)^3 scaled by n^3 (n = |(a z, b p)|): one root, one division.
+double bowring_tangent(double p, double z) {
   constexpr double a = kSemiMajor, b = kSemiMajor * (1.0 - kFlattening);
   constexpr double e2 = kEccentricity2, ep2 = (a * a - b * b) / (b * b);
+  const double sa = a * z, cb = b * p;
+  const double n2 = sa * sa + cb * cb;
+  const double n3 = n2 * std::sqrt(n2);
+  return (z * n3 + ep2 * b * sa * sa * sa) / (p * n3 - e2 * a * cb * cb * cb);
+}
+
+}  // namespace
+
+// Newton's method on the latitude's tangent (or cotangent, nearer the poles), with no
+// trigonometry: eliminating the height from p = (N + h) cos(lat), z = (N (1 - e^2) + h) sin(lat)
+// leaves, for u = tan(lat),
+//   f(u) = p u - z - e^2 a u / sqrt(1 + (1 - e^2) u^2) = 0,
+// and for c = cot(lat) the same divided by u, g(c) = p - z c - sgn(z) e^2 a c / sqrt(c^2 + 1 - e^2).
+// The start is Bowring's (below), and each Newton step squares the error times about 3 e^2. The
+// loop stops after a step of under 1e-9 of the tangent, since the error left is then below
+// 3 e^2 1e-18: one step for an aircraft, more for an orbit (deterministic: the start depends on
+// r alone). Per step one square root and one division, about half the serial chain of
+// Heikkinen's closed form it replaced (which took 7 roots, 9 divisions and a cube root; the
+// WGS-84 F-16 step spent a fifth of its time there). The latitude's sine and cosine follow from
+// the tangent and the longitude's are (y, x) / p, so the NED frame needs no sin or cos either.
+// tests/fdm/earth_test.cpp checks the round trip against ecef_from_geodetic and the sines and
+// cosines against std::sin and std::cos.
+GeodeticTrig geodetic_trig_from_ecef(const Eigen::Vector3d& r) {
+  constexpr double a = kSemiMajor, e2 = kEccentricity2, b2 = 1.0 - e2;
+  constexpr double kConverged = 1e-9;
   const double z = r.z();
-  const double p = std::hypot(r.x(), r.y());
-  const double f = 54.0 * b * b * z * z;
-  const double g = p * p + (1.0 - e2) * z * z - e2 * (a * a - b * b);
-  const double c = e2 * e2 * f * p * p / (g * g * g);
-  const double s = std::cbrt(1.0 + c + std::sqrt(c * c + 2.0 * c));
-  const double k = s + 1.0 + 1.0 / s;
-  const double pp = f / (3.0 * k * k * g * g);
-  const double q = std::sqrt(1.0 + 2.0 * e2 * e2 * pp);
-  const double r0 = -(pp * e2 * p) / (1.0 + q) +
-                    std::sqrt(std::max(0.5 * a * a * (1.0 + 1.0 / q) - pp * (1.0 - e2) * z * z / (q * (1.0 + q)) -
-                                           0.5 * pp * p * p,
-                                       0.0));
-  const double d = p - e2 * r0;
-  const double v = std::sqrt(d * d + (1.0 - e2) * z * z);
-  const double z0 = b * b * z / (a * v);
-  Geodetic out;
-  out.latitude = std::atan2(z + ep2 * z0, p);
-  // The height from the latitude by the form that stays well conditioned (Heikkinen's own,
-  // U (1 - b^2 / (a V)), subtracts nearly equal numbers: the control-law trim, which
-  // differentiates through it, then took 14 iterations instead of 8).
-  const double sl = std::sin(out.latitude);
-  out.altitude = p * std::cos(out.latitude) + z * sl - a * std::sqrt(1.0 - e2 * sl * sl);
-  out.longitude = std::atan2(r.y(), r.x());
+  const double p2 = r.x() * r.x() + r.y() * r.y();
+  const double p = std::sqrt(p2);
+  GeodeticTrig out;
+  if (p > 0) {
+    out.sin_longitude = r.y() / p;
+    out.cos_longitude = r.x() / p;
+  }
+  double root;  // sqrt(1 + (1 - e^2) tan^2) or sqrt(cot^2 + 1 - e^2) at the solution, for the height
+  if (p >= std::abs(z)) {  // |lat| <= ~45 deg: u = tan(lat) is well conditioned
+    // f and f' both multiplied by w sqrt(w): the step f / f' then takes one root and one division.
+    double u = bowring_tangent(p, z);
+    for (int i = 0; i < 8; ++i) {
+      const double w = 1.0 + b2 * u * u;
+      const double sw = w * std::sqrt(w);
+      const double step = ((p * u - z) * sw - e2 * a * u * w) / (p * sw - e2 * a);
+      u -= step;
+      if (std::abs(step) <= kConverged * (1.0 + std::abs(u))) break;
+    }
+    const double hyp = std::sqrt(1.0 + u * u);
+    root = std::sqrt(1.0 + b2 * u * u);
+    out.cos_latitude = 1.0 / hyp;
+    out.sin_latitude = u * out.cos_latitude;
+    // h = p cos + z sin - a sqrt(1 - e^2 sin^2), and 1 - e^2 sin^2 = cos^2 (1 + (1 - e^2) tan^2).
+    out.geodetic.altitude = (p + z * u - a * root) * out.cos_latitude;
+  } else {  // nearer the poles: c = cot(lat), g(c) = p - z c - sgn(z) e^2 a c / sqrt(c^2 + 1 - e^2)
+    const double ea = std::copysign(e2 * a, z);
+    double c = 1.0 / bowring_tangent(p, z);
+    for (int i = 0; i < 8; ++i) {
+      const double w = c * c + b2;
+      const double sw = w * std::sqrt(w);
+      const double step = ((p - z * c) * sw - ea * c * w) / (-z * sw - ea * b2);
+      c -= step;
+      if (std::abs(step) <= kConverged * (1.0 + std::abs(c))) break;
+    }
+    const double hyp = std::sqrt(1.0 + c * c);
+    root = std::sqrt(c * c + b2);
+    out.sin_latitude = std::copysign(1.0 / hyp, z);
+    out.cos_latitude = c * out.sin_latitude;
+    // The same height with tan = 1 / cot: 1 - e^2 sin^2 = sin^2 (cot^2 + 1 - e^2).
+    out.geodetic.altitude = p * out.cos_latitude + z * out.sin_latitude - a * root * std::abs(out.sin_latitude);
+  }
+  out.geodetic.latitude = fast_atan2(out.sin_latitude, out.cos_latitude);  // within 1e-15 rad (fast_math.h)
+  out.geodetic.longitude = fast_atan2(r.y(), r.x());
   return out;
 }
 
 Eigen::Matrix3d ecef_from_ned(double lat, double lon) {
-  const double sl = std::sin(lat), cl = std::cos(lat), so = std::sin(lon), co = std::cos(lon);
+  GeodeticTrig g;
+  g.sin_latitude = std::sin(lat);
+  g.cos_latitude = std::cos(lat);
+  g.sin_longitude = std::sin(lon);
+  g.cos_longitude = std::cos(lon);
+  return ecef_from_ned(g);
+}
+
+Eigen::Matrix3d ecef_from_ned(const GeodeticTrig& g) {
+  const double sl = g.sin_latitude, cl = g.cos_latitude, so = g.sin_longitude, co = g.cos_longitude;
   Eigen::Matrix3d c;
   c << -sl * co, -so, -cl * co,
        -sl * so, co, -cl * so,

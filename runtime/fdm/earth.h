@@ -29,12 +29,23 @@ struct Geodetic {
   double altitude = 0;   // m above the ellipsoid (taken as mean sea level)
 };
 
+// A position's geodetic coordinates with the sines and cosines of its latitude and longitude,
+// which the NED frame is made of. The closed form below yields them as ratios of lengths, so the
+// flight model's every evaluation builds its NED frame without calling sin or cos.
+struct GeodeticTrig {
+  Geodetic geodetic;
+  double sin_latitude = 0, cos_latitude = 1;
+  double sin_longitude = 0, cos_longitude = 1;
+};
+
 Eigen::Vector3d ecef_from_geodetic(const Geodetic& g);
-// Iterative (converges to < 1 mm in 4 iterations for anything from the ground to orbit).
-Geodetic geodetic_from_ecef(const Eigen::Vector3d& r_ecef);
+// Exact, closed form (see earth.cpp); on the polar axis the longitude is 0.
+GeodeticTrig geodetic_trig_from_ecef(const Eigen::Vector3d& r_ecef);
+inline Geodetic geodetic_from_ecef(const Eigen::Vector3d& r_ecef) { return geodetic_trig_from_ecef(r_ecef).geodetic; }
 
 // C_ecef_ned: the columns are the North, East and Down unit vectors in ECEF.
 Eigen::Matrix3d ecef_from_ned(double latitude, double longitude);
+Eigen::Matrix3d ecef_from_ned(const GeodeticTrig& g);
 
 // C_eci_ecef at time t (rotation of the Earth by omega_e t about z since t = 0).
 Eigen::Matrix3d eci_from_ecef(double t);

@@ -34,7 +34,8 @@ FlightModel::FlightModel(const Vehicle& vehicle, EarthModel earth) : vehicle_(ve
 }
 
 // The air data a DAVE-ML model reads, from the quantities of this evaluation.
-daveml::FlightSignals FlightModel::airframe_signals(const Loads& l, const Eigen::Vector3d& rates) const {
+daveml::FlightSignals FlightModel::airframe_signals(const Loads& l, const Eigen::Vector3d& rates,
+                                                    bool hold_control_law) const {
   daveml::FlightSignals s;
   const Eigen::Vector3d& va = l.v_air_body;
   s.airspeed = va.norm();
@@ -45,10 +46,14 @@ daveml::FlightSignals FlightModel::airframe_signals(const Loads& l, const Eigen:
   s.mach = s.airspeed / l.speed_of_sound;
   s.dynamic_pressure = 0.5 * l.density * s.airspeed * s.airspeed;
   s.equivalent_airspeed = s.airspeed * std::sqrt(l.density / sea_level_density_);
-  const EulerAngles e = euler_from_dcm(l.c_ned_body);
-  s.roll = e.roll;
-  s.pitch = e.pitch;
-  s.heading = e.yaw;
+  // Euler angles only for a model that reads them (the F-16's control law, which runs once a
+  // step): the held stages skip three arc tangents.
+  if (airframe_->reads_attitude(hold_control_law)) {
+    const EulerAngles e = euler_from_dcm(l.c_ned_body);
+    s.roll = e.roll;
+    s.pitch = e.pitch;
+    s.heading = e.yaw;
+  }
   s.latitude = l.geodetic.latitude;
   s.longitude = l.geodetic.longitude;
   return s;
@@ -56,6 +61,7 @@ daveml::FlightSignals FlightModel::airframe_signals(const Loads& l, const Eigen:
 
 void FlightModel::kinematics(double t, const StateVector& x, Loads& l) const {
   const Eigen::Matrix3d c_frame_body = dcm_of(x);
+  l.c_frame_body = c_frame_body;
   const Eigen::Vector3d r = position(x);
   const Eigen::Vector3d v = velocity(x);
   const Eigen::Vector3d w = omega(x);
@@ -64,24 +70,33 @@ void FlightModel::kinematics(double t, const StateVector& x, Loads& l) const {
     l.geodetic = Geodetic{0.0, 0.0, -r.z()};
     l.v_ned = v;
     l.omega_earth_body = w;
+    l.gravity_frame = Eigen::Vector3d(0.0, 0.0, kStandardGravity);
     l.gravity = kStandardGravity;
     return;
   }
-  const Eigen::Matrix3d c_ecef_eci = eci_from_ecef(t).transpose();
-  const Eigen::Vector3d r_ecef = c_ecef_eci * r;
-  l.geodetic = geodetic_from_ecef(r_ecef);
-  const Eigen::Matrix3d c_ned_eci = ecef_from_ned(l.geodetic.latitude, l.geodetic.longitude).transpose() * c_ecef_eci;
+  // The NED frame in ECI axes is the ECEF one at the inertial longitude (longitude + omega_e t):
+  // the Earth's turn is a rotation about z, which latitude and height do not see. So the frame
+  // comes straight from the ECI position, with no ECEF rotation matrix to build or multiply.
+  const GeodeticTrig place = geodetic_trig_from_ecef(r);
+  l.geodetic = place.geodetic;
+  l.geodetic.longitude = wrap_pi(place.geodetic.longitude - wgs84::kRotationRate * t);
+  const Eigen::Matrix3d c_ned_eci = ecef_from_ned(place).transpose();
   l.c_ned_body = c_ned_eci * c_frame_body;
   const Eigen::Vector3d earth_rate_eci(0.0, 0.0, wgs84::kRotationRate);
   l.v_ned = c_ned_eci * (v - earth_rate_eci.cross(r));
   l.omega_earth_body = w - c_frame_body.transpose() * earth_rate_eci;
-  l.gravity = gravitation_j2(r).norm();
+  l.gravity_frame = gravitation_j2(r);
+  l.gravity = l.gravity_frame.norm();
 }
 
 void FlightModel::derivatives(double t, const StateVector& x, const StepInputs& in, StateVector& dx, Loads* loads) {
   Loads& l = loads ? *loads : scratch_;
   kinematics(t, x, l);
-  const Eigen::Matrix3d c_frame_body = earth_ == EarthModel::kFlat ? l.c_ned_body : dcm_of(x);
+  derivatives_after_kinematics(x, in, dx, l);
+}
+
+void FlightModel::derivatives_after_kinematics(const StateVector& x, const StepInputs& in, StateVector& dx, Loads& l) {
+  const Eigen::Matrix3d& c_frame_body = l.c_frame_body;
   const Eigen::Matrix3d c_body_ned = l.c_ned_body.transpose();
   const Eigen::Vector3d w = omega(x);
   const double mass = vehicle_.mass.mass;
@@ -138,7 +153,7 @@ void FlightModel::derivatives(double t, const StateVector& x, const StepInputs& 
     // Rates relative to the air mass (the Earth in still air), for the damping terms and the SAS
     // alike. Measured: so fed, the bare F-16 follows NASA's reference of case 11 to 2e-5 deg of
     // pitch over 180 s; fed the NED-relative rates (less the transport rate) it drifts 0.08 deg.
-    const daveml::FlightSignals signals = airframe_signals(l, ain.omega_air_body);
+    const daveml::FlightSignals signals = airframe_signals(l, ain.omega_air_body, in.hold_control_law);
     l.airframe = airframe_->evaluate(signals, in.control_law, in.hold_control_law);
     l.aero.airspeed = signals.airspeed;
     l.aero.alpha = signals.alpha;
@@ -149,8 +164,7 @@ void FlightModel::derivatives(double t, const StateVector& x, const StepInputs& 
   }
 
   // The alpha-dot loop, solved exactly: alpha_dot = alpha_dot_0 / (1 + L_alpha_dot / (m |u,w|)).
-  const Eigen::Vector3d gravity_frame = earth_ == EarthModel::kFlat ? Eigen::Vector3d(0.0, 0.0, kStandardGravity)
-                                                                    : gravitation_j2(position(x));
+  const Eigen::Vector3d& gravity_frame = l.gravity_frame;
   const Eigen::Vector3d gravity_body = c_frame_body.transpose() * gravity_frame;
   const Eigen::Vector3d& va = l.v_air_body;
   const Eigen::Vector3d accel_air = force / mass + gravity_body - l.omega_earth_body.cross(va + in.gust_body);

@@ -48,6 +48,8 @@ struct StepInputs {
 struct Loads {
   Geodetic geodetic;  // latitude/longitude only on WGS-84; altitude always
   Eigen::Matrix3d c_ned_body = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d c_frame_body = Eigen::Matrix3d::Identity();  // integration frame (NED or ECI) from body
+  Eigen::Vector3d gravity_frame = Eigen::Vector3d::Zero();     // m/s^2, gravitation in the integration frame
   Eigen::Vector3d v_ned = Eigen::Vector3d::Zero();      // Earth-relative
   Eigen::Vector3d v_air_body = Eigen::Vector3d::Zero();
   Eigen::Vector3d omega_earth_body = Eigen::Vector3d::Zero();
@@ -77,6 +79,9 @@ class FlightModel {
 
   // dx/dt at time t (t matters on the rotating Earth only). `loads` may be null.
   void derivatives(double t, const StateVector& x, const StepInputs& in, StateVector& dx, Loads* loads);
+  // The same when `loads` already holds kinematics(t, x): a step's first stage, whose kinematics
+  // the autopilot's sensors read before it (on WGS-84 the geometry is a fifth of an evaluation).
+  void derivatives_after_kinematics(const StateVector& x, const StepInputs& in, StateVector& dx, Loads& loads);
 
   // The Earth-relative frame quantities alone (no forces): for outputs and placement.
   void kinematics(double t, const StateVector& x, Loads& loads) const;
@@ -85,7 +90,7 @@ class FlightModel {
   bool has_control_law() const { return airframe_ && airframe_->has_control_law(); }
 
  private:
-  daveml::FlightSignals airframe_signals(const Loads& l, const Eigen::Vector3d& rates) const;
+  daveml::FlightSignals airframe_signals(const Loads& l, const Eigen::Vector3d& rates, bool hold_control_law) const;
 
   Vehicle vehicle_;
   EarthModel earth_;

@@ -205,9 +205,10 @@ void Simulation::step() {
   Impl& m = *impl_;
   if (m.s.events.crashed) return;
   m.outputs_valid = false;
-  m.model.kinematics(m.s.time, m.s.x, m.kin);
+  // The step's kinematics serve the sensors and then the first stage's derivatives.
+  m.model.kinematics(m.s.time, m.s.x, m.loads);
   m.s.applied = m.s.pilot;
-  const AutopilotSensors sensed = m.sensors(m.kin, m.model.air(m.kin.geodetic.altitude).density_kg_m3);
+  const AutopilotSensors sensed = m.sensors(m.loads, m.model.air(m.loads.geodetic.altitude).density_kg_m3);
   if (m.model.has_control_law()) {
     Controls guidance_only = m.s.applied;  // the vehicle's own control law flies the targets
     m.s.autopilot.update(sensed, m.dt, guidance_only);
@@ -218,13 +219,13 @@ void Simulation::step() {
   m.s.gear_previous = m.s.actuators.gear();
   m.s.surfaces_previous = m.s.surfaces;
   m.s.actuators.advance(m.s.applied, m.dt, m.s.events.on_ground);
-  m.sample_terrain(m.kin);
-  const double agl = std::isnan(m.s.terrain_known[0]) ? 1e9 : m.kin.geodetic.altitude - m.s.terrain_known[0];
+  m.sample_terrain(m.loads);
+  const double agl = std::isnan(m.s.terrain_known[0]) ? 1e9 : m.loads.geodetic.altitude - m.s.terrain_known[0];
   m.s.turbulence.step(m.dt, sensed.airspeed, agl);
   m.fill_inputs();
 
   StateVector k1;
-  m.model.derivatives(m.s.time, m.s.x, m.inputs, k1, &m.loads);
+  m.model.derivatives_after_kinematics(m.s.x, m.inputs, k1, m.loads);
   m.detect_events(m.loads);
   if (m.s.events.crashed) return;
   m.update_brake_hold(m.loads);

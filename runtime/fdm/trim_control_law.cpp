@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "runtime/fdm/initial_state.h"
@@ -72,6 +73,7 @@ Result<ControlLawTrim> trim_control_law(FlightModel& model, const ControlLawTrim
   Vector3 z(0.05 + t.flight_path_angle, 0.2, 0.1);
   Vector6 r = residual(p, z);
   int iteration = 0;
+  double last_size = std::numeric_limits<double>::infinity();
   for (; iteration < 50; ++iteration) {
     Eigen::Matrix<double, 6, 3> jacobian;
     for (int j = 0; j < 3; ++j) {
@@ -89,8 +91,13 @@ Result<ControlLawTrim> trim_control_law(FlightModel& model, const ControlLawTrim
     z += dz;
     r = residual(p, z);
     // 1e-10 rad of pitch, 1e-10 of a control's travel: below, the finite differences on the rotating
-    // Earth only trade rounding (the F-16 of case 11 would take all 50 iterations for nothing).
-    if (dz.cwiseAbs().maxCoeff() < 1e-10) break;
+    // Earth only trade rounding. Rounding may also hold the steps a little above that (measured:
+    // 1e-10 to 3e-9 for the F-16 of case 11, depending on how the geometry rounds), so a step under
+    // 1e-8 that is not at least half the last one is taken as that floor: converging Gauss-Newton
+    // shrinks its steps at least that fast, so otherwise it would take all 50 iterations for nothing.
+    const double size = dz.cwiseAbs().maxCoeff();
+    if (size < 1e-10 || (size < 1e-8 && size > 0.5 * last_size)) break;
+    last_size = size;
   }
   // Longitudinal accelerations (along track and vertical) and pitch acceleration must vanish.
   const Eigen::Matrix3d c_ned_body = dcm_from_quaternion(quaternion_from_euler({t.heading, z[kPitch], 0.0}));

@@ -174,6 +174,7 @@ Status Airframe::wire(int stage, const AirframeModels& all, Consumed& consumed) 
       feed.signal = s;
       feed.factor = *f;
       fed = true;
+      if (s == kRoll || s == kPitch || s == kHeading) reads_attitude_[stage] = true;
     }
     if (fed) {
       feeds_[stage].push_back(feed);

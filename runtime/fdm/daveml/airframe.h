@@ -104,6 +104,10 @@ class Airframe {
   // `hold_control_law`: the law is not run again; its outputs are those of the last evaluation
   // (a sampled flight control computer: StepInputs::hold_control_law says when).
   AirframeLoads evaluate(const FlightSignals& s, const ControlLawInputs& c, bool hold_control_law = false);
+  // Whether an evaluation so held reads the Euler angles: the caller skips finding them if not.
+  bool reads_attitude(bool hold_control_law) const {
+    return reads_attitude_[kAero] || reads_attitude_[kPropulsion] || (!hold_control_law && reads_attitude_[kControl]);
+  }
 
   // Instructions and table look-ups per evaluation, for the benchmark's report.
   std::size_t instruction_count() const;
@@ -127,6 +131,7 @@ class Airframe {
 
   std::array<std::optional<Model>, kStages> models_;
   std::array<std::vector<Feed>, kStages> feeds_;
+  std::array<bool, kStages> reads_attitude_{};  // a stage reads eulerAngle_Roll, _Pitch or _Yaw
   MassFromModel mass_;
   // Output slots (-1: absent) and their factors to SI.
   std::array<int, 6> coefficient_{-1, -1, -1, -1, -1, -1};  // CX CY CZ Cl Cm Cn
