@@ -88,6 +88,7 @@ class FlightModel {
   // The tabulated US76 atmosphere the model flies in.
   AtmosphereSample air(double altitude) const { return atmosphere_(altitude); }
   bool has_control_law() const { return airframe_ && airframe_->has_control_law(); }
+  bool law_trims_throttle() const { return airframe_ && airframe_->law_trims_throttle(); }
 
  private:
   daveml::FlightSignals airframe_signals(const Loads& l, const Eigen::Vector3d& rates, bool hold_control_law) const;

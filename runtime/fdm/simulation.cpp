@@ -138,6 +138,14 @@ void Simulation::Impl::fill_inputs() {
   inputs.brake_hold = s.brake_hold;
   inputs.control_law = s.law;
   inputs.control_law.pilot_throttle = c.throttle;
+  // The throttle is a lever, its position absolute. A law that adds the pilot's throttle to its
+  // trimmed throttle (F16_control.dml, which also limits that input to 0..1) could not be flown
+  // below the trim: there the lever re-trims the law instead, as a pilot moves the trim, so the
+  // power lever follows the pilot's lever both ways (plus the augmentation's corrections).
+  if (model.law_trims_throttle() && !s.law.autopilot) {
+    inputs.control_law.trim_throttle = std::min(s.law.trim_throttle, c.throttle);
+    inputs.control_law.pilot_throttle = c.throttle - inputs.control_law.trim_throttle;
+  }
   inputs.control_law.pilot_long = c.elevator;
   inputs.control_law.pilot_lat = c.aileron;
   inputs.control_law.pilot_yaw = c.rudder;

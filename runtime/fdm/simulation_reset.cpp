@@ -159,7 +159,9 @@ Status Simulation::reset(const InitialCondition& ic) {
     trimmed.north = ic.north;
     trimmed.east = ic.east;
     trimmed.controls = c;
-    trimmed.controls.elevator = trimmed.controls.aileron = trimmed.controls.rudder = trimmed.controls.throttle = 0;
+    // The stick and pedals centred on the law's trim; the throttle lever at the trimmed throttle.
+    trimmed.controls.elevator = trimmed.controls.aileron = trimmed.controls.rudder = 0;
+    trimmed.controls.throttle = t->state.controls.throttle;
     // The trimmed positions, with the stability augmentation on (the bare F-16 is for check
     // cases), set before the start so its first loads already fly them.
     const daveml::ControlLawInputs before = m.s.law;

@@ -110,6 +110,9 @@ Result<ControlLawTrim> trim_control_law(FlightModel& model, const ControlLawTrim
 
   ControlLawTrim out;
   out.state = state_of(p, z);
+  // The pilot's throttle lever at the trimmed throttle (Simulation::fill_inputs: a lever below a
+  // law's trimmed throttle re-trims it), so that the state flies the trim as it stands.
+  if (model.law_trims_throttle()) out.state.controls.throttle = z[kThrottle];
   out.law = law_of(z);
   out.pitch = z[kPitch];
   const Vector3 v_air = c_ned_body.transpose() * (p.v_ned - t.wind_ned);

@@ -87,6 +87,36 @@ TEST(DaveMlVehicle, ThePilotsStickAndPedalsReachTheF16sControlLaw) {
   EXPECT_NEAR(sim->outputs().surfaces.elevator, before.elevator, 1.0 * kDeg);
 }
 
+// The throttle is a lever: F16_control.dml adds its pilot throttle (limited to 0..1) to the
+// trimmed throttle, yet the pilot's lever must reach idle and full both ways from the trim. With
+// the augmentation off (its LQR adds its own throttle), the power lever is where the pilot's is.
+TEST(DaveMlVehicle, TheF16sThrottleLeverReachesIdleAndFullFromTheTrim) {
+  FVSS_SHARED_FILE_OR_SKIP(aero, "checkcases/models/F16_S119_source/F16_aero.dml");
+  auto sim = trimmed_f16(3048, 620, 20);
+  ASSERT_TRUE(sim);
+  const double trim = sim->control_law_inputs().trim_throttle;
+  ASSERT_GT(trim, 0.05);
+  EXPECT_DOUBLE_EQ(sim->controls().throttle, trim) << "the lever starts at the trimmed throttle";
+  daveml::ControlLawInputs law = sim->control_law_inputs();
+  law.stability_augmentation = false;
+  ASSERT_TRUE(sim->set_control_law_inputs(law).ok());
+  sim->advance(1.0 / 120);
+  EXPECT_NEAR(sim->outputs().controls.throttle, trim, 1e-9) << "at the trim, the trim";
+  const double trimmed_thrust = sim->outputs().thrust;
+  double last_thrust = -1e12;  // idle thrust is negative at this speed (F16_prop.dml: ram drag)
+  for (const double lever : {0.0, 0.5 * trim, 0.6, 1.0}) {
+    Controls c = sim->controls();
+    c.throttle = lever;
+    ASSERT_TRUE(sim->set_controls(c).ok());
+    sim->advance(1.0 / 120);
+    EXPECT_NEAR(sim->outputs().controls.throttle, lever, 1e-9) << "the power lever follows the pilot's";
+    if (lever == 0.0) EXPECT_LT(sim->outputs().thrust, trimmed_thrust) << "idle: less thrust than in the trim";
+    EXPECT_GT(sim->outputs().thrust, last_thrust) << "more lever, more thrust";
+    last_thrust = sim->outputs().thrust;
+  }
+  EXPECT_DOUBLE_EQ(sim->control_law_inputs().trim_throttle, trim) << "the law's own trim is kept for the autopilot";
+}
+
 TEST(DaveMlVehicle, OurAutopilotFliesARouteThroughTheF16sOwnControlLaw) {
   FVSS_SHARED_FILE_OR_SKIP(aero, "checkcases/models/F16_S119_source/F16_aero.dml");
   auto sim = trimmed_f16(2000, 500, 0);

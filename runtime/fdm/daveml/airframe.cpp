@@ -175,6 +175,7 @@ Status Airframe::wire(int stage, const AirframeModels& all, Consumed& consumed) 
       feed.factor = *f;
       fed = true;
       if (s == kRoll || s == kPitch || s == kHeading) reads_attitude_[stage] = true;
+      if (s == kTrimThrottle && stage == kControl) law_trims_throttle_ = true;
     }
     if (fed) {
       feeds_[stage].push_back(feed);

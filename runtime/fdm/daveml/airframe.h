@@ -104,6 +104,9 @@ class Airframe {
   // `hold_control_law`: the law is not run again; its outputs are those of the last evaluation
   // (a sampled flight control computer: StepInputs::hold_control_law says when).
   AirframeLoads evaluate(const FlightSignals& s, const ControlLawInputs& c, bool hold_control_law = false);
+  // Whether the control law reads trimmedPilotControl_throttle: then, as in F16_control.dml,
+  // its pilotControl_throttle is the pilot's increment over that trimmed position.
+  bool law_trims_throttle() const { return law_trims_throttle_; }
   // Whether an evaluation so held reads the Euler angles: the caller skips finding them if not.
   bool reads_attitude(bool hold_control_law) const {
     return reads_attitude_[kAero] || reads_attitude_[kPropulsion] || (!hold_control_law && reads_attitude_[kControl]);
@@ -132,6 +135,7 @@ class Airframe {
   std::array<std::optional<Model>, kStages> models_;
   std::array<std::vector<Feed>, kStages> feeds_;
   std::array<bool, kStages> reads_attitude_{};  // a stage reads eulerAngle_Roll, _Pitch or _Yaw
+  bool law_trims_throttle_ = false;
   MassFromModel mass_;
   // Output slots (-1: absent) and their factors to SI.
   std::array<int, 6> coefficient_{-1, -1, -1, -1, -1, -1};  // CX CY CZ Cl Cm Cn
