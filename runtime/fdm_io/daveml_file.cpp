@@ -395,7 +395,9 @@ class Translator {
       else if (*x == "floor") in.interpolation = Interpolation::kFloor;
       else if (*x == "ceiling") in.interpolation = Interpolation::kCeiling;
       else if (*x == "discrete") in.interpolation = Interpolation::kDiscrete;
-      else fail(n, "unsupported interpolate=\"" + *x + "\" (linear, floor, ceiling or discrete)");
+      else if (*x == "quadraticSpline") in.interpolation = Interpolation::kQuadraticSpline;
+      else if (*x == "cubicSpline") in.interpolation = Interpolation::kCubicSpline;
+      else fail(n, "unsupported interpolate=\"" + *x + "\" (linear, floor, ceiling, discrete, quadraticSpline or cubicSpline)");
     }
     return in;
   }

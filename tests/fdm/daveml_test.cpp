@@ -188,6 +188,65 @@ TEST(DaveMl, StepInterpolationsTakeTheBreakpointBelowAboveOrNearest) {
   EXPECT_DOUBLE_EQ(look(*nearest, 0, 1.6), 4);
 }
 
+namespace {
+
+// y = f(x1, x2) over x1 in {0, 1, 2, 3} (its interpolation set by the test) and x2 in {0, 2}
+// (linear), the values given as rows of x1.
+std::string spline_table(const std::string& interpolate, const std::string& values) {
+  return R"(<variableDef name="x1" varID="x1" units="nd"><isInput/></variableDef>
+<variableDef name="x2" varID="x2" units="nd"><isInput/></variableDef>
+<variableDef name="y" varID="y" units="nd"><isOutput/></variableDef>
+<breakpointDef bpID="B1"><bpVals>0 1 2 3</bpVals></breakpointDef>
+<breakpointDef bpID="B2"><bpVals>0 2</bpVals></breakpointDef>
+<function name="f"><independentVarRef varID="x1" interpolate=")" + interpolate + R"(" extrapolate="both"/>
+<independentVarRef varID="x2"/><dependentVarRef varID="y"/>
+<functionDefn><griddedTableDef gtID="T"><breakpointRefs><bpRef bpID="B1"/><bpRef bpID="B2"/></breakpointRefs>
+<dataTable>)" + values + R"(</dataTable></griddedTableDef></functionDefn></function>
+)";
+}
+
+}  // namespace
+
+// The natural cubic spline through (0, 0), (1, 1), (2, 0), (3, 0), worked by hand: with
+// M0 = M3 = 0 the interior second derivatives solve 4 M1 + M2 = -12, M1 + 4 M2 = 6, so
+// M1 = -3.6, M2 = 2.4, and at x = 0.5: 0.5 + (1/6)(0.125 - 0.5)(-3.6) = 0.725; at x = 2.5:
+// 0 + (1/6)(0.125 - 0.5)(2.4) = -0.15. The second axis is linear: y(x1, x2) = spline(x1) x2 / 2.
+TEST(DaveMl, CubicSplinesAreNaturalSplinesAsWorkedByHand) {
+  auto m = compile_text(spline_table("cubicSpline", "0 0, 0 1, 0 0, 0 0"));
+  ASSERT_TRUE(m.ok()) << m.error();
+  EXPECT_NEAR(look(*m, 0.5, 2), 0.725, 1e-15);
+  EXPECT_NEAR(look(*m, 2.5, 2), -0.15, 1e-15);
+  EXPECT_NEAR(look(*m, 2.5, 1), -0.075, 1e-15) << "the linear axis halves it";
+  EXPECT_NEAR(look(*m, 1, 2), 1, 1e-15) << "through the breakpoints";
+  // C2 at an interior breakpoint: second differences either side agree.
+  const double e = 1e-4;
+  const double left = (look(*m, 1 - 2 * e, 2) - 2 * look(*m, 1 - e, 2) + look(*m, 1, 2)) / (e * e);
+  const double right = (look(*m, 1, 2) - 2 * look(*m, 1 + e, 2) + look(*m, 1 + 2 * e, 2)) / (e * e);
+  EXPECT_NEAR(left, -3.6, 1e-3);
+  EXPECT_NEAR(right, -3.6, 1e-3);
+  // A straight line is reproduced, inside and extrapolated (natural ends carry the slope on).
+  auto line = compile_text(spline_table("cubicSpline", "1 1, 3 3, 5 5, 7 7"));
+  ASSERT_TRUE(line.ok());
+  for (double x : {-1.0, 0.3, 1.7, 2.9, 4.0}) EXPECT_NEAR(look(*line, x, 0), 1 + 2 * x, 1e-13) << x;
+}
+
+// The quadratic spline's first two intervals are one parabola, so it reproduces x^2 on every
+// interval; for other data it is C1 (equal slopes either side of a breakpoint).
+TEST(DaveMl, QuadraticSplinesReproduceAParabolaAndAreSmooth) {
+  auto m = compile_text(spline_table("quadraticSpline", "0 0, 1 1, 4 4, 9 9"));
+  ASSERT_TRUE(m.ok()) << m.error();
+  for (double x : {0.25, 0.5, 1.5, 2.5, 2.9, 3.5}) EXPECT_NEAR(look(*m, x, 0), x * x, 1e-13) << x;
+  auto bumpy = compile_text(spline_table("quadraticSpline", "0 0, 1 1, 0 0, 2 2"));
+  ASSERT_TRUE(bumpy.ok());
+  const double e = 1e-6;
+  for (double x : {1.0, 2.0}) {
+    const double left = (look(*bumpy, x, 0) - look(*bumpy, x - e, 0)) / e;
+    const double right = (look(*bumpy, x + e, 0) - look(*bumpy, x, 0)) / e;
+    EXPECT_NEAR(left, right, 1e-4) << x;
+  }
+  EXPECT_NEAR(look(*bumpy, 2, 0), 0, 1e-15);
+}
+
 TEST(DaveMl, OneDimensionalUngriddedAndSimpleFunctionsInterpolate) {
   auto m = compile_text(R"(<variableDef name="x" varID="x" units="nd"><isInput/></variableDef>
 <variableDef name="u" varID="u" units="nd"><isOutput/></variableDef>

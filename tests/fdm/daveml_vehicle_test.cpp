@@ -110,7 +110,9 @@ TEST(DaveMlVehicle, TheF16sThrottleLeverReachesIdleAndFullFromTheTrim) {
     ASSERT_TRUE(sim->set_controls(c).ok());
     sim->advance(1.0 / 120);
     EXPECT_NEAR(sim->outputs().controls.throttle, lever, 1e-9) << "the power lever follows the pilot's";
-    if (lever == 0.0) EXPECT_LT(sim->outputs().thrust, trimmed_thrust) << "idle: less thrust than in the trim";
+    if (lever == 0.0) {
+      EXPECT_LT(sim->outputs().thrust, trimmed_thrust) << "idle: less thrust than in the trim";
+    }
     EXPECT_GT(sim->outputs().thrust, last_thrust) << "more lever, more thrust";
     last_thrust = sim->outputs().thrust;
   }

@@ -8,6 +8,7 @@
 
 #include "runtime/fdm/daveml/instructions.h"
 #include "runtime/fdm/daveml/model.h"
+#include "runtime/fdm/daveml/spline.h"
 
 namespace fvss::fdm::daveml {
 
@@ -142,6 +143,7 @@ class Compiler {
   std::vector<Model::AxisUse> axis_uses;
   std::vector<Scattered2D> scattered;
   std::vector<double> breakpoint_values, table_values;
+  std::vector<double> splines;  // spline axes' matrices
   int max_depth = 0;
 
  private:
@@ -232,6 +234,11 @@ class Compiler {
     }
     a.first = static_cast<int>(breakpoint_values.size());
     breakpoint_values.insert(breakpoint_values.end(), bp.begin(), bp.end());
+    if (is_spline(a.interpolation)) {
+      a.spline = static_cast<int>(splines.size());
+      const std::vector<double> matrix = spline_matrix(a.interpolation, bp.data(), a.count);
+      splines.insert(splines.end(), matrix.begin(), matrix.end());
+    }
     axis_uses.push_back({static_cast<int>(axes.size()), stride});
     axes.push_back(a);
     return Ok{};
@@ -286,6 +293,7 @@ class Compiler {
       }
       if (bp.empty()) return Error{where + "ungridded table '" + fn.table + "' has no points"};
       if (auto st = add_axis(fn.inputs[0], bp, 1); !st) return st;
+      l.spline = is_spline(fn.inputs[0].interpolation);
       lookups.push_back(l);
       return Ok{};
     }
@@ -312,8 +320,10 @@ class Compiler {
       strides[i] = stride;
       stride *= static_cast<int>(sets[i]->values.size());
     }
-    for (std::size_t i = 0; i < sets.size(); ++i)
+    for (std::size_t i = 0; i < sets.size(); ++i) {
       if (auto st = add_axis(fn.inputs[i], sets[i]->values, strides[i]); !st) return st;
+      l.spline = l.spline || is_spline(fn.inputs[i].interpolation);
+    }
     table_values.insert(table_values.end(), t.values.begin(), t.values.end());
     lookups.push_back(l);
     return Ok{};
@@ -513,6 +523,8 @@ Result<Model> Model::compile(const ModelSource& source) {
   m.axis_uses_ = std::move(c.axis_uses);
   m.scattered_ = std::move(c.scattered);
   m.breakpoints_ = std::move(c.breakpoint_values);
+  m.weights_.assign(m.breakpoints_.size(), 0.0);
+  m.splines_ = std::move(c.splines);
   m.table_values_ = std::move(c.table_values);
   m.constants_ = std::move(c.constants);
   m.temporaries_ = c.max_depth;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "runtime/fdm/daveml/instructions.h"
+#include "runtime/fdm/daveml/spline.h"
 
 namespace fvss::fdm::daveml {
 
@@ -49,16 +50,22 @@ double Model::lookup(Lookup& l) {
           case Interpolation::kFloor: f = f >= 1 ? 1.0 : 0.0; break;
           case Interpolation::kCeiling: f = f <= 0 ? 0.0 : 1.0; break;
           case Interpolation::kDiscrete: f = f < 0.5 ? 0.0 : 1.0; break;
+          case Interpolation::kQuadraticSpline:
+          case Interpolation::kCubicSpline: break;
         }
         if (!(f == f)) f = 0;  // a NaN input looks up the first point rather than poisoning the model
         a.fraction = f;
+        if (a.spline >= 0)
+          spline_weights(a.interpolation, bp, a.count, splines_.data() + a.spline, i, f, weights_.data() + a.first);
       } else {
         a.cursor = 0;
+        if (a.spline >= 0) weights_[a.first] = 1;
       }
     }
     fraction[k] = a.fraction;
     base += a.cursor * uses[k].stride;
   }
+  if (l.spline) return weighted_sum(l, 0, l.first_value);
   const double* t = table_values_.data() + base;
   if (l.axes == 1) {
     const Axis& a = axes_[uses[0].axis];
@@ -89,6 +96,24 @@ double Model::lookup(Lookup& l) {
     if (w != 0) sum += w * table_values_[offset];
   }
   return sum;
+}
+
+// The table's value as the sum over every axis's weights from axis k on (the tensor product): a
+// spline axis weighs each of its breakpoints, a linear or step axis the two ends of its interval.
+double Model::weighted_sum(const Lookup& l, int k, int offset) const {
+  if (k == l.axes) return table_values_[offset];
+  const AxisUse& use = axis_uses_[l.first_axis + k];
+  const Axis& a = axes_[use.axis];
+  if (a.spline >= 0) {
+    const double* w = weights_.data() + a.first;
+    double sum = 0;
+    for (int j = 0; j < a.count; ++j)
+      if (w[j] != 0) sum += w[j] * weighted_sum(l, k + 1, offset + j * use.stride);
+    return sum;
+  }
+  const double low = weighted_sum(l, k + 1, offset + a.cursor * use.stride);
+  if (a.count == 1 || a.fraction == 0) return low;
+  return low + a.fraction * (weighted_sum(l, k + 1, offset + (a.cursor + 1) * use.stride) - low);
 }
 
 // Threaded dispatch (GCC's and Clang's labels as values): each handler jumps straight to the

@@ -82,6 +82,7 @@ class Model {
     bool below = false, above = false;  // extrapolation allowed beyond the first / last breakpoint
     int cursor = 0;            // the interval found, kept between evaluations as the start of the search
     double fraction = 0;
+    int spline = -1;           // a spline axis: its matrix at splines_[spline]; weights_[first, first + count)
     unsigned epoch = 0;        // the evaluation `cursor` and `fraction` belong to
   };
   struct AxisUse {
@@ -93,12 +94,14 @@ class Model {
     int first_value = 0;  // table_values_ offset
     int first_axis = 0, axes = 0;  // axis_uses_[first_axis, first_axis + axes)
     int scattered = -1;      // a 2-D ungridded table: scattered_ index, reading the inputs below
+    bool spline = false;     // an axis is a spline: the weighted sum over every axis's weights
     std::array<int, 2> inputs{};
     std::array<double, 2> min{}, max{};  // the independent variables' limits
   };
 
  private:
   double lookup(Lookup& l);
+  double weighted_sum(const Lookup& l, int axis, int offset) const;
 
   std::string file_;
   std::vector<Variable> variables_;
@@ -111,6 +114,8 @@ class Model {
   std::vector<AxisUse> axis_uses_;
   unsigned epoch_ = 0;
   std::vector<double> breakpoints_;
+  std::vector<double> splines_;  // spline axes' matrices (spline.h)
+  std::vector<double> weights_;  // spline axes' weights of this evaluation, beside breakpoints_
   std::vector<double> table_values_;
   std::vector<double> constants_;  // slots [size() + temporaries_, ...)
   int temporaries_ = 0;

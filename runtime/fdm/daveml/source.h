@@ -70,9 +70,9 @@ struct UngriddedTable {
 // DAVE-ML's extrapolate attribute: which ends may extend the end intervals' slopes. Beyond an end
 // that may not, the value is the end value. The default is "neither".
 enum class Extrapolate { kNeither, kMin, kMax, kBoth };
-// DAVE-ML's interpolate attribute: linear, or a step (floor: the breakpoint below, ceiling:
-// above, discrete: the nearest).
-enum class Interpolation { kLinear, kFloor, kCeiling, kDiscrete };
+// DAVE-ML's interpolate attribute: linear, a step (floor: the breakpoint below, ceiling:
+// above, discrete: the nearest), or a spline (spline.h says which).
+enum class Interpolation { kLinear, kFloor, kCeiling, kDiscrete, kQuadraticSpline, kCubicSpline };
 
 struct IndependentVar {
   std::string variable;  // varID
