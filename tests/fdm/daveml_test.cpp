@@ -5,10 +5,12 @@
 // Stevens & Lewis' code, so outside anything of ours).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "runtime/fdm/daveml/model.h"
 #include "runtime/fdm/daveml/scattered.h"
@@ -245,6 +247,60 @@ TEST(DaveMl, QuadraticSplinesReproduceAParabolaAndAreSmooth) {
     EXPECT_NEAR(left, right, 1e-4) << x;
   }
   EXPECT_NEAR(look(*bumpy, 2, 0), 0, 1e-15);
+}
+
+namespace {
+
+// An ungridded table of x, y, z and the value 1 + x + 2 y + 3 z x (trilinear), its points
+// written in the order given.
+std::string ungridded3(const std::vector<std::array<double, 3>>& at, const std::string& interpolate = "linear") {
+  std::string points;
+  for (const auto& p : at)
+    points += "<dataPoint>" + std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + " " +
+              std::to_string(1 + p[0] + 2 * p[1] + 3 * p[2] * p[0]) + "</dataPoint>\n";
+  return R"(<variableDef name="x" varID="x" units="nd"><isInput/></variableDef>
+<variableDef name="y" varID="y" units="nd"><isInput/></variableDef>
+<variableDef name="z" varID="z" units="nd"><isInput/></variableDef>
+<variableDef name="v" varID="v" units="nd"><isOutput/></variableDef>
+<ungriddedTableDef utID="U">)" + points + R"(</ungriddedTableDef>
+<function name="f"><independentVarRef varID="x" interpolate=")" + interpolate + R"("/><independentVarRef varID="y"/>
+<independentVarRef varID="z"/><dependentVarRef varID="v"/><functionDefn><ungriddedTableRef utID="U"/></functionDefn></function>
+)";
+}
+
+}  // namespace
+
+// Three variables, the points on an uneven grid written in a scrambled order: the table is that
+// grid, so the trilinear data come back exactly between its points; scattered points of three
+// variables, and two points at one place, are refused with the reason.
+TEST(DaveMl, UngriddedTablesOfThreeVariablesOnAGridInterpolateAsThatGrid) {
+  std::vector<std::array<double, 3>> grid;
+  for (double z : {0.0, 4.0})
+    for (double x : {2.0, 0.0, 1.0})
+      for (double y : {-1.0, 0.0}) grid.push_back({x, y, z});
+  std::swap(grid[0], grid[7]);
+  std::swap(grid[3], grid[10]);
+  auto m = compile_text(ungridded3(grid));
+  ASSERT_TRUE(m.ok()) << m.error();
+  for (const auto& q : std::vector<std::array<double, 3>>{{0.5, -0.25, 1.0}, {1.75, -0.9, 3.5}, {2.0, 0.0, 4.0}}) {
+    m->set(*m->find("x"), q[0]);
+    m->set(*m->find("y"), q[1]);
+    m->set(*m->find("z"), q[2]);
+    m->evaluate();
+    EXPECT_NEAR(m->get(*m->find("v")), 1 + q[0] + 2 * q[1] + 3 * q[2] * q[0], 1e-12);
+  }
+  EXPECT_TRUE(compile_text(ungridded3(grid, "cubicSpline")).ok()) << "the grid's axes take any interpolation";
+  std::vector<std::array<double, 3>> scattered = grid;
+  scattered[4][0] += 0.1;  // one point off the grid
+  auto bad = compile_text(ungridded3(scattered));
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("test.dml:"), std::string::npos) << bad.error();
+  EXPECT_NE(bad.error().find("scattered points are interpolated in one or two variables only"), std::string::npos)
+      << bad.error();
+  std::vector<std::array<double, 3>> twice = grid;
+  twice[5] = twice[6];
+  auto doubled = compile_text(ungridded3(twice));
+  ASSERT_FALSE(doubled.ok());
 }
 
 TEST(DaveMl, OneDimensionalUngriddedAndSimpleFunctionsInterpolate) {

@@ -267,6 +267,57 @@ class Compiler {
     return Ok{};
   }
 
+  // An ungridded table of three or more variables whose points lie on a rectilinear grid (every
+  // combination of each variable's distinct values present once, as tables written point by
+  // point usually are) is that gridded table, and is interpolated as one. Scattered points in
+  // three or more variables would need a d-dimensional Delaunay triangulation that stays sound
+  // on the cospherical point sets aerodynamic data are made of (exact predicates), which the
+  // runtime's Eigen-only reader does not carry: they are refused, saying so.
+  Status grid_lookup(const FunctionDef& fn, const UngriddedTable& t, Model::Lookup& l, const std::string& where) {
+    const std::size_t d = fn.inputs.size();
+    std::vector<std::vector<double>> values_of(d);
+    for (const auto& p : t.points) {
+      if (p.size() != d + 1)
+        return Error{where + "each point of ungridded table '" + t.id + "' needs " + std::to_string(d + 1) + " values"};
+      for (std::size_t k = 0; k < d; ++k) values_of[k].push_back(p[k]);
+    }
+    std::size_t size = 1;
+    for (auto& v : values_of) {
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+      size *= v.size();
+    }
+    if (t.points.empty() || size != t.points.size())
+      return Error{where + "ungridded table '" + t.id + "' of " + std::to_string(d) + " variables has " +
+                   std::to_string(t.points.size()) + " points, not one at each of the " + std::to_string(size) +
+                   " combinations of its variables' values: scattered points are interpolated in one or two "
+                   "variables only"};
+    std::vector<int> strides(d);
+    int stride = 1;
+    for (int k = static_cast<int>(d) - 1; k >= 0; --k) {
+      strides[k] = stride;
+      stride *= static_cast<int>(values_of[k].size());
+    }
+    std::vector<double> grid(size, 0.0);
+    std::vector<char> filled(size, 0);
+    for (const auto& p : t.points) {
+      std::size_t index = 0;
+      for (std::size_t k = 0; k < d; ++k)
+        index += static_cast<std::size_t>(std::lower_bound(values_of[k].begin(), values_of[k].end(), p[k]) -
+                                          values_of[k].begin()) * strides[k];
+      if (filled[index]) return Error{where + "ungridded table '" + t.id + "' has two points at the same place"};
+      filled[index] = 1;
+      grid[index] = p[d];
+    }
+    for (std::size_t k = 0; k < d; ++k) {
+      if (auto st = add_axis(fn.inputs[k], values_of[k], strides[k]); !st) return st;
+      l.spline = l.spline || is_spline(fn.inputs[k].interpolation);
+    }
+    table_values.insert(table_values.end(), grid.begin(), grid.end());
+    lookups.push_back(l);
+    return Ok{};
+  }
+
   Status lookup(const FunctionDef& fn, int output) {
     Model::Lookup l;
     l.output = output;
@@ -278,8 +329,7 @@ class Compiler {
       const auto it = ungridded_.find(fn.table);
       if (it == ungridded_.end()) return Error{where + "ungridded table '" + fn.table + "' is not defined"};
       if (fn.inputs.size() == 2) return scattered_lookup(fn, *it->second, l, where);
-      if (fn.inputs.size() != 1)
-        return Error{where + "ungridded tables of more than two independent variables are not supported"};
+      if (fn.inputs.size() > 2) return grid_lookup(fn, *it->second, l, where);
       std::vector<std::vector<double>> points = it->second->points;
       for (const auto& p : points)
         if (p.size() != 2) return Error{where + "each point of ungridded table '" + fn.table + "' needs 2 values"};
