@@ -3,6 +3,7 @@
 # planning and meshing (no GDAL, OSG or assimp); visual content; the build, its check, exports;
 # the fvss-db tool on top.
 add_subdirectory(common)
+add_subdirectory(features)
 add_subdirectory(ingest)
 add_subdirectory(plan)
 add_subdirectory(mesh)
@@ -18,5 +19,5 @@ add_subdirectory(tool)
 
 # Every room of the pipeline, for the tests and benchmarks that reach into several of them.
 add_library(fvss_pipeline INTERFACE)
-target_link_libraries(fvss_pipeline INTERFACE fvss_pipeline_common fvss_ingest fvss_plan fvss_mesh fvss_texture
+target_link_libraries(fvss_pipeline INTERFACE fvss_pipeline_common fvss_features fvss_ingest fvss_plan fvss_mesh fvss_texture
   fvss_model fvss_culture fvss_visual fvss_assembly fvss_truth fvss_check fvss_export)

@@ -1,6 +1,7 @@
 // Vector features the terrain is to conform to: airfields (runways, taxiways, aprons) and water
 // (lakes, rivers, shores), in the database frame's metres. pipeline/ingest/feature_reader.h
-// reads them from any vector format OGR reads (GeoJSON, Shapefile, GeoPackage). This is the
+// reads them from any vector format OGR reads (GeoJSON, Shapefile, GeoPackage); feature_surface.h
+// gives the height each asks of the terrain. This is the
 // input half of the airfields-and-water work: the build does not cut them into its meshes yet,
 // so fvss-db build has no --features option until it does.
 //

@@ -1,6 +1,6 @@
 fvss_add_test(pipeline_tests
   SOURCES aligned_frame_test.cpp convert_test.cpp detail_test.cpp formats_test.cpp gdal_sources_test.cpp mosaic_test.cpp surface_test.cpp
-          source_placement_test.cpp synth_test.cpp test_rasters.cpp feature_reader_test.cpp
+          source_placement_test.cpp synth_test.cpp test_rasters.cpp feature_reader_test.cpp feature_surface_test.cpp
   LIBS fvss_pipeline GDAL::GDAL)
 add_dependencies(pipeline_tests fvss-db)
 

@@ -1,0 +1,46 @@
+// The surface a feature gives the terrain (feature_set.h says what each class asks for): inside
+// it, the feature's rule; around it, a transition band over which the terrain blends into the
+// rule (a runway's shoulders, a lake's banks); beyond the band, the terrain untouched.
+//  - A runway with a profile: flat across its width, linear along its axis between the profile
+//    points (each point projected on the axis; beyond the first and last, their heights held).
+//    The axis is the profile's first-to-last direction.
+//  - Any other polygon with elevation_m: level at it. Without: level at the height the caller
+//    gives (the terrain's mean under it for a runway or apron, its shore's lowest for water).
+// The blend weight is smoothstep(d / band) of the distance d outside the polygon: 0 on the edge
+// (the rule exactly, so the feature's boundary edges carry its heights), 1 at the band's outer
+// edge, with zero slope at both ends so neither edge shows a crease in the shading.
+// Lines (rivers and shores drawn as lines) have no area of their own: a river line is made a
+// polygon by its width before it reaches here; a shore is an edge only.
+#pragma once
+
+#include "formats/geo_frame.h"
+#include "pipeline/features/feature_set.h"
+
+namespace fvss::pipeline {
+
+class FeatureSurface {
+ public:
+  // `level_m`: the height of a polygon feature without elevation_m or profile.
+  FeatureSurface(const Feature& feature, double level_m, double band_m);
+
+  // Whether p is inside the polygon (on an edge counts as inside; holes are outside).
+  bool contains(const formats::FramePoint& p) const;
+  // The distance from p to the polygon's boundary, m.
+  double distance_to_edge(const formats::FramePoint& p) const;
+  // The feature's own height at p: its rule, wherever p is (the profile extended across).
+  double rule_m(const formats::FramePoint& p) const;
+  // The terrain's height at p once the feature is in it, given the height it had.
+  double surface_m(const formats::FramePoint& p, double terrain_m) const;
+
+  double band_m() const { return band_m_; }
+
+ private:
+  Feature feature_;  // a copy: a surface outlives the feature set it was made from
+  double level_m_, band_m_;
+  formats::FramePoint axis_origin_{};
+  double axis_x_ = 1, axis_y_ = 0;  // unit vector along the profile
+  std::vector<double> profile_s_;   // each profile point's distance along the axis, increasing
+  std::vector<double> profile_h_;
+};
+
+}  // namespace fvss::pipeline
