@@ -53,7 +53,7 @@ struct ProfilePoint {
 struct Feature {
   FeatureClass kind = FeatureClass::kRunway;
   std::string name;
-  std::vector<Ring> polygon;               // the outer ring, then its holes (polygon features)
+  std::vector<Ring> polygon;               // the outer ring, then its holes (a river line's: its width's outline)
   std::vector<formats::FramePoint> line;   // rivers and shores given as lines
   std::optional<double> elevation_m;       // level at this height above sea level
   std::vector<ProfilePoint> profile;       // a runway's surveyed profile (two points or more)

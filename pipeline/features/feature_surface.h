@@ -9,8 +9,8 @@
 // The blend weight is smoothstep(d / band) of the distance d outside the polygon: 0 on the edge
 // (the rule exactly, so the feature's boundary edges carry its heights), 1 at the band's outer
 // edge, with zero slope at both ends so neither edge shows a crease in the shading.
-// Lines (rivers and shores drawn as lines) have no area of their own: a river line is made a
-// polygon by its width before it reaches here; a shore is an edge only.
+// A river drawn as a line arrives with its width's outline as its polygon (the reader widens
+// it); a shore is a line only and has no surface of its own here.
 #pragma once
 
 #include "formats/geo_frame.h"

@@ -165,6 +165,18 @@ class Reader {
     if (feature.kind == FeatureClass::kRiver && !feature.width_m) return fail("is a river line without width_m");
     if (l.getNumPoints() < 2) return fail("is a line of fewer than 2 points");
     for (int i = 0; i < l.getNumPoints(); ++i) feature.line.push_back({l.getX(i), l.getY(i)});
+    if (feature.kind == FeatureClass::kRiver) {
+      // A river line is the water its width covers: its outline (round ends) is the polygon.
+      std::unique_ptr<OGRGeometry> water(l.Buffer(0.5 * *feature.width_m, 8));
+      if (!water || wkbFlatten(water->getGeometryType()) != wkbPolygon)
+        return fail("cannot be widened into one polygon: " + take_gdal_error());
+      const OGRPolygon& p = *water->toPolygon();
+      for (int r = -1; r < p.getNumInteriorRings(); ++r) {
+        Ring ring = ring_of(r < 0 ? *p.getExteriorRing() : *p.getInteriorRing(r));
+        if ((signed_area(ring) > 0) != (r < 0)) std::reverse(ring.begin(), ring.end());
+        feature.polygon.push_back(std::move(ring));
+      }
+    }
     out.features.push_back(std::move(feature));
     return Ok{};
   }

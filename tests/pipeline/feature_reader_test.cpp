@@ -55,6 +55,14 @@ TEST(FeatureReader, ShenyangTaoxianLandsWhereItsPublishedThresholdsAre) {
   EXPECT_EQ(river.kind, FeatureClass::kRiver);
   EXPECT_EQ(river.line.size(), 5u);
   EXPECT_EQ(river.width_m, 300.0);
+  // Widened into its water: about 300 m times its length, the ends rounded.
+  ASSERT_EQ(river.polygon.size(), 1u);
+  double length = 0, twice = 0;
+  for (std::size_t i = 1; i < river.line.size(); ++i) length += distance(river.line[i - 1], river.line[i]);
+  const Ring& w = river.polygon[0];
+  for (std::size_t i = 0; i < w.size(); ++i)
+    twice += w[i].x_m * w[(i + 1) % w.size()].y_m - w[(i + 1) % w.size()].x_m * w[i].y_m;
+  EXPECT_NEAR(0.5 * twice, 300.0 * length + 3.14159 * 150 * 150, 0.01 * 300.0 * length);
 }
 
 class BadFeatures : public ::testing::Test {
