@@ -99,6 +99,27 @@ int main(int argc, char** argv) {
 <functionDefn><griddedTableDef gtID="T"><breakpointRefs><bpRef bpID="B"/></breakpointRefs><dataTable>1 2 4</dataTable>
 </griddedTableDef></functionDefn></function></DAVEfunc>
 )"));
+  // Splines on a gridded table, and an ungridded table of three variables on a grid.
+  write(out / "daveml-seeds/splines.dml", std::string(R"(<?xml version="1.0"?>
+<DAVEfunc xmlns="http://daveml.org/2010/DAVEML"><fileHeader name="seed"/>
+<variableDef name="a" varID="a" units="nd"><isInput/></variableDef>
+<variableDef name="b" varID="b" units="nd"><isInput/></variableDef>
+<variableDef name="c" varID="c" units="nd"><isInput/></variableDef>
+<variableDef name="y" varID="y" units="nd"><isOutput/></variableDef>
+<variableDef name="v" varID="v" units="nd"><isOutput/></variableDef>
+<breakpointDef bpID="A"><bpVals>0 1 2 3</bpVals></breakpointDef>
+<breakpointDef bpID="B"><bpVals>0 2</bpVals></breakpointDef>
+<function name="f"><independentVarRef varID="a" interpolate="cubicSpline" extrapolate="both"/>
+<independentVarRef varID="b" interpolate="quadraticSpline"/><dependentVarRef varID="y"/>
+<functionDefn><griddedTableDef gtID="T"><breakpointRefs><bpRef bpID="A"/><bpRef bpID="B"/></breakpointRefs>
+<dataTable>0 0, 0 1, 0 0, 0 0</dataTable></griddedTableDef></functionDefn></function>
+<ungriddedTableDef utID="U"><dataPoint>0 0 0 1</dataPoint><dataPoint>1 0 0 2</dataPoint><dataPoint>0 1 0 3</dataPoint>
+<dataPoint>1 1 0 4</dataPoint><dataPoint>0 0 1 5</dataPoint><dataPoint>1 0 1 6</dataPoint><dataPoint>0 1 1 7</dataPoint>
+<dataPoint>1 1 1 8</dataPoint></ungriddedTableDef>
+<function name="g"><independentVarRef varID="a"/><independentVarRef varID="b" interpolate="cubicSpline"/>
+<independentVarRef varID="c"/><dependentVarRef varID="v"/><functionDefn><ungriddedTableRef utID="U"/></functionDefn></function>
+</DAVEfunc>
+)"));
   const fs::path models = fs::path(FVSS_SOURCE_DIR) / "../shared/data/checkcases/models";
   std::error_code ec;
   for (const auto& e : fs::recursive_directory_iterator(models, ec))
