@@ -39,7 +39,7 @@ struct GeodeticTrig {
 };
 
 Eigen::Vector3d ecef_from_geodetic(const Geodetic& g);
-// Exact, closed form (see earth.cpp); on the polar axis the longitude is 0.
+// Exact to rounding (Newton from Bowring's start, earth.cpp); on the polar axis the longitude is 0.
 GeodeticTrig geodetic_trig_from_ecef(const Eigen::Vector3d& r_ecef);
 inline Geodetic geodetic_from_ecef(const Eigen::Vector3d& r_ecef) { return geodetic_trig_from_ecef(r_ecef).geodetic; }
 
