@@ -55,9 +55,11 @@ FeatureSurface::FeatureSurface(const Feature& feature, double level_m, double ba
   }
 }
 
-bool FeatureSurface::contains(const formats::FramePoint& p) const {
+bool FeatureSurface::contains(const formats::FramePoint& p) const { return contains(p, distance_to_edge(p)); }
+
+bool FeatureSurface::contains(const formats::FramePoint& p, double distance_to_edge_m) const {
   if (feature_.polygon.empty()) return false;
-  if (distance_to_edge(p) == 0) return true;
+  if (distance_to_edge_m == 0) return true;
   if (!inside_ring(feature_.polygon[0], p)) return false;
   for (std::size_t h = 1; h < feature_.polygon.size(); ++h)
     if (inside_ring(feature_.polygon[h], p)) return false;
@@ -83,12 +85,13 @@ double FeatureSurface::rule_m(const formats::FramePoint& p) const {
 }
 
 double FeatureSurface::surface_m(const formats::FramePoint& p, double terrain_m) const {
-  if (contains(p)) return rule_m(p);
   const double d = distance_to_edge(p);
+  if (contains(p, d)) return rule_m(p);
   if (!(band_m_ > 0) || d >= band_m_) return terrain_m;
   const double u = d / band_m_;
   const double w = u * u * (3 - 2 * u);  // smoothstep: 0 and 1 with zero slope at both ends
-  return rule_m(p) + w * (terrain_m - rule_m(p));
+  const double rule = rule_m(p);
+  return rule + w * (terrain_m - rule);
 }
 
 }  // namespace fvss::pipeline

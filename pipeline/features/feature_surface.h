@@ -35,6 +35,8 @@ class FeatureSurface {
   double band_m() const { return band_m_; }
 
  private:
+  bool contains(const formats::FramePoint& p, double distance_to_edge_m) const;
+
   Feature feature_;  // a copy: a surface outlives the feature set it was made from
   double level_m_, band_m_;
   formats::FramePoint axis_origin_{};

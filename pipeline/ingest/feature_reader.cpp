@@ -145,17 +145,21 @@ class Reader {
     return Ok{};
   }
 
-  Status polygon(const OGRPolygon& p, Feature feature, FeatureSet& out) {
-    if (!wants_polygon(feature.kind)) return fail(std::string("is a polygon; a ") + feature_class_name(feature.kind) + " is a line");
+  // The polygon's rings into the feature: the outer one counter-clockwise, holes clockwise.
+  Status add_rings(const OGRPolygon& p, Feature& feature) const {
     for (int r = -1; r < p.getNumInteriorRings(); ++r) {
-      const OGRLinearRing* ogr = r < 0 ? p.getExteriorRing() : p.getInteriorRing(r);
-      Ring ring = ring_of(*ogr);
+      Ring ring = ring_of(r < 0 ? *p.getExteriorRing() : *p.getInteriorRing(r));
       const double area = signed_area(ring);
       if (ring.size() < 3 || !(std::abs(area) > 0)) return fail("has a ring of fewer than 3 points or no area");
-      const bool outer = r < 0;
-      if ((area > 0) != outer) std::reverse(ring.begin(), ring.end());  // outer counter-clockwise, holes clockwise
+      if ((area > 0) != (r < 0)) std::reverse(ring.begin(), ring.end());
       feature.polygon.push_back(std::move(ring));
     }
+    return Ok{};
+  }
+
+  Status polygon(const OGRPolygon& p, Feature feature, FeatureSet& out) {
+    if (!wants_polygon(feature.kind)) return fail(std::string("is a polygon; a ") + feature_class_name(feature.kind) + " is a line");
+    if (auto st = add_rings(p, feature); !st) return st;
     out.features.push_back(std::move(feature));
     return Ok{};
   }
@@ -170,12 +174,7 @@ class Reader {
       std::unique_ptr<OGRGeometry> water(l.Buffer(0.5 * *feature.width_m, 8));
       if (!water || wkbFlatten(water->getGeometryType()) != wkbPolygon)
         return fail("cannot be widened into one polygon: " + take_gdal_error());
-      const OGRPolygon& p = *water->toPolygon();
-      for (int r = -1; r < p.getNumInteriorRings(); ++r) {
-        Ring ring = ring_of(r < 0 ? *p.getExteriorRing() : *p.getInteriorRing(r));
-        if ((signed_area(ring) > 0) != (r < 0)) std::reverse(ring.begin(), ring.end());
-        feature.polygon.push_back(std::move(ring));
-      }
+      if (auto st = add_rings(*water->toPolygon(), feature); !st) return st;
     }
     out.features.push_back(std::move(feature));
     return Ok{};

@@ -46,12 +46,6 @@ paging::ViewCamera paging_camera(const scene::CameraPose& p, double aspect, int 
   return c;
 }
 
-// A vehicle whose DAVE-ML airframe has a control law (the keys and HUD line of its augmentation).
-bool has_control_law(const fdm::Simulation& sim) {
-  const auto& airframe = sim.vehicle().daveml;
-  return airframe && airframe->has_control_law();
-}
-
 }  // namespace
 
 class FlightViewer::UpdateCallback : public osg::NodeCallback {
@@ -290,7 +284,7 @@ void FlightViewer::update() {
 // the law's mixer). Our autopilot, while engaged, keeps it on. Nothing for other vehicles.
 void FlightViewer::toggle_stability_augmentation() {
   fdm::Simulation& sim = flight_->simulation();
-  if (!has_control_law(sim)) return;
+  if (!sim.has_control_law()) return;
   fdm::daveml::ControlLawInputs law = sim.control_law_inputs();
   law.stability_augmentation = !law.stability_augmentation;
   if (auto s = sim.set_control_law_inputs(law); !s && options_.warn) options_.warn(s.error());
@@ -370,7 +364,7 @@ void FlightViewer::update_hud(const scene::CameraPose&) {
   f.throttle = o.controls.throttle;
   f.rpm = o.engine_rpm;
   if (!flight_->simulation().vehicle().powerplant && flight_->simulation().vehicle().daveml) f.thrust_n = o.thrust;
-  if (has_control_law(flight_->simulation()))
+  if (flight_->simulation().has_control_law())
     f.stability_augmentation = flight_->simulation().control_law_inputs().stability_augmentation;
   const double flaps_full = flight_->simulation().vehicle().surfaces.flaps_full;
   f.flaps = flaps_full > 0 ? o.surfaces.flaps / flaps_full : 0;

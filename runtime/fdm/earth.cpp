@@ -70,7 +70,6 @@ GeodeticTrig geodetic_trig_from_ecef(const Eigen::Vector3d& r) {
     out.sin_longitude = r.y() / p;
     out.cos_longitude = r.x() / p;
   }
-  double root;  // sqrt(1 + (1 - e^2) tan^2) or sqrt(cot^2 + 1 - e^2) at the solution, for the height
   if (p >= std::abs(z)) {  // |lat| <= ~45 deg: u = tan(lat) is well conditioned
     // f and f' both multiplied by w sqrt(w): the step f / f' then takes one root and one division.
     double u = bowring_tangent(p, z);
@@ -82,7 +81,7 @@ GeodeticTrig geodetic_trig_from_ecef(const Eigen::Vector3d& r) {
       if (std::abs(step) <= kConverged * (1.0 + std::abs(u))) break;
     }
     const double hyp = std::sqrt(1.0 + u * u);
-    root = std::sqrt(1.0 + b2 * u * u);
+    const double root = std::sqrt(1.0 + b2 * u * u);
     out.cos_latitude = 1.0 / hyp;
     out.sin_latitude = u * out.cos_latitude;
     // h = p cos + z sin - a sqrt(1 - e^2 sin^2), and 1 - e^2 sin^2 = cos^2 (1 + (1 - e^2) tan^2).
@@ -98,7 +97,7 @@ GeodeticTrig geodetic_trig_from_ecef(const Eigen::Vector3d& r) {
       if (std::abs(step) <= kConverged * (1.0 + std::abs(c))) break;
     }
     const double hyp = std::sqrt(1.0 + c * c);
-    root = std::sqrt(c * c + b2);
+    const double root = std::sqrt(c * c + b2);
     out.sin_latitude = std::copysign(1.0 / hyp, z);
     out.cos_latitude = c * out.sin_latitude;
     // The same height with tan = 1 / cot: 1 - e^2 sin^2 = sin^2 (cot^2 + 1 - e^2).

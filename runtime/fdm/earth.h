@@ -30,7 +30,7 @@ struct Geodetic {
 };
 
 // A position's geodetic coordinates with the sines and cosines of its latitude and longitude,
-// which the NED frame is made of. The closed form below yields them as ratios of lengths, so the
+// which the NED frame is made of. The conversion below yields them as ratios of lengths, so the
 // flight model's every evaluation builds its NED frame without calling sin or cos.
 struct GeodeticTrig {
   Geodetic geodetic;

@@ -69,6 +69,7 @@ double Simulation::step_size() const { return impl_->dt; }
 double Simulation::time() const { return impl_->s.time; }
 Autopilot& Simulation::autopilot() { return impl_->s.autopilot; }
 const Vehicle& Simulation::vehicle() const { return impl_->vehicle; }
+bool Simulation::has_control_law() const { return impl_->model.has_control_law(); }
 const SimulationOptions& Simulation::options() const { return impl_->options; }
 
 const daveml::ControlLawInputs& Simulation::control_law_inputs() const { return impl_->s.law; }

@@ -210,6 +210,8 @@ class Simulation {
   void restore(const Snapshot& s);
 
   const Vehicle& vehicle() const;
+  // Whether the vehicle flies through a DAVE-ML control law (its augmentation and autopilot).
+  bool has_control_law() const;
   const SimulationOptions& options() const;
 
  private:

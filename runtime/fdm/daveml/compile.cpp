@@ -292,12 +292,9 @@ class Compiler {
                    std::to_string(t.points.size()) + " points, not one at each of the " + std::to_string(size) +
                    " combinations of its variables' values: scattered points are interpolated in one or two "
                    "variables only"};
-    std::vector<int> strides(d);
-    int stride = 1;
-    for (int k = static_cast<int>(d) - 1; k >= 0; --k) {
-      strides[k] = stride;
-      stride *= static_cast<int>(values_of[k].size());
-    }
+    std::vector<const std::vector<double>*> axes_of;
+    for (const auto& v : values_of) axes_of.push_back(&v);
+    const std::vector<int> strides = row_major_strides(axes_of);
     std::vector<double> grid(size, 0.0);
     std::vector<char> filled(size, 0);
     for (const auto& p : t.points) {
@@ -309,11 +306,30 @@ class Compiler {
       filled[index] = 1;
       grid[index] = p[d];
     }
-    for (std::size_t k = 0; k < d; ++k) {
-      if (auto st = add_axis(fn.inputs[k], values_of[k], strides[k]); !st) return st;
+    return grid_table(fn, axes_of, grid, l);
+  }
+
+  // The strides of a row-major table over these breakpoint sets (the last varies fastest).
+  static std::vector<int> row_major_strides(const std::vector<const std::vector<double>*>& breakpoints) {
+    std::vector<int> strides(breakpoints.size());
+    int stride = 1;
+    for (int k = static_cast<int>(breakpoints.size()) - 1; k >= 0; --k) {
+      strides[k] = stride;
+      stride *= static_cast<int>(breakpoints[k]->size());
+    }
+    return strides;
+  }
+
+  // A look-up of a gridded table: one axis per independent variable over its breakpoint set,
+  // `values` in row-major order.
+  Status grid_table(const FunctionDef& fn, const std::vector<const std::vector<double>*>& breakpoints,
+                    const std::vector<double>& values, Model::Lookup& l) {
+    const std::vector<int> strides = row_major_strides(breakpoints);
+    for (std::size_t k = 0; k < breakpoints.size(); ++k) {
+      if (auto st = add_axis(fn.inputs[k], *breakpoints[k], strides[k]); !st) return st;
       l.spline = l.spline || is_spline(fn.inputs[k].interpolation);
     }
-    table_values.insert(table_values.end(), grid.begin(), grid.end());
+    table_values.insert(table_values.end(), values.begin(), values.end());
     lookups.push_back(l);
     return Ok{};
   }
@@ -334,18 +350,15 @@ class Compiler {
       for (const auto& p : points)
         if (p.size() != 2) return Error{where + "each point of ungridded table '" + fn.table + "' needs 2 values"};
       std::sort(points.begin(), points.end());
-      std::vector<double> bp;
+      std::vector<double> bp, values;
       for (const auto& p : points) {
         if (!bp.empty() && !(p[0] > bp.back()))
           return Error{where + "ungridded table '" + fn.table + "' has two points at " + std::to_string(p[0])};
         bp.push_back(p[0]);
-        table_values.push_back(p[1]);
+        values.push_back(p[1]);
       }
       if (bp.empty()) return Error{where + "ungridded table '" + fn.table + "' has no points"};
-      if (auto st = add_axis(fn.inputs[0], bp, 1); !st) return st;
-      l.spline = is_spline(fn.inputs[0].interpolation);
-      lookups.push_back(l);
-      return Ok{};
+      return grid_table(fn, {&bp}, values, l);
     }
     const auto it = gridded_.find(fn.table);
     if (it == gridded_.end()) return Error{where + "table '" + fn.table + "' is not defined"};
@@ -353,30 +366,18 @@ class Compiler {
     if (t.breakpoints.size() != fn.inputs.size())
       return Error{where + "table '" + t.id + "' has " + std::to_string(t.breakpoints.size()) +
                    " breakpoint sets for " + std::to_string(fn.inputs.size()) + " independent variables"};
-    std::vector<const BreakpointDef*> sets;
+    std::vector<const std::vector<double>*> breakpoints;
     std::size_t size = 1;
     for (const std::string& id : t.breakpoints) {
       const auto b = breakpoint_.find(id);
       if (b == breakpoint_.end()) return Error{at(s_, t.line) + "breakpoint set '" + id + "' is not defined"};
-      sets.push_back(b->second);
+      breakpoints.push_back(&b->second->values);
       size *= b->second->values.size();
     }
     if (t.values.size() != size)
       return Error{at(s_, t.line) + "table '" + t.id + "' has " + std::to_string(t.values.size()) +
                    " values; its breakpoints make " + std::to_string(size)};
-    int stride = 1;
-    std::vector<int> strides(sets.size());
-    for (int i = static_cast<int>(sets.size()) - 1; i >= 0; --i) {
-      strides[i] = stride;
-      stride *= static_cast<int>(sets[i]->values.size());
-    }
-    for (std::size_t i = 0; i < sets.size(); ++i) {
-      if (auto st = add_axis(fn.inputs[i], sets[i]->values, strides[i]); !st) return st;
-      l.spline = l.spline || is_spline(fn.inputs[i].interpolation);
-    }
-    table_values.insert(table_values.end(), t.values.begin(), t.values.end());
-    lookups.push_back(l);
-    return Ok{};
+    return grid_table(fn, breakpoints, t.values, l);
   }
 
   Status references(const Expr& e, std::vector<int>& out) {
