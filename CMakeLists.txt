@@ -62,6 +62,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(EXPAT REQUIRED)
+# Header-only since CGAL 5; its exact number types use GMP and MPFR.
+find_package(CGAL CONFIG REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)
 find_package(OpenGL REQUIRED)

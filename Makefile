@@ -11,7 +11,7 @@ MAKEFLAGS  += --no-print-directory
 # Every Debian package the project needs to build, test, run the demo and plot.
 DEBIAN_PACKAGES := \
   build-essential cmake pkg-config ccache git \
-  libgdal-dev gdal-bin libeigen3-dev libmeshoptimizer-dev libassimp-dev \
+  libgdal-dev gdal-bin libeigen3-dev libmeshoptimizer-dev libassimp-dev libcgal-dev \
   libopenscenegraph-dev openscenegraph \
   libgtest-dev libgmock-dev libbenchmark-dev \
   nlohmann-json3-dev libcli11-dev libpng-dev libexpat1-dev zlib1g-dev libzstd-dev libssl-dev \
@@ -96,8 +96,8 @@ bench-export: build
 
 bench-fly:
 	$(MAKE) demo-database
-	tests/bench/fly_bench.sh $(FVSS_FLY) $(DEMO_CONFIG) $(DEMO_DB) $(BUILD)/bench-fly $(FLY_BENCH_RUNS) $(FLY_BENCH_FRAMES)
-	tests/bench/fly_bench.sh $(FVSS_FLY) $(DEMO_CONFIG) $(DEMO_DB) $(BUILD)/bench-fly-route $(FLY_BENCH_RUNS) \
+	tests/bench/fly_bench.sh $(FVSS_FLY) $(PAPER_CONFIG) $(DEMO_DB) $(BUILD)/bench-fly $(FLY_BENCH_RUNS) $(FLY_BENCH_FRAMES)
+	tests/bench/fly_bench.sh $(FVSS_FLY) $(PAPER_CONFIG) $(DEMO_DB) $(BUILD)/bench-fly-route $(FLY_BENCH_RUNS) \
 	  $(FLY_BENCH_ROUTE_FRAMES) $(FLY_BENCH_ROUTE)
 
 # A soak (runtime/measure/soak_report.h): the demo database crossed back and forth at 300 m
@@ -110,7 +110,7 @@ SOAK_BUDGET  ?= 96M
 SOAK_ROUTE   ?= data/routes/soak/crossings.json
 soak: build
 	$(MAKE) demo-database
-	$(FVSS_FLY) $(DEMO_CONFIG) --database $(DEMO_DB) --headless --route $(SOAK_ROUTE) --duration $(SOAK_SECONDS) \
+	$(FVSS_FLY) $(PAPER_CONFIG) --database $(DEMO_DB) --headless --route $(SOAK_ROUTE) --duration $(SOAK_SECONDS) \
 	  --speed $(SOAK_SPEED) --budget $(SOAK_BUDGET) --soak --report $(BUILD)/soak
 
 # The viewer's real frame loop for FLY_INTERACTIVE_SECONDS in a window under Xvfb, hand-flown by
@@ -121,7 +121,7 @@ FLY_INTERACTIVE_SECONDS ?= 600
 FLY_INTERACTIVE_BUDGET  ?= 96M
 fly-interactive: build
 	$(MAKE) demo-database
-	FVSS_INTERACTIVE_SECONDS=$(FLY_INTERACTIVE_SECONDS) FVSS_INTERACTIVE_CONFIG=$(CURDIR)/$(DEMO_CONFIG) \
+	FVSS_INTERACTIVE_SECONDS=$(FLY_INTERACTIVE_SECONDS) FVSS_INTERACTIVE_CONFIG=$(CURDIR)/$(PAPER_CONFIG) \
 	  FVSS_INTERACTIVE_DATABASE=$(CURDIR)/$(DEMO_DB) FVSS_INTERACTIVE_BUDGET=$(FLY_INTERACTIVE_BUDGET) \
 	  $(BUILD)/tests/app/app_interactive_tests --gtest_filter='Interactive.*'
 
@@ -169,8 +169,17 @@ ETOPO5        ?= /usr/share/ferret-vis/data/etopo5.cdf
 DEMO_BOUNDS   ?= 123.15,41.55,123.95,42.05
 DEMO_CROP     ?= 122.9,41.3,124.2,42.3
 DEMO_SPACING  ?= 30
-DEMO_SECONDS  ?= 60
-DEMO_CONFIG   ?= data/configs/shenyang.json
+# The demo flight (data/configs/shenyang_takeoff.json) starts at rest on Taoxian's runway 24 and
+# takes off on the autopilot; headless, its screenshots are taken at three moments of it: on
+# the runway, climbing out at about 300 m, and at the paper's 3000 m on its route.
+DEMO_RUNWAY_SECONDS ?= 3
+DEMO_CLIMB_SECONDS  ?= 80
+DEMO_SECONDS  ?= 720
+DEMO_CONFIG   ?= data/configs/shenyang_takeoff.json
+# The paper's experiment as it is flown by the benchmarks, the soak and the interactive flight:
+# trimmed at 3000 m from the start.
+PAPER_CONFIG  ?= data/configs/shenyang.json
+DEMO_FEATURES ?= data/features/shenyang_zytx.geojson
 DEMO_WORK     ?= out/db/work
 DEMO_DB       ?= out/db/shenyang
 DEMO_MODEL    ?= out/db/kitty_hawk_500.fvm
@@ -180,7 +189,7 @@ FVSS_DB       := $(BUILD)/bin/fvss-db
 FVSS_FLY      := $(BUILD)/bin/fvss-fly
 XVFB_RUN      := xvfb-run -a -s "-screen 0 1280x720x24"
 DEMO_BUILD_OPTIONS := --bounds $(DEMO_BOUNDS) --detail --spacing $(DEMO_SPACING) --detail-spacing $(DEMO_SPACING) --name shenyang \
-  --city Shenyang,41.80,123.43
+  --city Shenyang,41.80,123.43 --features $(DEMO_FEATURES)
 
 demo: deps
 	$(MAKE) build
@@ -214,7 +223,7 @@ $(DEMO_WORK)/build-options: FORCE
 	@echo '$(DEMO_BUILD_OPTIONS)' | cmp -s - $@ || echo '$(DEMO_BUILD_OPTIONS)' > $@
 
 # The manifest is written last, so its presence means a complete database.
-$(DEMO_DB)/manifest.json: $(DEMO_WORK)/shenyang.dem $(DEMO_WORK)/build-options $(FVSS_DB)
+$(DEMO_DB)/manifest.json: $(DEMO_WORK)/shenyang.dem $(DEMO_WORK)/build-options $(DEMO_FEATURES) $(FVSS_DB)
 	rm -rf $(DEMO_DB)
 	$(FVSS_DB) build $< -o $(DEMO_DB) $(DEMO_BUILD_OPTIONS)
 
@@ -224,10 +233,15 @@ demo-fly:
 	  echo "make demo: flying in a window (keys: see README.md; Esc quits); the flight's CSV goes to $(DEMO_OUT)/flight.csv"; \
 	  $(FVSS_FLY) $(DEMO_CONFIG) --database $(DEMO_DB) --csv $(DEMO_OUT)/flight.csv; \
 	else \
-	  echo "make demo: no display: flying $(DEMO_SECONDS) s headless under Xvfb into $(DEMO_OUT)/"; \
-	  $(XVFB_RUN) $(FVSS_FLY) $(DEMO_CONFIG) --database $(DEMO_DB) --after $(DEMO_SECONDS) --frame-step 0.1 \
+	  echo "make demo: no display: flying from runway 24 headless under Xvfb into $(DEMO_OUT)/"; \
+	  $(XVFB_RUN) $(FVSS_FLY) $(DEMO_CONFIG) --database $(DEMO_DB) --after $(DEMO_RUNWAY_SECONDS) --frame-step 0.1 \
+	    --screenshot $(DEMO_OUT)/runway.png --screenshot-views chase,tower && \
+	  $(XVFB_RUN) $(FVSS_FLY) $(DEMO_CONFIG) --database $(DEMO_DB) --after $(DEMO_CLIMB_SECONDS) --frame-step 0.1 \
+	    --screenshot $(DEMO_OUT)/climb-out.png --screenshot-views chase && \
+	  $(XVFB_RUN) $(FVSS_FLY) $(DEMO_CONFIG) --database $(DEMO_DB) --after $(DEMO_SECONDS) --frame-step 0.5 \
 	    --screenshot $(DEMO_OUT)/shenyang.png --screenshot-views chase,cockpit,tower --csv $(DEMO_OUT)/flight.csv && \
-	  echo "make demo: wrote $(DEMO_OUT)/shenyang-chase.png, shenyang-cockpit.png, shenyang-tower.png, flight.csv"; \
+	  echo "make demo: wrote $(DEMO_OUT)/runway-chase.png, runway-tower.png (on runway 24), climb-out.png (about 300 m)," \
+	       "shenyang-chase.png, shenyang-cockpit.png, shenyang-tower.png (3000 m on the paper's route), flight.csv"; \
 	fi
 
 clean:

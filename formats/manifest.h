@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,22 @@ struct SourceInfo {
   std::string driver;   // GDAL driver that read it
 };
 
+// The vector features a build conformed the terrain to (pipeline/features/feature_set.h), and
+// the deliberate change they made: inside them and their transition band the surface is the
+// features' rule, not the source's, by these amounts at most.
+struct FeatureRecord {
+  std::string path;    // as given to the build
+  std::string sha256;  // of the file's bytes
+  std::string crs;     // --features-crs as given, empty: the file's own
+  std::uint64_t count = 0;
+  double band_m = 0;          // width of the transition band around each feature
+  double area_m2 = 0;         // of the feature polygons
+  std::uint64_t posts = 0;    // finest posts changed
+  double max_cut_m = 0;       // largest lowering of a post
+  double max_fill_m = 0;      // largest raising
+  std::uint64_t segments = 0;  // outline segments made exact edges of the finest tiles
+};
+
 struct Manifest {
   int format_version = kManifestFormatVersion;
   std::string name;
@@ -79,6 +96,7 @@ struct Manifest {
   std::string root_tile;          // path of the root tile file, relative to the database
   std::vector<SourceInfo> sources;
   bool synthetic_detail = false;  // fractal detail was added below the source's resolution
+  std::optional<FeatureRecord> features;
   std::string build_options;      // the options of the build, as the command line gave them
   std::string created_by;         // "fvss-db 0.1.0"
 };

@@ -76,6 +76,12 @@ std::string write_manifest_json(const Manifest& m) {
                   {"build_options", m.build_options},
                   {"created_by", m.created_by}};
   if (m.vertex_units_per_post != 1) json["vertex_units_per_post"] = m.vertex_units_per_post;  // as for the frame's fit
+  if (m.features) {
+    const FeatureRecord& f = *m.features;
+    json["features"] = Json{{"path", f.path},           {"sha256", f.sha256},       {"crs", f.crs},           {"count", f.count},
+                            {"band_m", f.band_m},       {"area_m2", f.area_m2},     {"posts", f.posts},
+                            {"max_cut_m", f.max_cut_m}, {"max_fill_m", f.max_fill_m}, {"segments", f.segments}};
+  }
   // Non-ASCII text is escaped so the file is plain ASCII; invalid UTF-8 is replaced, not thrown.
   return json.dump(2, ' ', true, Json::error_handler_t::replace) + "\n";
 }
@@ -255,6 +261,30 @@ void read_sources(FieldReader& top, Manifest& m, std::optional<Error>& error) {
   }
 }
 
+void read_features(const Value& json, Manifest& m, std::optional<Error>& error) {
+  if (!json.contains("features")) return;
+  if (!json["features"].is_object()) {
+    error = Error{"manifest field features is not an object"};
+    return;
+  }
+  FieldReader in(json["features"], "features", error);
+  FeatureRecord f;
+  in.text("path", f.path);
+  in.text("sha256", f.sha256);
+  in.text("crs", f.crs);
+  in.count("count", f.count);
+  in.number("band_m", f.band_m);
+  in.number("area_m2", f.area_m2);
+  in.count("posts", f.posts);
+  in.number("max_cut_m", f.max_cut_m);
+  in.number("max_fill_m", f.max_fill_m);
+  in.count("segments", f.segments);
+  if (!error && !is_sha256_hex(f.sha256)) in.fail("sha256", "is not 64 hexadecimal digits");
+  if (!error && (f.band_m < 0 || f.area_m2 < 0 || f.max_cut_m < 0 || f.max_fill_m < 0))
+    in.fail("band_m", "or another amount is negative");
+  m.features = std::move(f);
+}
+
 void check_geometry(FieldReader& in, const Manifest& m) {
   if (m.posts_per_side < 2) in.fail("posts_per_side", "is below 2");
   if (m.root_size_m <= 0) in.fail("root_size_m", "is not positive");
@@ -312,6 +342,7 @@ Result<Manifest> parse_manifest_json(std::string_view text) {
   in.text("root_tile", m.root_tile);
   read_sources(in, m, error);
   in.boolean("synthetic_detail", m.synthetic_detail);
+  read_features(json, m, error);
   in.text("build_options", m.build_options);
   in.text("created_by", m.created_by);
   if (!error) check_geometry(in, m);

@@ -1,11 +1,11 @@
 # Everything that makes a database, one room a folder, each seeing only what it uses
-# (cmake/fvss_room.cmake). From the bottom up: helpers, the surface contract and GDAL ingest;
-# planning and meshing (no GDAL, OSG or assimp); visual content; the build, its check, exports;
+# (cmake/fvss_room.cmake). From the bottom up: helpers, planning, vector features, the surface
+# contract and GDAL ingest; meshing (no GDAL, OSG or assimp); visual content; the build, its check, exports;
 # the fvss-db tool on top.
 add_subdirectory(common)
+add_subdirectory(plan)
 add_subdirectory(features)
 add_subdirectory(ingest)
-add_subdirectory(plan)
 add_subdirectory(mesh)
 add_subdirectory(texture)
 add_subdirectory(model)

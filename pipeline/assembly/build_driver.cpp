@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <system_error>
 #include <vector>
 
@@ -19,6 +20,8 @@
 #include "pipeline/assembly/tile_builder.h"
 #include "pipeline/common/progress.h"
 #include "pipeline/common/worker_pool.h"
+#include "pipeline/features/feature_field.h"
+#include "pipeline/features/feature_graph.h"
 #include "pipeline/truth/source_cache.h"
 
 namespace fvss::pipeline {
@@ -35,6 +38,7 @@ struct TileOutcome {
   double cpu_seconds = 0;
   double source_error_m = 0, border_error_m = 0;
   std::uint64_t source_samples = 0, border_samples = 0;
+  std::uint64_t feature_segments = 0;
 };
 
 struct Job {
@@ -77,9 +81,9 @@ std::optional<TileOutcome> existing_tile(const fs::path& file, const Job& job) {
 }
 
 Result<TileOutcome> make_tile(const QuadtreePlan& plan, const SampleGrid& grid, const Job& job, const fs::path& file,
-                              const TileVisuals& visuals, const truth::SourceCache* sources) {
+                              const TileVisuals& visuals, const truth::SourceCache* sources, const FeatureGraph* features) {
   const bool visual = visuals.texturer || visuals.culturist;
-  auto built = build_tile(plan, *job.params, grid, job.key, visual ? &visuals : nullptr, sources);
+  auto built = build_tile(plan, *job.params, grid, job.key, visual ? &visuals : nullptr, sources, features);
   if (!built) return built.take_error();
   if (Status valid = formats::check_tile(built->tile); !valid)
     return Error{"internal: tile " + formats::tile_path(job.key) + " breaks the tile rules: " + valid.error()};
@@ -91,6 +95,7 @@ Result<TileOutcome> make_tile(const QuadtreePlan& plan, const SampleGrid& grid, 
   outcome.border_error_m = built->border_error_m;
   outcome.source_samples = built->source_samples;
   outcome.border_samples = built->border_samples;
+  outcome.feature_segments = built->feature_segments;
   return outcome;
 }
 
@@ -137,13 +142,43 @@ formats::Manifest make_manifest(const QuadtreePlan& plan, const std::vector<Leve
   return m;
 }
 
+
+// The features laid into the resampled grid, and their outlines on the lattice.
+struct FeatureStage {
+  std::optional<FeatureField> field;
+  std::optional<FeaturedGrid> grid;
+  std::optional<FeatureGraph> graph;
+};
+
+Status prepare_features(const FeatureSet& set, double band_m, const QuadtreePlan& plan, const SampleGrid& terrain,
+                        FeatureStage& stage) {
+  const GridPlacement placement{plan.origin_x_m, plan.origin_y_m, plan.spacing_m, plan.grid_columns, plan.grid_rows};
+  auto field = FeatureField::make(set, terrain, placement, band_m);
+  if (!field) return field.take_error();
+  stage.field = std::move(*field);
+  stage.grid.emplace(terrain, *stage.field);
+  const FeatureLattice lattice{plan.origin_x_m, plan.origin_y_m, plan.vertex_unit_m(), plan.tile_units(plan.finest_level),
+                               plan.finest_tile_columns(), plan.finest_tile_rows()};
+  auto graph = FeatureGraph::make(*stage.field, &terrain, placement, lattice);
+  if (!graph) return Error{set.source + ": " + graph.error()};
+  stage.graph = std::move(*graph);
+  return Ok{};
+}
+
 }  // namespace
 
 Result<BuildReport> build_database(const ElevationSurface& surface, const BuildOptions& options) {
   auto plan = make_plan(surface.info(), options.plan);
   if (!plan) return plan.take_error();
-  if (!options.sources.inputs.empty())
-    plan->vertex_units = vertex_units_for(surface.info(), plan->spacing_m, plan->finest_level);
+  // Source samples between the posts are met where they are (tile_truth.h) on a fine lattice;
+  // feature outlines need the fine lattice too, to lie where the map puts them.
+  const bool source_truth = !options.sources.inputs.empty() &&
+                            vertex_units_for(surface.info(), plan->spacing_m, plan->finest_level) > 1;
+  if (source_truth || options.features) plan->vertex_units = fine_vertex_units(plan->finest_level);
+  if (source_truth && options.features)
+    return Error{"--features cannot be combined yet with sources whose samples lie between the posts (their "
+                 "samples would be measured inside the features); resample onto the source's own grid or use a "
+                 "synthetic-detail surface"};
   const fs::path root(options.output_dir);
   // A budget too small for the surface's declared height range is refused before anything is
   // written; the steps used are then those of the declared range joined with the samples'
@@ -151,7 +186,11 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   for (int level = 0; level <= plan->finest_level; ++level)
     if (auto p = level_params(*plan, level, surface.info().min_height_m, surface.info().max_height_m); !p)
       return p.take_error();
-  if (Status s = prepare_output(options.output_dir, build_fingerprint(*plan), options.resume); !s) return s.take_error();
+  const std::string fingerprint =
+      build_fingerprint(*plan) + (options.features ? " features " + options.features_record.sha256 + " band " +
+                                                         std::to_string(options.feature_band_m)
+                                                   : "");
+  if (Status s = prepare_output(options.output_dir, fingerprint, options.resume); !s) return s.take_error();
 
   WorkerPool pool(options.threads);
   const auto resample_start = std::chrono::steady_clock::now();
@@ -163,15 +202,28 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   if (cache->coverage()->finest_count() == 0)
     return Error{"no source covers the inside of any tile: the data is only a line of posts along tile edges"};
   plan->coverage = cache->coverage();
+  FeatureStage features;
+  HeightRange heights = cache->height_range();
+  if (options.features) {
+    if (Status s = prepare_features(*options.features, options.feature_band_m, *plan, *cache, features); !s)
+      return s.take_error();
+    const FeatureChange& change = features.field->change();
+    if (change.posts > 0) heights = {std::min(heights.min_m, change.min_height_m), std::max(heights.max_m, change.max_height_m)};
+    for (const GraphPoint& p : features.graph->points()) heights = {std::min(heights.min_m, p.z_m), std::max(heights.max_m, p.z_m)};
+  }
+  const SampleGrid& grid = features.grid ? static_cast<const SampleGrid&>(*features.grid) : *cache;
+  TileVisuals visuals = options.visuals;  // painted with the features; culture keeps off them
+  if (features.field) visuals.features = &*features.field;
+  const FeatureGraph* outlines = features.graph ? &*features.graph : nullptr;
   std::vector<LevelParams> levels;
   for (int level = 0; level <= plan->finest_level; ++level) {
-    auto p = level_params(*plan, level, std::min(surface.info().min_height_m, cache->height_range().min_m),
-                          std::max(surface.info().max_height_m, cache->height_range().max_m));
+    auto p = level_params(*plan, level, std::min(surface.info().min_height_m, heights.min_m),
+                          std::max(surface.info().max_height_m, heights.max_m));
     if (!p) return p.take_error();
     levels.push_back(*p);
   }
   std::unique_ptr<truth::SourceCache> sources;
-  if (plan->vertex_units > 1) {
+  if (source_truth) {
     auto points = truth::SourcePoints::open(options.sources, plan->surface.frame);
     if (!points) return points.take_error();
     Progress placing("placing source samples in the frame:", "tile rows", plan->finest_tile_rows(), options.progress);
@@ -194,7 +246,7 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   std::atomic<std::int64_t> done{0};
   Progress tiles("tiles", "tiles", static_cast<std::int64_t>(jobs.size()), options.progress);
   Status status = pool.run(first_tile + static_cast<std::int64_t>(jobs.size()), [&](std::int64_t item) -> Status {
-    if (item < first_tile) return write_shared_models(options.output_dir, options.visuals);
+    if (item < first_tile) return write_shared_models(options.output_dir, visuals);
     const std::int64_t k = item - first_tile;
     const Job& job = jobs[static_cast<std::size_t>(k)];
     const fs::path file = root / formats::tile_path(job.key);
@@ -203,7 +255,7 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
       outcomes[static_cast<std::size_t>(k)] = *kept;
     } else {
       const double start = thread_cpu_seconds();
-      auto made = make_tile(*plan, *cache, job, file, options.visuals, sources.get());
+      auto made = make_tile(*plan, grid, job, file, visuals, sources.get(), outlines);
       if (!made) return Error{formats::tile_path(job.key) + ": " + made.error()};
       outcomes[static_cast<std::size_t>(k)] = *made;
       outcomes[static_cast<std::size_t>(k)].cpu_seconds = thread_cpu_seconds() - start;
@@ -215,7 +267,19 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   tiles.finish();
 
   BuildReport report;
-  report.manifest = make_manifest(*plan, levels, jobs, outcomes, cache->height_range(), options);
+  report.manifest = make_manifest(*plan, levels, jobs, outcomes, heights, options);
+  if (features.field) {
+    formats::FeatureRecord record = options.features_record;
+    const FeatureChange& change = features.field->change();
+    record.count = change.features;
+    record.band_m = options.feature_band_m;
+    record.area_m2 = change.area_m2;
+    record.posts = change.posts;
+    record.max_cut_m = change.max_cut_m;
+    record.max_fill_m = change.max_fill_m;
+    record.segments = features.graph->segment_count();
+    report.manifest.features = record;
+  }
   for (const TileOutcome& o : outcomes) (o.kept ? report.tiles_kept : report.tiles_built) += 1;
   report.verification_rounds.assign(levels.size(), 0);
   report.samples_measured.assign(levels.size(), 0);

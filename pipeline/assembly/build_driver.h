@@ -15,6 +15,7 @@
 
 #include "formats/manifest.h"
 #include "formats/result.h"
+#include "pipeline/features/feature_set.h"
 #include "pipeline/plan/quadtree_plan.h"
 #include "pipeline/surface/elevation_surface.h"
 #include "pipeline/truth/source_points.h"
@@ -38,6 +39,11 @@ struct BuildOptions {
   // samples lie between the posts, they become vertices and are met at their own positions
   // (tile_truth.h).
   truth::SourcePointsOptions sources;
+  // Vector features the terrain is conformed to (pipeline/features/feature_field.h,
+  // feature_graph.h), null for none; `features_record` names their file (path, sha256).
+  const FeatureSet* features = nullptr;
+  formats::FeatureRecord features_record;
+  double feature_band_m = 60;  // the transition band around each feature
 };
 
 struct BuildReport {

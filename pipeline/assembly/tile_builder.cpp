@@ -16,6 +16,7 @@
 #include "pipeline/assembly/tile_inputs.h"
 #include "pipeline/assembly/tile_truth.h"
 #include "pipeline/mesh/border_polyline.h"
+#include "pipeline/mesh/conform_tin.h"
 #include "pipeline/mesh/greedy_mesher.h"
 #include "pipeline/mesh/tile_verifier.h"
 
@@ -47,28 +48,82 @@ float float_at_least(double x) {
   return f;
 }
 
+// Douglas-Peucker between locked points: each stretch from one locked point to the next is
+// simplified alone, so every locked point stays (both tiles along an edge lock the same ones).
+mesh::PolylineResult simplify_locked(const std::vector<mesh::BorderPoint>& points, const std::vector<int>& locked,
+                                     double budget, double step) {
+  mesh::PolylineResult out;
+  out.kept.push_back(0);
+  for (std::size_t k = 1; k < locked.size(); ++k) {
+    const std::vector<mesh::BorderPoint> stretch(points.begin() + locked[k - 1], points.begin() + locked[k] + 1);
+    const mesh::PolylineResult part = mesh::simplify_border(stretch, budget, step);
+    for (std::size_t i = 1; i < part.kept.size(); ++i) out.kept.push_back(locked[k - 1] + part.kept[i]);
+    out.max_error_m = std::max(out.max_error_m, part.max_error_m);
+  }
+  return out;
+}
+
 // An edge's border vertices on the vertex lattice: its posts (`unit` lattice units apart)
-// merged with the source samples along it (none where the posts are the samples), by
-// position; one point a lattice point (the first; a sample is never on a post's point). With
-// no samples the polyline is the posts' alone, bit for bit (simplify_border's positions only
-// scale by the power of two `unit`).
+// merged with the source samples along it (none where the posts are the samples) and the
+// feature outlines' points on it (`locked`: kept whatever the budget), by position; one point a
+// lattice point (the first). With neither the polyline is the posts' alone, bit for bit
+// (simplify_border's positions only scale by the power of two `unit`).
 std::vector<mesh::Sample> merged_edge_vertices(const std::vector<float>& line, std::vector<mesh::BorderPoint> extra,
-                                               double budget, double step, bool along_u, std::int32_t fixed,
-                                               std::int32_t unit) {
+                                               std::vector<mesh::BorderPoint> locked, double budget, double step,
+                                               bool along_u, std::int32_t fixed, std::int32_t unit) {
   std::vector<mesh::BorderPoint> points;
   for (std::size_t k = 0; k < line.size(); ++k)
     points.push_back({static_cast<double>(k) * unit, line[k], static_cast<std::int32_t>(k) * unit});
-  std::stable_sort(extra.begin(), extra.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
-  std::vector<mesh::BorderPoint> merged;
-  std::merge(points.begin(), points.end(), extra.begin(), extra.end(), std::back_inserter(merged),
-             [](const auto& a, const auto& b) { return a.t < b.t; });
+  auto by_t = [](const auto& a, const auto& b) { return a.t < b.t; };
+  std::stable_sort(extra.begin(), extra.end(), by_t);
+  std::stable_sort(locked.begin(), locked.end(), by_t);
+  std::vector<mesh::BorderPoint> with_extra, merged;
+  std::merge(points.begin(), points.end(), extra.begin(), extra.end(), std::back_inserter(with_extra), by_t);
+  // A locked point comes first at its position, so it is the one kept there.
+  std::merge(locked.begin(), locked.end(), with_extra.begin(), with_extra.end(), std::back_inserter(merged), by_t);
   std::set<std::int32_t> seen;
   std::erase_if(merged, [&](const mesh::BorderPoint& p) { return !seen.insert(p.at).second; });
-  const mesh::PolylineResult kept = mesh::simplify_border(merged, budget - kBorderMargin_m, step);
+  std::set<std::int32_t> locked_at;
+  for (const auto& p : locked) locked_at.insert(p.at);
+  std::vector<int> locks{0};
+  for (std::size_t k = 1; k + 1 < merged.size(); ++k)
+    if (locked_at.count(merged[k].at)) locks.push_back(static_cast<int>(k));
+  locks.push_back(static_cast<int>(merged.size()) - 1);
+  const mesh::PolylineResult kept = simplify_locked(merged, locks, budget - kBorderMargin_m, step);
   std::vector<mesh::Sample> out;
   for (std::size_t k = 1; k + 1 < kept.kept.size(); ++k) {
     const mesh::BorderPoint& p = merged[static_cast<std::size_t>(kept.kept[k])];
     out.push_back(along_u ? mesh::Sample{p.at, fixed * unit, p.z} : mesh::Sample{fixed * unit, p.at, p.z});
+  }
+  return out;
+}
+
+// The feature outlines of a finest tile in its own lattice units: its segments, and the points
+// on each edge (south, east, north, west) as locked border points.
+struct TileOutlines {
+  std::vector<mesh::LatticeSegment> segments;
+  std::array<std::vector<mesh::BorderPoint>, 4> locked;
+};
+
+TileOutlines tile_outlines(const FeatureGraph& graph, const TileFeatures& in, const QuadtreePlan& plan,
+                           const formats::TileKey& key, double height_step_m) {
+  const std::int64_t T = plan.tile_units(key.level);
+  const std::int64_t u0 = key.x * T, v0 = key.y * T;
+  auto local = [&](int k) {
+    const GraphPoint& p = graph.points()[static_cast<std::size_t>(k)];
+    return mesh::TinPoint{static_cast<std::int32_t>(p.u - u0), static_cast<std::int32_t>(p.v - v0),
+                          mesh::quantise_height(p.z_m, height_step_m)};
+  };
+  TileOutlines out;
+  for (const auto& [a, b] : in.segments) out.segments.push_back({local(a), local(b)});
+  const auto size = static_cast<std::int32_t>(T);
+  for (int k : in.border_points) {
+    const mesh::TinPoint p = local(k);
+    const auto z = static_cast<float>(graph.points()[static_cast<std::size_t>(k)].z_m);
+    if (p.v == 0) out.locked[0].push_back({static_cast<double>(p.u), z, p.u});
+    else if (p.u == size) out.locked[1].push_back({static_cast<double>(p.v), z, p.v});
+    else if (p.v == size) out.locked[2].push_back({static_cast<double>(p.u), z, p.u});
+    else if (p.u == 0) out.locked[3].push_back({static_cast<double>(p.v), z, p.v});
   }
   return out;
 }
@@ -180,7 +235,8 @@ Result<LevelParams> level_params(const QuadtreePlan& plan, int level, double min
 }
 
 Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params, const SampleGrid& grid,
-                             const formats::TileKey& key, const TileVisuals* visuals, const truth::SourceCache* sources) {
+                             const formats::TileKey& key, const TileVisuals* visuals, const truth::SourceCache* sources,
+                             const FeatureGraph* features) {
   const std::int32_t stride = static_cast<std::int32_t>(plan.post_step(key.level));
   const std::int32_t size = static_cast<std::int32_t>(plan.tile_samples(key.level));
   const std::int32_t unit = plan.vertex_units;
@@ -198,10 +254,14 @@ Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params
     edges = std::move(*found);
   }
   const double b = params.budget_m, q = params.height_step_m;
-  const mesh::BorderVertices border{merged_edge_vertices(inputs->south_m, edges[0], b, q, true, 0, unit),
-                                    merged_edge_vertices(inputs->east_m, edges[1], b, q, false, size, unit),
-                                    merged_edge_vertices(inputs->north_m, edges[2], b, q, true, size, unit),
-                                    merged_edge_vertices(inputs->west_m, edges[3], b, q, false, 0, unit)};
+  const TileFeatures* outlined = features && key.level == plan.finest_level ? features->tile(key.x, key.y) : nullptr;
+  TileOutlines outlines;
+  if (outlined) outlines = tile_outlines(*features, *outlined, plan, key, q);
+  const auto& locked = outlines.locked;
+  const mesh::BorderVertices border{merged_edge_vertices(inputs->south_m, edges[0], locked[0], b, q, true, 0, unit),
+                                    merged_edge_vertices(inputs->east_m, edges[1], locked[1], b, q, false, size, unit),
+                                    merged_edge_vertices(inputs->north_m, edges[2], locked[2], b, q, true, size, unit),
+                                    merged_edge_vertices(inputs->west_m, edges[3], locked[3], b, q, false, 0, unit)};
   mesh::GreedyMesher mesher(lattice_candidates(*inputs, unit), border, params.height_step_m);
   mesher.add_extras(on_lattice(inputs->cell_extremes, unit));
   mesh::TileVerifier verifier(grid, samples, inputs->cells,
@@ -214,6 +274,14 @@ Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params
   }
   auto error = mesh_within_budget(mesher, verifier, params.budget_m, built.verification_rounds);
   if (!error) return error.take_error();
+  if (!outlines.segments.empty()) {  // the outlines become edges, then the budget is met again
+    auto conformed = mesh::conform_tin(mesher.tin(), outlines.segments);
+    if (!conformed) return conformed.take_error();
+    mesher.replace_tin(std::move(*conformed));
+    error = mesh_within_budget(mesher, verifier, params.budget_m, built.verification_rounds);
+    if (!error) return error.take_error();
+    built.feature_segments = outlines.segments.size();
+  }
   double recorded_m = *error;
   if (truth) {
     double post_error = *error;

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "formats/tile.h"
+#include "pipeline/features/feature_graph.h"
 #include "pipeline/plan/quadtree_plan.h"
 #include "pipeline/plan/sample_grid.h"
 #include "pipeline/truth/source_cache.h"
@@ -46,13 +47,16 @@ struct BuiltTile {
   int source_rounds = 0;
   std::uint64_t source_samples = 0, border_samples = 0;
   double source_error_m = 0, border_error_m = 0;
+  std::size_t feature_segments = 0;  // feature outline segments made edges (finest level)
 };
 
 // With `visuals`, the tile also gets its texture and (finest level) culture sections from the
 // posts it was meshed from. With `sources` (and plan.vertex_units > 1), the source samples
-// between the posts are met too.
+// between the posts are met too. With `features`, a finest tile's feature outlines become
+// exact edges of its mesh (feature_graph.h), `grid` then being the featured one
+// (feature_field.h).
 Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params, const SampleGrid& grid,
                              const formats::TileKey& key, const TileVisuals* visuals = nullptr,
-                             const truth::SourceCache* sources = nullptr);
+                             const truth::SourceCache* sources = nullptr, const FeatureGraph* features = nullptr);
 
 }  // namespace fvss::pipeline

@@ -13,7 +13,10 @@
 #include "formats/database.h"
 #include "formats/tile_key.h"
 #include "pipeline/assembly/build_driver.h"
+#include "pipeline/check/feature_audit.h"
 #include "pipeline/check/surface_grid.h"
+#include "pipeline/features/feature_field.h"
+#include "pipeline/features/feature_graph.h"
 #include "pipeline/check/tile_audit.h"
 #include "pipeline/common/progress.h"
 #include "pipeline/common/worker_pool.h"
@@ -24,6 +27,7 @@ namespace {
 
 struct TileResult {
   bool loaded = false;
+  std::uint64_t outline_segments = 0;
   TileAudit audit;
   std::uint64_t bytes = 0;
   double recorded_error_m = 0;
@@ -40,7 +44,7 @@ double remeasure_tolerance_m(const formats::Manifest& m) {
 
 // The tile as formats::Database reads it for every client (key and posts checked), then audited.
 TileResult examine(const formats::Database& db, const formats::TileKey& key, const QuadtreePlan& plan,
-                   const SampleGrid* sources) {
+                   const SampleGrid* sources, const FeatureGraph* outlines) {
   TileResult r;
   auto tile = db.read_tile(key, &r.bytes);
   if (!tile) {
@@ -54,6 +58,11 @@ TileResult examine(const formats::Database& db, const formats::TileKey& key, con
   r.recorded_error_m = tile->measured_error_m;
   r.child_paths = tile->child_paths;
   r.audit = audit_tile(*tile, plan, sources);
+  if (outlines) {
+    for (std::string& f : outline_failures(*tile, *outlines, plan)) r.audit.failures.push_back(std::move(f));
+    if (const TileFeatures* in = outlines->tile(key.x, key.y); in && key.level == plan.finest_level)
+      r.outline_segments = in->segments.size();
+  }
   return r;
 }
 
@@ -150,21 +159,53 @@ Result<CheckReport> check_database(const std::string& dir, const CheckOptions& o
     for (const auto& key : plan->tiles_of_level(level)) keys.push_back(key);
   std::optional<SurfaceSampleGrid> sources;
   if (options.sources) sources.emplace(*options.sources, *plan);
+  // Features: laid afresh over the re-sampled sources, their outlines placed on the lattice.
+  CheckReport report;
+  Failures failures(report, options.max_failures);
+  std::optional<FeatureField> field;
+  std::optional<FeaturedGrid> featured;
+  std::optional<FeatureGraph> outlines;
+  if (manifest->features && !options.features)
+    failures.add("manifest: built with the features of " + manifest->features->path +
+                 ", which were not given: their outlines and surfaces go unchecked");
+  if (options.features && !manifest->features) failures.add("features were given, but the database was built without any");
+  if (options.features && manifest->features) {
+    const GridPlacement placement{plan->origin_x_m, plan->origin_y_m, plan->spacing_m, plan->grid_columns, plan->grid_rows};
+    if (sources) {
+      auto made = FeatureField::make(*options.features, *sources, placement, manifest->features->band_m);
+      if (!made) return made.take_error();
+      field = std::move(*made);
+      featured.emplace(*sources, *field);
+      const FeatureChange& c = field->change();
+      const formats::FeatureRecord& r = *manifest->features;
+      if (c.posts != r.posts || std::abs(c.max_cut_m - r.max_cut_m) > 1e-3 || std::abs(c.max_fill_m - r.max_fill_m) > 1e-3)
+        failures.add("manifest: the features change " + std::to_string(c.posts) + " posts (cut " + std::to_string(c.max_cut_m) +
+                     " m, fill " + std::to_string(c.max_fill_m) + " m), the manifest records " + std::to_string(r.posts) +
+                     " (cut " + std::to_string(r.max_cut_m) + " m, fill " + std::to_string(r.max_fill_m) + " m)");
+    } else {
+      field = FeatureField::outlines(*options.features);
+    }
+    const FeatureLattice lattice{plan->origin_x_m, plan->origin_y_m, plan->vertex_unit_m(), plan->tile_units(plan->finest_level),
+                                 plan->finest_tile_columns(), plan->finest_tile_rows()};
+    auto graph = FeatureGraph::make(*field, sources ? &*sources : nullptr, placement, lattice);
+    if (!graph) return graph.take_error();
+    outlines = std::move(*graph);
+  }
+  const SampleGrid* measured = featured ? static_cast<const SampleGrid*>(&*featured) : sources ? &*sources : nullptr;
 
   std::vector<TileResult> results(keys.size());
   Progress progress("checking", "tiles", static_cast<std::int64_t>(keys.size()), options.progress);
   std::atomic<std::int64_t> done{0};
   WorkerPool pool(options.threads);
   Status ran = pool.run(static_cast<std::int64_t>(keys.size()), [&](std::int64_t k) -> Status {
-    results[static_cast<std::size_t>(k)] = examine(*db, keys[static_cast<std::size_t>(k)], *plan, sources ? &*sources : nullptr);
+    results[static_cast<std::size_t>(k)] =
+        examine(*db, keys[static_cast<std::size_t>(k)], *plan, measured, outlines ? &*outlines : nullptr);
     progress.update(++done);
     return Ok{};
   });
   if (!ran) return ran.take_error();
   progress.finish();
 
-  CheckReport report;
-  Failures failures(report, options.max_failures);
   const double tolerance = remeasure_tolerance_m(*manifest);
   report.worst_remeasured_over_recorded_m = -std::numeric_limits<double>::infinity();
   std::set<std::string> planned;
@@ -173,6 +214,7 @@ Result<CheckReport> check_database(const std::string& dir, const CheckOptions& o
     planned.insert(path);
     for (const auto& f : results[k].audit.failures) failures.add(path + ": " + f);
     if (results[k].loaded) ++report.tiles_checked;
+    report.outline_segments_checked += results[k].outline_segments;
     const double remeasured = results[k].audit.remeasured_error_m;
     if (remeasured < 0) continue;
     ++report.tiles_remeasured;

@@ -8,7 +8,11 @@
 //    for bit) and every border edge has its skirt, at least the required depth deep;
 //  - given the sources, every tile's error is re-measured against every finest sample it
 //    covers (sampled afresh from the sources, not from the build's cache) and is within what
-//    the tile records.
+//    the tile records;
+//  - built with features: every finest tile's feature outlines are exact edges of its mesh, and
+//    (with the sources) the errors are re-measured against the sources with the features laid
+//    in afresh from the vector file, whose change must be the one the manifest records
+//    (feature_audit.h).
 #pragma once
 
 #include <cstdint>
@@ -16,12 +20,15 @@
 #include <vector>
 
 #include "formats/result.h"
+#include "pipeline/features/feature_set.h"
 #include "pipeline/surface/elevation_surface.h"
 
 namespace fvss::pipeline {
 
 struct CheckOptions {
   const ElevationSurface* sources = nullptr;  // re-measure errors when given
+  // The vector features the database records (manifest "features"), read from their file.
+  const FeatureSet* features = nullptr;
   int threads = 0;
   std::size_t max_failures = 20;
   bool progress = false;
@@ -33,6 +40,7 @@ struct CheckReport {
   std::uint64_t tiles_checked = 0;
   std::uint64_t borders_compared = 0;
   std::uint64_t tiles_remeasured = 0;
+  std::uint64_t outline_segments_checked = 0;  // feature outline segments found as mesh edges
   double worst_remeasured_over_recorded_m = 0;  // max of (re-measured - recorded), <= 0 when sound
   bool ok() const { return failure_count == 0; }
 };

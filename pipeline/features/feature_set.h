@@ -1,9 +1,9 @@
 // Vector features the terrain is to conform to: airfields (runways, taxiways, aprons) and water
 // (lakes, rivers, shores), in the database frame's metres. pipeline/ingest/feature_reader.h
 // reads them from any vector format OGR reads (GeoJSON, Shapefile, GeoPackage); feature_surface.h
-// gives the height each asks of the terrain. This is the
-// input half of the airfields-and-water work: the build does not cut them into its meshes yet,
-// so fvss-db build has no --features option until it does.
+// gives the height each asks of the terrain, feature_field.h lays them all into the build's
+// posts and feature_graph.h puts their outlines on the vertex lattice, where the finest tiles
+// make them exact mesh edges (fvss-db build --features FILE [--features-crs CRS]).
 //
 // The feature's class is its `fvss_class` property; the other properties by class:
 //   runway   polygon. `elevation_m`: level at it. Or `profile`: points "lon lat elevation_m"

@@ -4,6 +4,9 @@
 //  - A runway with a profile: flat across its width, linear along its axis between the profile
 //    points (each point projected on the axis; beyond the first and last, their heights held).
 //    The axis is the profile's first-to-last direction.
+//  - A river: linear along its centreline between the levels the caller gives at the
+//    centreline's points (feature_field.h finds them; a surface flat across its width that
+//    falls downstream), the position along it that of the nearest centreline point.
 //  - Any other polygon with elevation_m: level at it. Without: level at the height the caller
 //    gives (the terrain's mean under it for a runway or apron, its shore's lowest for water).
 // The blend weight is smoothstep(d / band) of the distance d outside the polygon: 0 on the edge
@@ -22,6 +25,8 @@ class FeatureSurface {
  public:
   // `level_m`: the height of a polygon feature without elevation_m or profile.
   FeatureSurface(const Feature& feature, double level_m, double band_m);
+  // A river's: `centreline` with the level at each of its points.
+  FeatureSurface(const Feature& feature, const std::vector<ProfilePoint>& centreline, double band_m);
 
   // Whether p is inside the polygon (on an edge counts as inside; holes are outside).
   bool contains(const formats::FramePoint& p) const;
@@ -33,14 +38,19 @@ class FeatureSurface {
   double surface_m(const formats::FramePoint& p, double terrain_m) const;
 
   double band_m() const { return band_m_; }
+  const Feature& feature() const { return feature_; }
+
+  bool contains(const formats::FramePoint& p, double distance_to_edge_m) const;
 
  private:
-  bool contains(const formats::FramePoint& p, double distance_to_edge_m) const;
+  double axis_position_m(const formats::FramePoint& p) const;
 
   Feature feature_;  // a copy: a surface outlives the feature set it was made from
   double level_m_, band_m_;
-  formats::FramePoint axis_origin_{};
-  double axis_x_ = 1, axis_y_ = 0;  // unit vector along the profile
+  // The profile's axis: a runway's first-to-last profile point (a line, extended beyond both),
+  // a river's centreline (a polyline, the position that of the nearest point on it).
+  std::vector<formats::FramePoint> axis_;
+  std::vector<double> axis_s_;      // distance along the axis of each axis point
   std::vector<double> profile_s_;   // each profile point's distance along the axis, increasing
   std::vector<double> profile_h_;
 };

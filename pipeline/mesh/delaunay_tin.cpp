@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstdint>
+#include <unordered_map>
 
 namespace fvss::pipeline::mesh {
 namespace {
@@ -31,7 +33,32 @@ DelaunayTin::DelaunayTin(std::int32_t size, double z_sw, double z_se, double z_n
   const int t0 = add_triangle(), t1 = add_triangle();
   set_triangle(t0, sw, se, ne);
   set_triangle(t1, sw, ne, nw);
-  link(3 * t0 + 2, 3 * t1 + 0);  // ne -> sw is the diagonal, shared
+  link_inner(3 * t0 + 2, 3 * t1 + 0, 0);  // ne -> sw is the diagonal, shared
+}
+
+DelaunayTin::DelaunayTin(std::int32_t size, std::vector<TinPoint> points, std::vector<std::int32_t> triangles,
+                         const std::vector<char>& constrained)
+    : size_(size), points_(std::move(points)), triangles_(std::move(triangles)) {
+  assert(triangles_.size() % 3 == 0 && constrained.size() == triangles_.size());
+  opposite_.assign(triangles_.size(), -1);
+  constrained_ = constrained;
+  changed_flag_.assign(triangles_.size() / 3, 0);
+  std::unordered_map<std::uint64_t, int> open;  // directed edge (from, to) -> half-edge
+  auto key = [](std::int32_t a, std::int32_t b) {
+    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32 | static_cast<std::uint32_t>(b);
+  };
+  for (int e = 0; e < static_cast<int>(triangles_.size()); ++e) {
+    const auto twin = open.find(key(triangles_[next(e)], triangles_[e]));
+    if (twin == open.end()) {
+      open.emplace(key(triangles_[e], triangles_[next(e)]), e);
+      continue;
+    }
+    opposite_[e] = twin->second;
+    opposite_[twin->second] = e;
+    constrained_[e] = constrained_[twin->second] = static_cast<char>(constrained_[e] | constrained_[twin->second]);
+    open.erase(twin);
+  }
+  for (int t = 0; t < triangle_count(); ++t) mark(t);
 }
 
 int DelaunayTin::add_point(const TinPoint& p) {
@@ -42,6 +69,7 @@ int DelaunayTin::add_point(const TinPoint& p) {
 int DelaunayTin::add_triangle() {
   triangles_.resize(triangles_.size() + 3, -1);
   opposite_.resize(opposite_.size() + 3, -1);
+  constrained_.resize(constrained_.size() + 3, 0);
   changed_flag_.push_back(0);
   return triangle_count() - 1;
 }
@@ -55,7 +83,16 @@ void DelaunayTin::set_triangle(int t, int a, int b, int c) {
 
 void DelaunayTin::link(int e, int twin) {
   opposite_[e] = twin;
-  if (twin >= 0) opposite_[twin] = e;
+  constrained_[e] = 0;
+  if (twin < 0) return;
+  opposite_[twin] = e;
+  constrained_[e] = constrained_[twin];
+}
+
+void DelaunayTin::link_inner(int e, int twin, char constrained) {
+  opposite_[e] = twin;
+  opposite_[twin] = e;
+  constrained_[e] = constrained_[twin] = constrained;
 }
 
 void DelaunayTin::mark(int t) {
@@ -108,9 +145,9 @@ int DelaunayTin::insert_in_triangle(int t, const TinPoint& p) {
   link(3 * t, h_ab);
   link(3 * t1, h_bc);
   link(3 * t2, h_ca);
-  link(3 * t + 1, 3 * t1 + 2);
-  link(3 * t1 + 1, 3 * t2 + 2);
-  link(3 * t2 + 1, 3 * t + 2);
+  link_inner(3 * t + 1, 3 * t1 + 2, 0);
+  link_inner(3 * t1 + 1, 3 * t2 + 2, 0);
+  link_inner(3 * t2 + 1, 3 * t + 2, 0);
   legalize(3 * t);
   legalize(3 * t1);
   legalize(3 * t2);
@@ -125,15 +162,17 @@ void DelaunayTin::split_edge(int e, int p) {
   const int P = triangles_[e], Q = triangles_[next(e)], R = triangles_[prev(e)];
   const int h_qr = opposite_[next(e)], h_rp = opposite_[prev(e)];
   const int b = opposite_[e];
+  const char split_constrained = constrained_[e];  // its halves P-p and p-Q inherit it
   const int ta1 = add_triangle();
   set_triangle(ta, R, P, p);
   set_triangle(ta1, Q, R, p);
   link(3 * ta, h_rp);
   link(3 * ta1, h_qr);
-  link(3 * ta + 2, 3 * ta1 + 1);
+  link_inner(3 * ta + 2, 3 * ta1 + 1, 0);
   if (b < 0) {
     opposite_[3 * ta + 1] = -1;
     opposite_[3 * ta1 + 2] = -1;
+    constrained_[3 * ta + 1] = constrained_[3 * ta1 + 2] = 0;
     legalize(3 * ta);
     legalize(3 * ta1);
     return;
@@ -146,9 +185,9 @@ void DelaunayTin::split_edge(int e, int p) {
   set_triangle(tb1, S, Q, p);
   link(3 * tb, h_ps);
   link(3 * tb1, h_sq);
-  link(3 * ta + 1, 3 * tb + 2);
-  link(3 * tb + 1, 3 * tb1 + 2);
-  link(3 * tb1 + 1, 3 * ta1 + 2);
+  link_inner(3 * ta + 1, 3 * tb + 2, split_constrained);
+  link_inner(3 * tb + 1, 3 * tb1 + 2, 0);
+  link_inner(3 * tb1 + 1, 3 * ta1 + 2, split_constrained);
   legalize(3 * ta);
   legalize(3 * ta1);
   legalize(3 * tb);
@@ -164,7 +203,7 @@ void DelaunayTin::legalize(int e) {
     const int a = pending_.back();
     pending_.pop_back();
     const int b = opposite_[a];
-    if (b < 0) continue;
+    if (b < 0 || constrained_[a]) continue;
     const int P = triangles_[a], Q = triangles_[next(a)], R = triangles_[prev(a)];
     const int S = triangles_[prev(b)];
     if (!in_circle(points_[P], points_[Q], points_[R], points_[S])) continue;
@@ -177,7 +216,7 @@ void DelaunayTin::legalize(int e) {
     link(3 * ta + 2, h_rp);
     link(3 * tb, h_sq);
     link(3 * tb + 1, h_qr);
-    link(3 * ta + 1, 3 * tb + 2);
+    link_inner(3 * ta + 1, 3 * tb + 2, 0);
     pending_.push_back(3 * ta);
     pending_.push_back(3 * tb);
   }

@@ -126,7 +126,7 @@ void GreedyMesher::rescan(const std::vector<int>& triangles) {
   stamp_.resize(static_cast<std::size_t>(tin_.triangle_count()), 0);
   for (int t : triangles) {
     worst_[t] = scan(t);
-    ++stamp_[t];
+    stamp_[t] = ++last_stamp_;
     if (worst_[t].error >= 0) queue_.push({worst_[t].error, t, stamp_[t]});
   }
 }
@@ -147,6 +147,15 @@ int GreedyMesher::refine(double budget_m) {
     rescan(tin_.take_changed());
   }
   return inserted;
+}
+
+void GreedyMesher::replace_tin(DelaunayTin tin) {
+  tin_ = std::move(tin);
+  tin_.take_changed();
+  queue_ = {};
+  std::vector<int> all(static_cast<std::size_t>(tin_.triangle_count()));
+  std::iota(all.begin(), all.end(), 0);
+  rescan(all);
 }
 
 bool GreedyMesher::insert_now(const Sample& s) {

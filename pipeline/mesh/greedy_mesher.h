@@ -63,6 +63,9 @@ class GreedyMesher {
   // point already is a vertex. For a source sample that is over budget at its own position while
   // its lattice point, in a neighbouring triangle, is not (an edge runs between the two).
   bool insert_now(const Sample& s);
+  // Replaces the mesh by `tin`, a re-triangulation of it with more vertices and constrained
+  // edges (conform_tin.h), and scans every triangle again; refine() then goes on from there.
+  void replace_tin(DelaunayTin tin);
   const DelaunayTin& tin() const { return tin_; }
   const Candidates& candidates() const { return c_; }
 
@@ -95,6 +98,7 @@ class GreedyMesher {
   DelaunayTin tin_;
   std::vector<Worst> worst_;
   std::vector<std::uint32_t> stamp_;
+  std::uint32_t last_stamp_ = 0;  // stamps are never reused, so a replaced mesh's are all new
   std::priority_queue<QueueEntry> queue_;
   std::vector<Sample> extras_;            // grouped by cell, in the order they were added
   std::vector<std::uint32_t> cell_start_;  // extras of cell k: [cell_start_[k], cell_start_[k+1])

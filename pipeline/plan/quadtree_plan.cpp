@@ -95,6 +95,10 @@ std::vector<formats::TileKey> QuadtreePlan::children_with_data(const formats::Ti
 std::int32_t vertex_units_for(const SurfaceInfo& surface, double spacing_m, int finest_level) {
   const bool on_samples = surface.sample_lattice_m > 0 && spacing_m == surface.sample_lattice_m;
   if (on_samples || surface.synthetic_detail) return 1;
+  return fine_vertex_units(finest_level);
+}
+
+std::int32_t fine_vertex_units(int finest_level) {
   // Tile coordinates: 256 * 2^finest_level posts * units < 2^26.
   const int shift = std::clamp(18 - finest_level - 1, 0, 10);
   return std::int32_t{1} << shift;

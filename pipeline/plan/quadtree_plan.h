@@ -110,6 +110,8 @@ struct QuadtreePlan {
 // below 2^26 (the exact arithmetic of plane.h and delaunay_tin.h) while the finest level is at
 // most 7, fewer beyond. 1 otherwise.
 std::int32_t vertex_units_for(const SurfaceInfo& surface, double spacing_m, int finest_level);
+// The fine lattice of the above, whatever the surface (feature outlines need it too).
+std::int32_t fine_vertex_units(int finest_level);
 
 // Fails with one line on absurd or empty extents, non-positive or non-finite spacings and errors.
 Result<QuadtreePlan> make_plan(const SurfaceInfo& surface, const PlanOptions& options);

@@ -22,6 +22,16 @@ Result<std::unique_ptr<TileTexturer>> TileTexturer::create(const TextureOptions&
 }
 
 Result<formats::TileTexture> TileTexturer::texture(const HeightGrid& heights, const TileFootprint& tile) const {
+  auto made = colours(heights, tile);
+  if (!made) return made.take_error();
+  return compress(std::move(*made), tile);
+}
+
+formats::TileTexture TileTexturer::compress(Colours colours, const TileFootprint& tile) const {
+  return compress_tile_texture(std::move(colours.image), tile, colours.origin);
+}
+
+Result<TileTexturer::Colours> TileTexturer::colours(const HeightGrid& heights, const TileFootprint& tile) const {
   auto baked = bake_terrain_colours(heights, tile, options_);
   if (!baked) return baked.take_error();
   formats::TextureOrigin origin = formats::TextureOrigin::kBakedFromElevation;
@@ -38,7 +48,7 @@ Result<formats::TileTexture> TileTexturer::texture(const HeightGrid& heights, co
     }
     if (covered) origin = formats::TextureOrigin::kDrapedImagery;
   }
-  return compress_tile_texture(std::move(*baked), tile, origin);
+  return Colours{std::move(*baked), origin};
 }
 
 Result<formats::TileSection> TileTexturer::texture_section(const HeightGrid& heights, const TileFootprint& tile) const {

@@ -24,6 +24,14 @@ class TileTexturer {
   // `heights`: the tile's posts with a margin (see bake_terrain_colours).
   Result<formats::TileSection> texture_section(const HeightGrid& heights, const TileFootprint& tile) const;
   Result<formats::TileTexture> texture(const HeightGrid& heights, const TileFootprint& tile) const;
+  // The same in two steps, for a caller that paints over the colours before they are
+  // compressed (the build's features: pipeline/visual/feature_paint.h).
+  struct Colours {
+    RgbaImage image;
+    formats::TextureOrigin origin = formats::TextureOrigin::kBakedFromElevation;
+  };
+  Result<Colours> colours(const HeightGrid& heights, const TileFootprint& tile) const;
+  formats::TileTexture compress(Colours colours, const TileFootprint& tile) const;
 
   const TextureOptions& options() const { return options_; }
 

@@ -3,13 +3,16 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <string>
 
 #include "pipeline/assembly/build_driver.h"
 #include "pipeline/culture/tile_culturist.h"
+#include "pipeline/ingest/feature_reader.h"
 #include "pipeline/ingest/open_surface.h"
+#include "pipeline/ingest/sha256.h"
 #include "pipeline/texture/tile_texturer.h"
 #include "pipeline/tool/commands.h"
 #include "pipeline/tool/default_aircraft_bytes.h"
@@ -33,6 +36,10 @@ struct BuildCli {
   std::string imagery;
   bool no_culture = false;
   CultureOptions culture;
+  // Airfields and water conformed into the terrain.
+  std::string features;
+  std::string features_crs;
+  double feature_band_m = 60;
 };
 
 // The options as the manifest records them: canonical (fixed order, every value), so the
@@ -127,7 +134,7 @@ int run_build(const BuildCli& cli) {
   if (!visuals) return fail(visuals.error());
   BuildOptions options;
   options.visuals = {visuals->texturer.get(), visuals->culturist.get(),
-                     std::span<const std::uint8_t>(kDefaultAircraftFvm, kDefaultAircraftFvmBytes)};
+                     std::span<const std::uint8_t>(kDefaultAircraftFvm, kDefaultAircraftFvmBytes), nullptr};
   options.output_dir = cli.output;
   if (cli.max_error_m > 0) options.plan.max_error_m = cli.max_error_m;
   if (cli.spacing_m > 0) options.plan.spacing_m = cli.spacing_m;
@@ -143,6 +150,22 @@ int run_build(const BuildCli& cli) {
   options.name = cli.name;
   options.command_line = describe(cli) + " " + describe_visuals(options.visuals, cli.imagery, cli.culture);
   options.created_by = std::string("fvss-db ") + FVSS_VERSION;
+  std::optional<FeatureSet> features;
+  if (!cli.features.empty()) {
+    auto read = read_features(cli.features, cli.features_crs.empty() ? std::nullopt : std::optional(cli.features_crs),
+                              info.frame);
+    if (!read) return fail(read.error());
+    auto digest = file_sha256(cli.features);
+    if (!digest) return fail(digest.error());
+    features = std::move(*read);
+    options.features = &*features;
+    options.features_record.path = cli.features;
+    options.features_record.sha256 = *digest;
+    options.features_record.crs = cli.features_crs;
+    options.feature_band_m = cli.feature_band_m;
+    options.command_line += " features=" + cli.features + " features_crs=" + cli.features_crs +
+                            " feature_band=" + std::to_string(cli.feature_band_m);
+  }
   auto report = build_database(**surface, options);
   if (!report) return fail(report.error());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -159,6 +182,12 @@ int run_build(const BuildCli& cli) {
               static_cast<double>(bytes) / (1 << 20), report->manifest.levels.back().error_budget_m, seconds,
               static_cast<double>(report->source_samples) / seconds / 1e6);
   print_sample_bound(info, *report);
+  if (const auto& f = report->manifest.features)
+    std::printf("features: %llu from %s, %.0f m^2, %llu outline segments made edges, %llu posts changed (max cut %.2f m, "
+                "max fill %.2f m, band %.0f m)\n",
+                static_cast<unsigned long long>(f->count), f->path.c_str(), f->area_m2,
+                static_cast<unsigned long long>(f->segments), static_cast<unsigned long long>(f->posts), f->max_cut_m,
+                f->max_fill_m, f->band_m);
   return 0;
 }
 
@@ -184,6 +213,12 @@ void add_build_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-culture", cli->no_culture, "No buildings or trees");
   cmd->add_option("--culture", cli->culture.vector_path,
                   "Buildings and trees from a vector file (any OGR format: points, footprints); default: procedural");
+  cmd->add_option("--features", cli->features,
+                  "Airfields and water to conform the terrain to: any vector file OGR reads, classes by the fvss_class "
+                  "property (pipeline/features/feature_set.h)");
+  cmd->add_option("--features-crs", cli->features_crs, "CRS of --features when the file declares none (EPSG:4326, ...)");
+  cmd->add_option("--feature-band", cli->feature_band_m, "Width in metres of the band that blends each feature into the terrain")
+      ->check(CLI::Range(0.0, 10000.0));
   cmd->add_option("--culture-crs", cli->culture.vector_crs, "CRS of --culture when the file declares none (EPSG:4326, ...)");
   cmd->add_option("--city", cli->culture.city, "NAME,LAT,LON: the centre of the procedural city (Shenyang,41.8,123.4)");
   cmd->callback([cli, &exit_code] { exit_code = run_build(*cli); });

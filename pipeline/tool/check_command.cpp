@@ -8,14 +8,20 @@
 //  - posts: the error the build recorded, re-measured against the sources resampled afresh on
 //    the database's finest posts (in the database's own frame and data extent, from the
 //    manifest), so the re-measured posts are the ones the build meshed.
+// A database built with --features: its outlines are checked as mesh edges, and its posts
+// re-measured with the features laid in afresh, from the file the manifest names (or
+// --features), whose bytes must be the ones the build read.
 #include <cstdio>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "formats/database.h"
 #include "pipeline/check/db_check.h"
+#include "pipeline/ingest/feature_reader.h"
 #include "pipeline/ingest/open_surface.h"
+#include "pipeline/ingest/sha256.h"
 #include "pipeline/tool/commands.h"
 #include "pipeline/tool/source_truth_cli.h"
 
@@ -28,6 +34,8 @@ struct CheckCli {
   std::size_t max_failures = 20;
   int threads = 0;
   bool quiet = false;
+  std::string features;      // default: the file the manifest names
+  std::string features_crs;  // as given to build
   std::string against = "samples";
   bool posts() const { return against != "samples"; }
   bool samples() const { return against != "posts"; }
@@ -71,7 +79,27 @@ bool check_against_samples(const CheckCli& cli, std::uint64_t* failures, bool* h
   return *failures == 0;
 }
 
+// The features the database was built with, read from their file (none when it has none).
+Result<std::optional<FeatureSet>> read_recorded_features(const CheckCli& cli) {
+  auto db = formats::Database::open(cli.database);
+  if (!db) return std::optional<FeatureSet>{};  // check_database says why it is no database
+  const auto& record = db->manifest().features;
+  if (!record) return std::optional<FeatureSet>{};
+  const std::string path = cli.features.empty() ? record->path : cli.features;
+  auto digest = file_sha256(path);
+  if (!digest) return Error{"the database's features: " + digest.error() + " (give --features FILE)"};
+  if (*digest != record->sha256)
+    return Error{path + " is not the feature file the database was built with (sha256 " + *digest + ", the manifest records " +
+                 record->sha256 + ")"};
+  const std::string crs = cli.features_crs.empty() ? record->crs : cli.features_crs;
+  auto set = read_features(path, crs.empty() ? std::nullopt : std::optional(crs), db->manifest().frame);
+  if (!set) return set.take_error();
+  return std::optional<FeatureSet>(std::move(*set));
+}
+
 int run_check(const CheckCli& cli) {
+  auto features = read_recorded_features(cli);
+  if (!features) return fail(features.error());
   std::unique_ptr<ElevationSurface> surface;
   if (!cli.sources.inputs.empty() && cli.posts()) {
     auto opened = open_sources(cli);
@@ -80,6 +108,7 @@ int run_check(const CheckCli& cli) {
   }
   CheckOptions options;
   options.sources = surface.get();
+  options.features = *features ? &**features : nullptr;
   options.threads = cli.threads;
   options.max_failures = cli.max_failures;
   options.progress = !cli.quiet;
@@ -91,7 +120,9 @@ int run_check(const CheckCli& cli) {
                 std::to_string(report->failures.size()) + " listed above)");
   }
   bool held_to_samples = false;
-  if (!cli.sources.inputs.empty() && cli.samples()) {
+  if (*features && !cli.sources.inputs.empty() && cli.samples())
+    std::printf("features: the source-sample measurement does not know them yet; the posts' (--against posts) does\n");
+  if (!*features && !cli.sources.inputs.empty() && cli.samples()) {
     std::uint64_t over = 0;
     if (!check_against_samples(cli, &over, &held_to_samples)) {
       if (over == 0) return 1;
@@ -107,6 +138,9 @@ int run_check(const CheckCli& cli) {
     std::printf(", %llu tiles re-measured against the sources within their recorded error",
                 static_cast<unsigned long long>(report->tiles_remeasured));
   if (held_to_samples) std::printf(", every tile within its budget of the source samples");
+  if (*features)
+    std::printf(", %llu feature outline segments exact edges of the finest meshes",
+                static_cast<unsigned long long>(report->outline_segments_checked));
   std::printf("\n");
   return 0;
 }
@@ -126,6 +160,8 @@ void add_check_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--against", cli->against,
                   "With --source: measure against the source samples (default), the resampled posts, or both")
       ->check(CLI::IsMember({"samples", "posts", "both"}));
+  cmd->add_option("--features", cli->features, "The build's --features file, when it is no longer where the manifest says");
+  cmd->add_option("--features-crs", cli->features_crs, "CRS of --features when the file declares none (default: the build's)");
   cmd->add_option("--max-failures", cli->max_failures, "Failures listed at most (default 20)");
   cmd->add_option("--threads", cli->threads, "Worker threads (default: one per core)");
   cmd->add_flag("-q,--quiet", cli->quiet, "No progress on stderr");

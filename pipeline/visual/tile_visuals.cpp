@@ -4,20 +4,23 @@
 #include <sstream>
 #include <system_error>
 
+#include "formats/culture_section.h"
 #include "formats/height_query.h"
 #include "pipeline/culture/culture_placement.h"
 #include "pipeline/model/kitty_hawk.h"
 #include "pipeline/model/model_file.h"
 #include "pipeline/model/model_optimiser.h"
+#include "pipeline/visual/feature_paint.h"
 
 namespace fvss::pipeline {
 
 Status add_tile_visuals(formats::Tile& tile, const HeightGrid& posts, int finest_level, const TileVisuals& visuals) {
   const TileFootprint footprint{tile.origin_x_m, tile.origin_y_m, tile.size_m()};
   if (visuals.texturer) {
-    auto section = visuals.texturer->texture_section(posts, footprint);
-    if (!section) return section.take_error();
-    tile.extra_sections.push_back(std::move(*section));
+    auto image = visuals.texturer->colours(posts, footprint);
+    if (!image) return image.take_error();
+    if (visuals.features) paint_features(image->image, footprint, *visuals.features);
+    tile.extra_sections.push_back(formats::encode_texture_section(visuals.texturer->compress(std::move(*image), footprint)));
   }
   if (visuals.culturist && tile.key.level == finest_level) {
     const formats::TileHeightField ground(tile);
@@ -26,8 +29,13 @@ Status add_tile_visuals(formats::Tile& tile, const HeightGrid& posts, int finest
       // mesh is within its budget of.
       return ground.height_at(x_m, y_m).value_or(grid_height(posts, x_m, y_m));
     };
-    if (auto section = visuals.culturist->culture_section(posts, footprint, height))
-      tile.extra_sections.push_back(std::move(*section));
+    auto culture = visuals.culturist->culture(posts, footprint, height);
+    if (culture && visuals.features)
+      std::erase_if(culture->instances, [&](const formats::CultureInstance& i) {
+        const formats::FramePoint p{tile.origin_x_m + i.position_m[0], tile.origin_y_m + i.position_m[1]};
+        return visuals.features->reaches(p, visuals.features->features_meeting({p.x_m, p.y_m, p.x_m, p.y_m}));
+      });
+    if (culture && !culture->instances.empty()) tile.extra_sections.push_back(formats::encode_culture_section(*culture));
   }
   return Ok{};
 }

@@ -11,6 +11,7 @@
 #include "formats/result.h"
 #include "formats/tile.h"
 #include "pipeline/culture/tile_culturist.h"
+#include "pipeline/features/feature_field.h"
 #include "pipeline/surface/elevation_surface.h"
 #include "pipeline/texture/tile_texturer.h"
 
@@ -22,6 +23,9 @@ struct TileVisuals {
   // The default aircraft's file as optimised when fvss-db was compiled (its level-of-detail
   // error bounds are half a second of work); empty: optimise it during the build.
   std::span<const std::uint8_t> default_aircraft_fvm;
+  // Airfields and water (null: none): painted into the textures (feature_paint.h), and culture
+  // keeps off them and their transition bands.
+  const FeatureField* features = nullptr;
 };
 
 inline constexpr const char* kDefaultAircraftModel = "models/kitty_hawk_500.fvm";

@@ -8,7 +8,52 @@
 namespace fvss::fdm {
 namespace {
 constexpr double kAlphaFilterTime = 2.0;  // s: the pitch command uses a smoothed alpha
+// The ground run's centreline: steering per rad of heading error and per m of offset, the
+// offset's correction at most 5 degrees of heading.
+constexpr double kSteerPerHeading = 3.0;
+constexpr double kHeadingPerOffset = 0.02;  // rad per m
+constexpr double kMaxOffsetCorrection = 0.09;
+// Airborne and this high above the runway, the climb-out's held axes take over from the rotation.
+constexpr double kClimbOutHeight_m = 5;
 }  // namespace
+
+void Autopilot::take_off(const TakeoffPlan& plan, const std::vector<Waypoint>& route) {
+  disengage();
+  takeoff_ = plan;
+  after_takeoff_ = route;
+  status_.takeoff = TakeoffPhase::kRoll;
+}
+
+// Full throttle, brakes off, the nose wheel and rudder on the centreline, wings level; the
+// elevator neutral until the rotation speed, then back to the rotation's setting.
+void Autopilot::ground_run(const AutopilotSensors& s, Controls& c) {
+  const double ce = std::cos(takeoff_.heading), se = std::sin(takeoff_.heading);
+  const double dn = s.position_ned.x() - takeoff_.north, de = s.position_ned.y() - takeoff_.east;
+  const double offset = ce * de - se * dn;  // right of the centreline positive
+  const double correction = std::clamp(-kHeadingPerOffset * offset, -kMaxOffsetCorrection, kMaxOffsetCorrection);
+  const double error = wrap_pi(takeoff_.heading + correction - s.euler.yaw);
+  c.throttle = 1;
+  c.brake_left = c.brake_right = 0;
+  c.steering = std::clamp(kSteerPerHeading * error, -1.0, 1.0);
+  c.rudder = c.steering;
+  c.aileron = std::clamp(-gains_.roll * s.euler.roll - gains_.roll_rate * s.omega_body.x(), -1.0, 1.0);
+  c.elevator = status_.takeoff == TakeoffPhase::kRotate ? takeoff_.rotation_elevator : 0.0;
+}
+
+void Autopilot::advance_takeoff(const AutopilotSensors& s) {
+  if (status_.takeoff == TakeoffPhase::kRoll && s.airspeed >= takeoff_.rotation_speed) status_.takeoff = TakeoffPhase::kRotate;
+  if (status_.takeoff == TakeoffPhase::kRotate && !s.on_ground && s.height_agl > kClimbOutHeight_m) {
+    status_.takeoff = TakeoffPhase::kClimb;
+    const double climb_to = after_takeoff_.empty() ? s.altitude + 300 : after_takeoff_.front().altitude;
+    hold_altitude(climb_to);
+    hold_heading(takeoff_.heading);
+    hold_airspeed(takeoff_.climb_speed);
+  }
+  if (status_.takeoff == TakeoffPhase::kClimb && s.height_agl > takeoff_.clear_height_m) {
+    status_.takeoff = TakeoffPhase::kNone;
+    if (!after_takeoff_.empty()) follow_route(after_takeoff_);
+  }
+}
 
 void Autopilot::hold_altitude(double altitude) {
   if (!status_.altitude_hold) climb_integral_ = pitch_integral_ = 0;
@@ -148,6 +193,11 @@ void Autopilot::update(const AutopilotSensors& s, double dt, Controls& c) {
   }
   alpha_filtered_ += (s.alpha - alpha_filtered_) * std::min(dt / kAlphaFilterTime, 1.0);
   if (!engaged()) return;
+  if (status_.takeoff != TakeoffPhase::kNone) advance_takeoff(s);
+  if (status_.takeoff == TakeoffPhase::kRoll || status_.takeoff == TakeoffPhase::kRotate) {
+    ground_run(s, c);
+    return;
+  }
   if (status_.route) advance_route(s);
   const double k = std::clamp(gains_.reference_dynamic_pressure / std::max(s.dynamic_pressure, 1.0), 0.25, 4.0);
   if (status_.altitude_hold) c.elevator = std::clamp(pitch_axis(s, dt, k), -1.0, 1.0);

@@ -7,6 +7,10 @@
 // On a route the next leg starts a turn radius' lead before the waypoint (R tan(turn / 2),
 // R = V^2 / (g tan max_roll)), so the aircraft rolls onto an arc tangent to both legs.
 // Gains come with the vehicle (vehicle.h) and are scheduled with dynamic pressure.
+// A take-off (take_off) flies from rest on a runway to the route: the roll (brakes off, full
+// throttle, nose wheel and rudder on the centreline, wings level), the rotation at the rotation
+// speed (the stick back to a set elevator until the wheels leave), then the climb-out on the
+// runway heading at the climb speed, and the route once clear of the ground.
 #pragma once
 
 #include <Eigen/Core>
@@ -33,7 +37,20 @@ struct AutopilotSensors {
   Eigen::Vector3d v_ned = Eigen::Vector3d::Zero();
   double airspeed = 0, alpha = 0, beta = 0, dynamic_pressure = 0;
   double gravity = 9.80665;
+  bool on_ground = false;     // some wheel bears load
+  double height_agl = 1e9;    // m above the terrain under the centre of mass (1e9: unknown)
 };
+
+struct TakeoffPlan {
+  double north = 0, east = 0;   // m: a point of the runway's centreline (its threshold)
+  double heading = 0;           // rad: the runway's direction in the local frame
+  double rotation_speed = 0;    // m/s true: the stick comes back here
+  double climb_speed = 0;       // m/s true, the climb-out's
+  double rotation_elevator = 0.35;
+  double clear_height_m = 150;  // above the terrain, where the route takes over
+};
+
+enum class TakeoffPhase { kNone, kRoll, kRotate, kClimb };
 
 struct AutopilotStatus {
   bool altitude_hold = false, heading_hold = false, airspeed_hold = false, route = false;
@@ -42,6 +59,7 @@ struct AutopilotStatus {
   bool route_complete = false;
   double cross_track_error = 0;       // m, right of the leg positive
   double distance_to_waypoint = 0;    // m, horizontal
+  TakeoffPhase takeoff = TakeoffPhase::kNone;
 };
 
 class Autopilot {
@@ -55,11 +73,16 @@ class Autopilot {
   // Engages all three axes along the route (altitude and airspeed from its waypoints). An
   // empty route disengages the route mode.
   void follow_route(const std::vector<Waypoint>& route);
+  // From rest on the runway to `route` (see the top). Throttle, brakes, steering, elevator,
+  // aileron and rudder are the autopilot's until the climb-out, then the held axes as usual.
+  void take_off(const TakeoffPlan& plan, const std::vector<Waypoint>& route);
   void release_altitude();
   void release_heading();
   void release_airspeed();
   void disengage();
-  bool engaged() const { return status_.altitude_hold || status_.heading_hold || status_.airspeed_hold; }
+  bool engaged() const {
+    return status_.altitude_hold || status_.heading_hold || status_.airspeed_hold || status_.takeoff != TakeoffPhase::kNone;
+  }
 
   // Writes the held axes into `controls`; the others are left as the pilot set them.
   void update(const AutopilotSensors& s, double dt, Controls& controls);
@@ -72,10 +95,14 @@ class Autopilot {
   double pitch_axis(const AutopilotSensors& s, double dt, double gain_schedule);
   void lateral_axes(const AutopilotSensors& s, double dt, double gain_schedule, Controls& c);
   double throttle_axis(const AutopilotSensors& s, double dt, double current);
+  void ground_run(const AutopilotSensors& s, Controls& c);
+  void advance_takeoff(const AutopilotSensors& s);
 
   AutopilotGains gains_;
   AutopilotStatus status_;
   std::vector<Waypoint> route_;
+  TakeoffPlan takeoff_;
+  std::vector<Waypoint> after_takeoff_;
   Eigen::Vector2d leg_start_ = Eigen::Vector2d::Zero();
   bool leg_start_set_ = false;
   double climb_integral_ = 0, pitch_integral_ = 0, roll_integral_ = 0, throttle_integral_ = 0;

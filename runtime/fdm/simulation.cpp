@@ -201,6 +201,8 @@ AutopilotSensors Simulation::Impl::sensors(const Loads& k, double density) const
   a.beta = fast_atan2(v_air.y(), std::sqrt(v_air.x() * v_air.x() + v_air.z() * v_air.z()));
   a.dynamic_pressure = 0.5 * density * a.airspeed * a.airspeed;
   a.gravity = k.gravity;
+  a.on_ground = s.events.on_ground;
+  if (!std::isnan(s.terrain_known[0])) a.height_agl = k.geodetic.altitude - s.terrain_known[0];
   return a;
 }
 

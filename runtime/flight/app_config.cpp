@@ -75,14 +75,17 @@ AircraftConfig aircraft(ObjectReader r, const std::filesystem::path& base) {
 InitialConfig initial(ObjectReader r) {
   InitialConfig c;
   c.place = place(r);
-  c.altitude_msl = r.number("altitude_m", Range{-500, 20000});
+  c.on_ground = r.boolean_or("on_ground", false);
+  c.altitude_msl = c.on_ground ? 0 : r.number("altitude_m", Range{-500, 20000});
   c.heading_true = r.number_or("heading_deg", 0, Range{-360, 360}) * kDeg;
-  c.airspeed = speed(r, "airspeed", -1, Range{0, 300});
-  c.trim = static_cast<TrimKind>(r.choice("trim", {"none", "level"}, 1));
+  c.airspeed = c.on_ground ? 0 : speed(r, "airspeed", -1, Range{0, 300});
+  c.trim = c.on_ground ? TrimKind::kNone : static_cast<TrimKind>(r.choice("trim", {"none", "level"}, 1));
+  if (c.on_ground) c.gear_down = true;
   c.pitch = r.number_or("pitch_deg", 0, Range{-90, 90}) * kDeg;
   c.roll = r.number_or("roll_deg", 0, Range{-180, 180}) * kDeg;
   c.throttle = r.number_or("throttle", c.throttle, Range{0, 1});
   c.gear_down = r.boolean_or("gear_down", c.gear_down);
+  if (!r.failed() && c.on_ground && !c.gear_down) r.fail("on_ground: a start on the ground has the gear down");
   c.flaps = r.number_or("flaps", c.flaps, Range{0, 1});
   if (!r.failed() && c.trim == TrimKind::kLevel && !(c.airspeed > 0)) r.fail("trim: level flight needs an airspeed");
   r.finish();
@@ -177,6 +180,15 @@ AutopilotConfig autopilot(ObjectReader r) {
       w.finish();
       a.route.push_back(p);
     }
+  if (auto t = r.optional_object("takeoff")) {
+    TakeoffConfig to;
+    to.rotation_speed = speed(*t, "rotation_speed", -1, Range{5, 150});
+    to.climb_speed = speed(*t, "climb_speed", -1, Range{5, 300});
+    to.rotation_elevator = t->number_or("rotation_elevator", to.rotation_elevator, Range{0, 1});
+    to.clear_height_m = t->number_or("clear_height_m", to.clear_height_m, Range{10, 3000});
+    t->finish();
+    a.takeoff = to;
+  }
   r.finish();
   return a;
 }

@@ -49,6 +49,9 @@ struct InitialConfig {
   double throttle = 0.6;       // untrimmed starts only, 0..1
   bool gear_down = false;
   double flaps = 0;            // 0..1 of full flap
+  // At rest on the terrain at the place, gear down and brakes on (altitude, airspeed and trim
+  // are then not given): a take-off's start.
+  bool on_ground = false;
 };
 
 struct WindowConfig {
@@ -113,9 +116,18 @@ struct RoutePoint {
   double airspeed = 0;      // m/s; 0 keeps the previous target
 };
 
+// A hands-off take-off from the initial place (on the ground) along its heading, then the route.
+struct TakeoffConfig {
+  double rotation_speed = 0;     // m/s true
+  double climb_speed = 0;        // m/s true
+  double rotation_elevator = 0.35;
+  double clear_height_m = 150;
+};
+
 struct AutopilotConfig {
   bool engaged_at_start = false;
   std::vector<RoutePoint> route;  // empty: the autopilot holds altitude, heading and airspeed
+  std::optional<TakeoffConfig> takeoff;
 };
 
 struct AppConfig {

@@ -86,6 +86,10 @@ void Flight::set_autopilot(bool on) {
     ap.disengage();
     return;
   }
+  if (setup_.takeoff && sim_->outputs().on_ground) {
+    ap.take_off(*setup_.takeoff, setup_.route);
+    return;
+  }
   if (!setup_.route.empty()) {
     ap.follow_route(setup_.route);
     return;
@@ -126,6 +130,9 @@ bool Flight::autopilot_engaged() const { return sim_->autopilot().engaged(); }
 std::string Flight::autopilot_summary() const {
   const fdm::AutopilotStatus& s = sim_->autopilot().status();
   if (!sim_->autopilot().engaged()) return "off";
+  if (s.takeoff == fdm::TakeoffPhase::kRoll) return "TAKE-OFF roll";
+  if (s.takeoff == fdm::TakeoffPhase::kRotate) return "TAKE-OFF rotate";
+  if (s.takeoff == fdm::TakeoffPhase::kClimb) return "TAKE-OFF climb-out";
   char text[160];
   // Targets are shown as the pilot reads them: true heading, km/h.
   const double heading = degrees_0_360(s.target_heading + setup_.grid_convergence);

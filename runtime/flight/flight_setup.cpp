@@ -66,6 +66,11 @@ Result<FlightSetup> make_flight_setup(const AppConfig& config, const formats::Ma
   ic.controls.throttle = in.throttle;
   ic.controls.gear_down = in.gear_down;
   ic.controls.flaps = in.flaps;
+  ic.on_ground = in.on_ground;
+  if (in.on_ground) {  // at rest: idle, brakes on
+    ic.controls.throttle = 0;
+    ic.controls.brake_left = ic.controls.brake_right = 1;
+  }
 
   for (std::size_t i = 0; i < config.autopilot.route.size(); ++i) {
     const RoutePoint& r = config.autopilot.route[i];
@@ -74,6 +79,11 @@ Result<FlightSetup> make_flight_setup(const AppConfig& config, const formats::Ma
     s.route.push_back(fdm::Waypoint{p->y_m, p->x_m, r.altitude_msl, r.airspeed});
   }
   s.autopilot_at_start = config.autopilot.engaged_at_start;
+  if (const auto& t = config.autopilot.takeoff) {
+    if (!in.on_ground) return Error{source + "autopilot.takeoff: the flight must start on the ground (initial.on_ground)"};
+    s.takeoff = fdm::TakeoffPlan{ic.north, ic.east, ic.heading, t->rotation_speed, t->climb_speed, t->rotation_elevator,
+                                 t->clear_height_m};
+  }
   return s;
 }
 

@@ -4,6 +4,7 @@
 // model's flat Earth is North-East-Down from the database origin: north = y, east = x.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "formats/geo_frame.h"
@@ -19,6 +20,7 @@ struct FlightSetup {
   fdm::InitialCondition initial;
   std::vector<fdm::Waypoint> route;
   bool autopilot_at_start = false;
+  std::optional<fdm::TakeoffPlan> takeoff;  // engaging the autopilot on the ground takes off
   double grid_convergence = 0;     // rad, true north to grid north at the start
 };
 

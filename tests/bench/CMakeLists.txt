@@ -38,3 +38,9 @@ target_compile_definitions(paging_bench PRIVATE FVSS_SOURCE_DIR="${PROJECT_SOURC
 
 # Visual content: model optimisation per step, texture formats, culture memory.
 fvss_add_benchmark(visual_bench SOURCES visual_bench.cpp LIBS fvss_pipeline fvss_terrain fvss_scene GDAL::GDAL)
+
+# Airfields and water: the feature step's cost on the demo region (target: under 25 % of the
+# build with 1,000 feature polygons).
+fvss_add_bench_command(feature_bench SOURCES feature_bench.cpp LIBS fvss_formats)
+target_compile_definitions(feature_bench PRIVATE FVSS_DB_EXE="$<TARGET_FILE:fvss-db>" FVSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(feature_bench fvss-db)

@@ -168,3 +168,43 @@ TEST(Ground, TakeOffRunReachesRotationSpeedAndLiftsOff) {
   EXPECT_GT(o.vertical_speed, 1);
   EXPECT_LT(worst_lateral, 3.0);  // the propeller's torque does not push it off the runway
 }
+
+// The autopilot's take-off (autopilot.h) from rest with the brakes on: it releases them, rolls
+// on the centreline with the nose wheel, rotates at the rotation speed, climbs out on the
+// runway heading and hands over to the route once clear; the whole roll stays on a 45 m runway
+// (within 3 m of its centreline) and the wheels leave well within a 3,200 m one.
+TEST(Ground, TheAutopilotTakesOffFromRestOnTheCentrelineAndJoinsTheRoute) {
+  auto sim = fvss::test::make_simulation(fvss::test::shipped_vehicle("kitty_hawk_500.json"), on_field());
+  InitialCondition ic;
+  ic.on_ground = true;
+  ic.heading = 4.2;  // runway 24's direction, near enough
+  ic.controls.flaps = 1.0 / 3;
+  ic.controls.brake_left = ic.controls.brake_right = 1;
+  ASSERT_TRUE(sim->reset(ic).ok());
+  const double rho = sim->outputs().air_density;
+  const double stall = std::sqrt(2 * 1000 * kStandardGravity / (rho * 19.0 * (1.42 + 0.9 * 10 * M_PI / 180)));
+  const TakeoffPlan plan{0, 0, ic.heading, 1.15 * stall, 1.3 * stall, 0.35, 150};
+  const Waypoint far{20000 * std::cos(ic.heading), 20000 * std::sin(ic.heading), kGround + 1000, 0};
+  sim->autopilot().take_off(plan, {far});
+  double liftoff = -1, worst_offset = 0;
+  bool joined_route = false;
+  for (int i = 0; i < 120 * 120; ++i) {
+    sim->step();
+    const Outputs& o = sim->outputs();
+    ASSERT_FALSE(o.crashed) << o.crash_detail;
+    const double along = o.position_ned.x() * std::cos(ic.heading) + o.position_ned.y() * std::sin(ic.heading);
+    const double offset = -o.position_ned.x() * std::sin(ic.heading) + o.position_ned.y() * std::cos(ic.heading);
+    if (o.on_ground) worst_offset = std::max(worst_offset, std::abs(offset));
+    if (liftoff < 0 && !o.on_ground && *o.height_agl > 2) liftoff = along;
+    joined_route = joined_route || (sim->autopilot().status().route && sim->autopilot().status().takeoff == TakeoffPhase::kNone);
+  }
+  const Outputs& o = sim->outputs();
+  std::printf("autopilot take-off: lift-off %.0f m from the start, worst offset on the ground %.2f m, %.0f m AGL at 120 s\n",
+              liftoff, worst_offset, *o.height_agl);
+  EXPECT_GT(liftoff, 100);
+  EXPECT_LT(liftoff, 900);
+  EXPECT_LT(worst_offset, 3.0);
+  EXPECT_TRUE(joined_route);
+  EXPECT_GT(*o.height_agl, 250);
+  EXPECT_NEAR(wrap_pi(o.euler.yaw - ic.heading), 0, 0.1) << "still on the runway heading, towards the waypoint";
+}

@@ -1,12 +1,15 @@
 # cmake -DSOURCE_DIR=repo -P third_party_includes.cmake
 # The third-party headers each room may include, for the libraries whose headers are on the
 # default include path (OSG, assimp, CGAL, CLI11), so the compiler cannot refuse them itself.
+# CGAL is the mesher's and the features' (pipeline/mesh, pipeline/features), and only in their
+# .cpp files: no header of any room includes it, so its templates compile in two files only.
 # Fails listing every include a room may not have.
 set(rules
   "formats|osg|osgDB|osgUtil|osgViewer|osgGA|osgText|osgSim|assimp|CGAL|CLI|gdal|ogr|cpl_|Eigen"
   "pipeline/common|osg|osgDB|osgUtil|osgViewer|osgGA|osgText|assimp|CGAL|CLI|gdal|ogr|cpl_"
   "pipeline/plan|osg|osgDB|osgUtil|osgViewer|osgGA|osgText|assimp|CGAL|CLI|gdal|ogr|cpl_"
-  "pipeline/mesh|osg|osgDB|osgUtil|osgViewer|osgGA|osgText|assimp|CGAL|CLI|gdal|ogr|cpl_"
+  "pipeline/mesh|osg|osgDB|osgUtil|osgViewer|osgGA|osgText|assimp|CLI|gdal|ogr|cpl_"
+  "pipeline/features|osg|osgDB|osgUtil|osgViewer|osgGA|osgText|assimp|CLI|gdal|ogr|cpl_"
   "pipeline/surface|osg|osgDB|osgUtil|osgViewer|osgGA|osgText|assimp|CGAL|CLI|gdal|ogr|cpl_"
   "pipeline/assembly|osg|osgDB|osgUtil|osgViewer|osgGA|osgText|assimp|CGAL|CLI|gdal|ogr|cpl_"
   "pipeline/check|osg|osgDB|osgUtil|osgViewer|osgGA|osgText|assimp|CGAL|CLI|gdal|ogr|cpl_"
@@ -27,6 +30,14 @@ set(rules
   "runtime/terrain|assimp|CGAL|CLI|gdal|ogr|cpl_"
   "runtime/app|assimp|CGAL|gdal|ogr|cpl_")
 set(violations "")
+file(GLOB_RECURSE headers ${SOURCE_DIR}/formats/*.h ${SOURCE_DIR}/pipeline/*.h ${SOURCE_DIR}/runtime/*.h)
+foreach(file IN LISTS headers)
+  file(STRINGS ${file} lines REGEX "^#include [<\"]CGAL[/._a-zA-Z0-9]*[>\"]")
+  foreach(line IN LISTS lines)
+    file(RELATIVE_PATH rel ${SOURCE_DIR} ${file})
+    list(APPEND violations "${rel}: ${line} (CGAL only in .cpp files)")
+  endforeach()
+endforeach()
 set(rooms_checked 0)
 foreach(rule IN LISTS rules)
   string(REPLACE "|" ";" parts "${rule}")

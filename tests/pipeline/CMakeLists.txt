@@ -10,6 +10,7 @@ target_link_libraries(fvss_test_surfaces PUBLIC fvss_pipeline PRIVATE fvss_warni
 add_executable(terrain_build_child build_child.cpp)
 target_link_libraries(terrain_build_child PRIVATE fvss_pipeline fvss_test_surfaces fvss_warnings)
 fvss_add_test(terrain_tests SOURCES tile_mesh_test.cpp build_test.cpp row_scan_test.cpp tile_coverage_test.cpp LIBS fvss_pipeline fvss_test_surfaces)
+fvss_add_test(feature_build_tests SOURCES feature_build_test.cpp LIBS fvss_pipeline fvss_test_surfaces fvss_fdm fvss_fdm_io)
 add_dependencies(terrain_tests terrain_build_child)
 target_compile_definitions(terrain_tests PRIVATE FVSS_BUILD_CHILD_EXE="$<TARGET_FILE:terrain_build_child>")
 fvss_add_test(terrain_cli_tests SOURCES db_cli_test.cpp source_truth_test.cpp test_rasters.cpp LIBS fvss_pipeline GDAL::GDAL)

@@ -234,6 +234,34 @@ TEST(DbCli, Etopo5WithDetailDefaultsToTheDetailSpacing) {
   EXPECT_NEAR(m.levels.back().post_spacing_m, 30.0, 30.0 * 0.0175) << "within the plan's fitting tolerance";
 }
 
+// The shipped Shenyang Taoxian airfield conformed into ETOPO5 with detail, as `make demo` does:
+// check (reading the features from the file the manifest names) finds every outline segment
+// a chain of mesh edges and every tile within its recorded error of the posts re-sampled with
+// the features laid in afresh; a changed feature file is refused by its digest.
+TEST(DbCli, Etopo5WithTheShenyangAirfieldFeatures) {
+  const fs::path dir = fvss::test::scratch_dir("cli_features") / "db";
+  const std::string features = std::string(FVSS_SOURCE_DIR) + "/data/features/shenyang_zytx.geojson";
+  const auto built = run_process(kDb, {"build", fvss::test::etopo5_path().string(), "--source-crs", "EPSG:4326", "--bounds",
+                                       "123.40,41.58,123.56,41.70", "--detail", "--no-culture", "--no-texture", "-o",
+                                       dir.string(), "-q", "--features", features});
+  ASSERT_EQ(built.exit_code, 0) << built.err;
+  EXPECT_NE(built.out.find("features: 6 from"), std::string::npos) << built.out;
+  const auto m = read_manifest(dir);
+  ASSERT_TRUE(m.features.has_value());
+  EXPECT_GT(m.features->posts, 100u);
+  EXPECT_GT(m.features->segments, 20u);
+  const auto checked = run_process(kDb, {"check", dir.string(), "-q", "--source", fvss::test::etopo5_path().string(),
+                                         "--source-crs", "EPSG:4326", "--detail", "--against", "posts"});
+  EXPECT_EQ(checked.exit_code, 0) << checked.err;
+  EXPECT_NE(checked.out.find("feature outline segments exact edges"), std::string::npos) << checked.out;
+  const fs::path copy = dir.parent_path() / "changed.geojson";
+  fs::copy_file(features, copy, fs::copy_options::overwrite_existing);
+  std::ofstream(copy, std::ios::app) << "\n";
+  const auto changed = run_process(kDb, {"check", dir.string(), "-q", "--features", copy.string()});
+  EXPECT_EQ(changed.exit_code, 1);
+  EXPECT_NE(changed.err.find("is not the feature file the database was built with"), std::string::npos) << changed.err;
+}
+
 // Two 9 km sources at opposite corners of a 27 km box (UTM 51N, 30 m): the box's other two
 // corners hold no data, and no tile is built there (their heights would only be the sources'
 // edges held outwards). The finest level is 4 x 4 tiles of 7.68 km: the north-western source
@@ -398,6 +426,12 @@ TEST(DbCli, BadInputIsOneErrorLineAndNoDatabase) {
   expect_refused({"build", dem.string(), "-o", out.string(), "--bounds", "10,10,11,11"}, out, "outside");
   expect_refused({"build", dem.string(), "-o", out.string(), "--spacing", "0.001"}, out, "absurd");
   expect_refused({"build", dem.string(), "-o", out.string(), "--max-error", "0.00001"}, out, "too small");
+  const fs::path bowtie = base / "bowtie.geojson";
+  std::ofstream(bowtie) << R"({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {"fvss_class": "apron", "name": "X"}, )"
+                           R"("geometry": {"type": "Polygon", "coordinates": [[[-122.2, 46.2], [-122.19, 46.21], [-122.19, 46.2], [-122.2, 46.21], [-122.2, 46.2]]]}}]})";
+  expect_refused({"build", dem.string(), "-o", out.string(), "--features", bowtie.string()}, out, "invalid geometry");
+  expect_refused({"build", dem.string(), "-o", out.string(), "--features", (base / "missing.geojson").string()}, out,
+                 "missing.geojson");
 
   const fs::path file = base / "a_file";
   std::ofstream(file) << "x";

@@ -58,7 +58,7 @@ Result<BuildReport> build_visual(const fs::path& dir, const ElevationSurface& s)
   o.progress = false;
   o.created_by = "visual_build_test";
   o.name = "visual";
-  o.visuals = {texturer->get(), culturist->get(), {}};
+  o.visuals = {texturer->get(), culturist->get(), {}, nullptr};
   return build_database(s, o);
 }
 

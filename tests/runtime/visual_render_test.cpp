@@ -420,7 +420,7 @@ TEST(Database, ItsTilesShowTheirTextureAndCultureInTheViewer) {
   options.output_dir = dir.string();
   options.plan.max_error_m = 0.5;
   options.progress = false;
-  options.visuals = {texturer->get(), culturist->get(), {}};
+  options.visuals = {texturer->get(), culturist->get(), {}, nullptr};
   auto built = pipeline::build_database(surface, options);
   ASSERT_TRUE(built.ok()) << built.error();
   auto db = formats::Database::open(dir);

@@ -1,0 +1,321 @@
+#include "pipeline/features/feature_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <string>
+
+namespace fvss::pipeline {
+namespace {
+
+// Laid over each other in this order (see the top of the header).
+int precedence(FeatureClass c) {
+  switch (c) {
+    case FeatureClass::kShore: return 0;
+    case FeatureClass::kWater: return 1;
+    case FeatureClass::kRiver: return 1;
+    case FeatureClass::kApron: return 2;
+    case FeatureClass::kTaxiway: return 3;
+    case FeatureClass::kRunway: return 4;
+  }
+  return 0;
+}
+
+bool airfield(FeatureClass c) { return c == FeatureClass::kRunway || c == FeatureClass::kTaxiway || c == FeatureClass::kApron; }
+
+// A river's centreline points no farther apart than this, so that its level follows the valley.
+constexpr double kRiverStep_m = 250;
+
+FrameBox box_of(const Feature& f, double margin_m) {
+  FrameBox b{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+             -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  auto add = [&](const formats::FramePoint& p) {
+    b.min_x_m = std::min(b.min_x_m, p.x_m - margin_m);
+    b.min_y_m = std::min(b.min_y_m, p.y_m - margin_m);
+    b.max_x_m = std::max(b.max_x_m, p.x_m + margin_m);
+    b.max_y_m = std::max(b.max_y_m, p.y_m + margin_m);
+  };
+  for (const Ring& r : f.polygon)
+    for (const auto& p : r) add(p);
+  for (const auto& p : f.line) add(p);
+  return b;
+}
+
+double ring_area_m2(const Ring& r) {
+  double twice = 0;
+  for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) twice += r[j].x_m * r[i].y_m - r[i].x_m * r[j].y_m;
+  return twice / 2;  // > 0 for an outer ring, < 0 for a hole (the reader orients them so)
+}
+
+// The posts of a box, as a block (the box clamped to the grid's placement).
+struct PostWindow {
+  std::int64_t c0 = 0, r0 = 0, c1 = -1, r1 = -1;
+  int columns() const { return static_cast<int>(c1 - c0 + 1); }
+  int rows() const { return static_cast<int>(r1 - r0 + 1); }
+};
+
+// Clipped to the stored grid: beyond it reads are clamped to its edge (sample_grid.h), and a
+// feature hanging over the edge must not change the edge's posts from outside.
+PostWindow window_of(const FrameBox& b, const GridPlacement& g) {
+  auto index = [&](double offset_m, bool up) {
+    const double k = offset_m / g.spacing_m;
+    return static_cast<std::int64_t>(std::clamp(up ? std::ceil(k) : std::floor(k), -1.0, 9.0e15));
+  };
+  return {std::max<std::int64_t>(index(b.min_x_m - g.origin_x_m, true), 0),
+          std::max<std::int64_t>(index(b.min_y_m - g.origin_y_m, true), 0),
+          std::min<std::int64_t>(index(b.max_x_m - g.origin_x_m, false), g.columns - 1),
+          std::min<std::int64_t>(index(b.max_y_m - g.origin_y_m, false), g.rows - 1)};
+}
+
+Result<SampleBlock> read_window(const SampleGrid& grid, PostWindow w) {
+  if (w.c1 < w.c0 || w.r1 < w.r0) return SampleBlock{w.c0, w.r0, 0, 0, {}};
+  if (static_cast<double>(w.columns()) * w.rows() > 4.0e8)
+    return Error{"a feature spans " + std::to_string(w.columns()) + " x " + std::to_string(w.rows()) +
+                 " posts: too large to level (split it)"};
+  return read_block(grid, w.c0, w.r0, w.columns(), w.rows());
+}
+
+// A feature's level where it has none of its own (see the top of the header).
+Result<double> level_under(const Feature& f, const SampleGrid& terrain, const GridPlacement& g) {
+  const FeatureSurface outline(f, 0, 0);
+  const bool shore = !airfield(f.kind);
+  auto block = read_window(terrain, window_of(box_of(f, shore ? g.spacing_m : 0), g));
+  if (!block) return block.take_error();
+  double sum = 0, lowest = std::numeric_limits<double>::infinity();
+  std::uint64_t count = 0;
+  for (std::int64_t r = block->first_row; r < block->first_row + block->rows; ++r)
+    for (std::int64_t c = block->first_column; c < block->first_column + block->columns; ++c) {
+      const formats::FramePoint p = g.at(c, r);
+      const double d = outline.distance_to_edge(p);
+      const bool inside = outline.contains(p, d);
+      const double z = block->at(c, r);
+      if (!shore && inside) {
+        sum += z;
+        ++count;
+      }
+      if (shore && !inside && d <= g.spacing_m) lowest = std::min(lowest, z);
+    }
+  if (!shore && count > 0) return sum / static_cast<double>(count);
+  if (shore && std::isfinite(lowest)) return lowest;
+  // Smaller than a post cell: the terrain at its first point.
+  const formats::FramePoint p = f.polygon.empty() ? f.line.front() : f.polygon.front().front();
+  return terrain_height_m(terrain, g, p);
+}
+
+// A river line's level at points every kRiverStep_m along it: its lowest post within its half
+// width (and a spacing), then held from the higher end down, so that the water never climbs.
+Result<std::vector<ProfilePoint>> river_centreline(const Feature& f, const SampleGrid& terrain, const GridPlacement& g) {
+  std::vector<formats::FramePoint> points;
+  for (std::size_t i = 0; i < f.line.size(); ++i) {
+    if (i == 0) {
+      points.push_back(f.line[0]);
+      continue;
+    }
+    const auto& a = f.line[i - 1];
+    const auto& b = f.line[i];
+    const int steps = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) / kRiverStep_m)));
+    for (int k = 1; k <= steps; ++k) {
+      const double t = static_cast<double>(k) / steps;
+      points.push_back({a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m)});
+    }
+  }
+  const double reach_m = f.width_m.value_or(0) / 2 + g.spacing_m;
+  std::vector<ProfilePoint> out;
+  for (const auto& p : points) {
+    auto block = read_window(terrain, window_of({p.x_m - reach_m, p.y_m - reach_m, p.x_m + reach_m, p.y_m + reach_m}, g));
+    if (!block) return block.take_error();
+    double lowest = std::numeric_limits<double>::infinity();
+    for (std::int64_t r = block->first_row; r < block->first_row + block->rows; ++r)
+      for (std::int64_t c = block->first_column; c < block->first_column + block->columns; ++c) {
+        const formats::FramePoint q = g.at(c, r);
+        if (std::hypot(q.x_m - p.x_m, q.y_m - p.y_m) <= reach_m) lowest = std::min(lowest, static_cast<double>(block->at(c, r)));
+      }
+    if (!std::isfinite(lowest)) {
+      auto z = terrain_height_m(terrain, g, p);
+      if (!z) return z.take_error();
+      lowest = *z;
+    }
+    out.push_back({p, lowest});
+  }
+  const bool falls = out.front().elevation_m >= out.back().elevation_m;  // the higher end is upstream
+  if (!falls) std::reverse(out.begin(), out.end());
+  for (std::size_t i = 1; i < out.size(); ++i) out[i].elevation_m = std::min(out[i].elevation_m, out[i - 1].elevation_m);
+  return out;
+}
+
+}  // namespace
+
+Result<double> terrain_height_m(const SampleGrid& terrain, const GridPlacement& g, const formats::FramePoint& p) {
+  const double fu = (p.x_m - g.origin_x_m) / g.spacing_m, fv = (p.y_m - g.origin_y_m) / g.spacing_m;
+  const std::int64_t c = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor(fu)));
+  const std::int64_t r = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor(fv)));
+  auto block = read_block(terrain, c, r, 2, 2);
+  if (!block) return block.take_error();
+  const double tu = std::clamp(fu - static_cast<double>(c), 0.0, 1.0), tv = std::clamp(fv - static_cast<double>(r), 0.0, 1.0);
+  const double south = block->at(c, r) + tu * (block->at(c + 1, r) - block->at(c, r));
+  const double north = block->at(c, r + 1) + tu * (block->at(c + 1, r + 1) - block->at(c, r + 1));
+  return south + tv * (north - south);
+}
+
+Result<FeatureField> FeatureField::make(const FeatureSet& set, const SampleGrid& terrain, const GridPlacement& placement,
+                                        double band_m) {
+  if (!(band_m >= 0) || !std::isfinite(band_m)) return Error{"the feature band must be 0 m or more"};
+  FeatureField field;
+  field.band_m_ = band_m;
+  field.features_ = set.features;
+  std::stable_sort(field.features_.begin(), field.features_.end(),
+                   [](const Feature& a, const Feature& b) { return precedence(a.kind) < precedence(b.kind); });
+  for (const Feature& f : field.features_) {
+    const std::string named = set.source + ": feature '" + f.name + "': ";
+    if (f.kind == FeatureClass::kRiver && f.line.size() >= 2) {
+      auto centreline = river_centreline(f, terrain, placement);
+      if (!centreline) return Error{named + centreline.error()};
+      field.surfaces_.emplace_back(f, *centreline, band_m);
+    } else if (f.kind == FeatureClass::kShore || f.elevation_m || f.profile.size() >= 2) {
+      field.surfaces_.emplace_back(f, 0.0, band_m);
+    } else {
+      auto level = level_under(f, terrain, placement);
+      if (!level) return Error{named + level.error()};
+      field.surfaces_.emplace_back(f, *level, band_m);
+    }
+    field.reach_.push_back(box_of(f, f.polygon.empty() ? 0 : band_m));
+    for (std::size_t r = 0; r < f.polygon.size(); ++r) field.change_.area_m2 += ring_area_m2(f.polygon[r]);
+  }
+  field.change_.features = field.features_.size();
+  field.index();
+  if (Status st = field.rasterise(terrain, placement); !st) return Error{set.source + ": " + st.error()};
+  return field;
+}
+
+// Every post in some feature's reach, in precedence order, each feature over what the ones
+// before it made. Posts beyond the grid's edge are left out: reads clamp to the edge, and a
+// feature there must not change the edge's posts twice.
+Status FeatureField::rasterise(const SampleGrid& terrain, const GridPlacement& g) {
+  std::map<std::pair<std::int64_t, std::int64_t>, std::pair<float, float>> changed;  // -> (terrain, now)
+  for (std::size_t k = 0; k < surfaces_.size(); ++k) {
+    const FeatureSurface& s = surfaces_[k];
+    if (s.feature().polygon.empty()) continue;
+    auto block = read_window(terrain, window_of(reach_[k], g));
+    if (!block) return block.take_error();
+    for (std::int64_t r = block->first_row; r < block->first_row + block->rows; ++r)
+      for (std::int64_t c = block->first_column; c < block->first_column + block->columns; ++c) {
+        const formats::FramePoint p = g.at(c, r);
+        const double d = s.distance_to_edge(p);
+        if (d >= band_m_ && !s.contains(p, d)) continue;
+        auto [at, fresh] = changed.try_emplace({r, c}, block->at(c, r), block->at(c, r));
+        at->second.second = static_cast<float>(s.surface_m(p, at->second.second));
+      }
+  }
+  posts_.clear();
+  posts_.reserve(changed.size());
+  change_.min_height_m = std::numeric_limits<double>::infinity();
+  change_.max_height_m = -std::numeric_limits<double>::infinity();
+  for (const auto& [rc, z] : changed) {
+    posts_.push_back({rc.first, rc.second, z.second});
+    change_.max_cut_m = std::max(change_.max_cut_m, static_cast<double>(z.first) - z.second);
+    change_.max_fill_m = std::max(change_.max_fill_m, static_cast<double>(z.second) - z.first);
+    change_.min_height_m = std::min(change_.min_height_m, static_cast<double>(z.second));
+    change_.max_height_m = std::max(change_.max_height_m, static_cast<double>(z.second));
+  }
+  change_.posts = posts_.size();
+  if (posts_.empty()) change_.min_height_m = change_.max_height_m = 0;
+  return Ok{};
+}
+
+FeatureField FeatureField::outlines(const FeatureSet& set) {
+  FeatureField field;
+  field.features_ = set.features;
+  std::stable_sort(field.features_.begin(), field.features_.end(),
+                   [](const Feature& a, const Feature& b) { return precedence(a.kind) < precedence(b.kind); });
+  for (const Feature& f : field.features_) {
+    field.surfaces_.emplace_back(f, 0.0, 0.0);
+    field.reach_.push_back(box_of(f, 0));
+  }
+  field.change_.features = field.features_.size();
+  field.index();
+  return field;
+}
+
+// Buckets of about the features' typical size, at most ~1M of them.
+void FeatureField::index() {
+  if (reach_.empty()) return;
+  all_ = reach_.front();
+  double typical = 0;
+  for (const FrameBox& b : reach_) {
+    all_ = {std::min(all_.min_x_m, b.min_x_m), std::min(all_.min_y_m, b.min_y_m), std::max(all_.max_x_m, b.max_x_m),
+            std::max(all_.max_y_m, b.max_y_m)};
+    typical += std::max(b.max_x_m - b.min_x_m, b.max_y_m - b.min_y_m);
+  }
+  typical /= static_cast<double>(reach_.size());
+  const double span = std::max(all_.max_x_m - all_.min_x_m, all_.max_y_m - all_.min_y_m);
+  bucket_m_ = std::max({typical, span / 1000, 1.0});
+  buckets_x_ = static_cast<std::int64_t>((all_.max_x_m - all_.min_x_m) / bucket_m_) + 1;
+  buckets_y_ = static_cast<std::int64_t>((all_.max_y_m - all_.min_y_m) / bucket_m_) + 1;
+  buckets_.assign(static_cast<std::size_t>(buckets_x_ * buckets_y_), {});
+  for (std::size_t k = 0; k < reach_.size(); ++k) {
+    const FrameBox& b = reach_[k];
+    const auto x0 = static_cast<std::int64_t>((b.min_x_m - all_.min_x_m) / bucket_m_);
+    const auto x1 = static_cast<std::int64_t>((b.max_x_m - all_.min_x_m) / bucket_m_);
+    const auto y0 = static_cast<std::int64_t>((b.min_y_m - all_.min_y_m) / bucket_m_);
+    const auto y1 = static_cast<std::int64_t>((b.max_y_m - all_.min_y_m) / bucket_m_);
+    for (std::int64_t y = y0; y <= y1; ++y)
+      for (std::int64_t x = x0; x <= x1; ++x) buckets_[static_cast<std::size_t>(y * buckets_x_ + x)].push_back(static_cast<int>(k));
+  }
+}
+
+std::vector<int> FeatureField::features_meeting(const FrameBox& box) const {
+  std::vector<int> out;
+  if (buckets_.empty() || !box.meets(all_)) return out;
+  auto clamp_x = [&](double x) { return std::clamp<std::int64_t>(static_cast<std::int64_t>((x - all_.min_x_m) / bucket_m_), 0, buckets_x_ - 1); };
+  auto clamp_y = [&](double y) { return std::clamp<std::int64_t>(static_cast<std::int64_t>((y - all_.min_y_m) / bucket_m_), 0, buckets_y_ - 1); };
+  for (std::int64_t y = clamp_y(box.min_y_m); y <= clamp_y(box.max_y_m); ++y)
+    for (std::int64_t x = clamp_x(box.min_x_m); x <= clamp_x(box.max_x_m); ++x)
+      for (int k : buckets_[static_cast<std::size_t>(y * buckets_x_ + x)])
+        if (reach_[static_cast<std::size_t>(k)].meets(box)) out.push_back(k);
+  std::sort(out.begin(), out.end());  // precedence order, each once
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+double FeatureField::height_m(const formats::FramePoint& p, double terrain_m, const std::vector<int>& meeting) const {
+  double z = terrain_m;
+  const FrameBox at{p.x_m, p.y_m, p.x_m, p.y_m};
+  for (int k : meeting)
+    if (reach_[static_cast<std::size_t>(k)].meets(at)) z = surfaces_[static_cast<std::size_t>(k)].surface_m(p, z);
+  return z;
+}
+
+double FeatureField::height_m(const formats::FramePoint& p, double terrain_m) const {
+  return height_m(p, terrain_m, features_meeting({p.x_m, p.y_m, p.x_m, p.y_m}));
+}
+
+bool FeatureField::reaches(const formats::FramePoint& p, const std::vector<int>& meeting) const {
+  const FrameBox at{p.x_m, p.y_m, p.x_m, p.y_m};
+  for (int k : meeting) {
+    if (!reach_[static_cast<std::size_t>(k)].meets(at)) continue;
+    const FeatureSurface& s = surfaces_[static_cast<std::size_t>(k)];
+    if (s.feature().polygon.empty()) continue;
+    const double d = s.distance_to_edge(p);
+    if (d < band_m_ || s.contains(p, d)) return true;
+  }
+  return false;
+}
+
+Status FeaturedGrid::read(SampleBlock& block) const {
+  if (Status s = terrain_.read(block); !s) return s;
+  const auto& posts = field_.changed_posts();
+  auto before = [](const FeatureField::ChangedPost& p, std::pair<std::int64_t, std::int64_t> rc) {
+    return p.row != rc.first ? p.row < rc.first : p.column < rc.second;
+  };
+  for (int r = 0; r < block.rows; ++r) {
+    const std::int64_t row = block.first_row + r, end_column = block.first_column + block.columns;
+    auto it = std::lower_bound(posts.begin(), posts.end(), std::pair{row, block.first_column}, before);
+    for (; it != posts.end() && it->row == row && it->column < end_column; ++it)
+      block.heights_m[static_cast<std::size_t>(r) * static_cast<std::size_t>(block.columns) +
+                      static_cast<std::size_t>(it->column - block.first_column)] = it->z;
+  }
+  return Ok{};
+}
+
+}  // namespace fvss::pipeline
