@@ -174,11 +174,13 @@ DEMO_SPACING  ?= 30
 # the runway, climbing out at about 300 m, and at the paper's 3000 m on its route.
 DEMO_RUNWAY_SECONDS ?= 3
 DEMO_CLIMB_SECONDS  ?= 80
-DEMO_SECONDS  ?= 720
+DEMO_SECONDS  ?= 900
 DEMO_CONFIG   ?= data/configs/shenyang_takeoff.json
 # The paper's experiment as it is flown by the benchmarks, the soak and the interactive flight:
 # trimmed at 3000 m from the start.
 PAPER_CONFIG  ?= data/configs/shenyang.json
+# ETOPO5 reads about 91 m at Taoxian, whose runway is surveyed at 52-60 m: the airfield is fitted
+# to the terrain's level (its profile's 7.9 m rise kept) rather than cut 49 m into it.
 DEMO_FEATURES ?= data/features/shenyang_zytx.geojson
 DEMO_WORK     ?= out/db/work
 DEMO_DB       ?= out/db/shenyang
@@ -189,7 +191,7 @@ FVSS_DB       := $(BUILD)/bin/fvss-db
 FVSS_FLY      := $(BUILD)/bin/fvss-fly
 XVFB_RUN      := xvfb-run -a -s "-screen 0 1280x720x24"
 DEMO_BUILD_OPTIONS := --bounds $(DEMO_BOUNDS) --detail --spacing $(DEMO_SPACING) --detail-spacing $(DEMO_SPACING) --name shenyang \
-  --city Shenyang,41.80,123.43 --features $(DEMO_FEATURES)
+  --city Shenyang,41.80,123.43 --features $(DEMO_FEATURES) --feature-heights fit
 
 demo: deps
 	$(MAKE) build

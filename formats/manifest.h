@@ -62,6 +62,8 @@ struct FeatureRecord {
   std::string path;    // as given to the build
   std::string sha256;  // of the file's bytes
   std::string crs;     // --features-crs as given, empty: the file's own
+  bool fit_to_terrain = false;  // --feature-heights fit: given heights moved to the terrain's level
+  double max_shift_m = 0;       // the largest such move
   std::uint64_t count = 0;
   double band_m = 0;          // width of the transition band around each feature
   double area_m2 = 0;         // of the feature polygons

@@ -78,7 +78,9 @@ std::string write_manifest_json(const Manifest& m) {
   if (m.vertex_units_per_post != 1) json["vertex_units_per_post"] = m.vertex_units_per_post;  // as for the frame's fit
   if (m.features) {
     const FeatureRecord& f = *m.features;
-    json["features"] = Json{{"path", f.path},           {"sha256", f.sha256},       {"crs", f.crs},           {"count", f.count},
+    json["features"] = Json{{"path", f.path},           {"sha256", f.sha256},       {"crs", f.crs},
+                            {"heights", f.fit_to_terrain ? "fit" : "surveyed"}, {"max_shift_m", f.max_shift_m},
+                            {"count", f.count},
                             {"band_m", f.band_m},       {"area_m2", f.area_m2},     {"posts", f.posts},
                             {"max_cut_m", f.max_cut_m}, {"max_fill_m", f.max_fill_m}, {"segments", f.segments}};
   }
@@ -272,6 +274,11 @@ void read_features(const Value& json, Manifest& m, std::optional<Error>& error) 
   in.text("path", f.path);
   in.text("sha256", f.sha256);
   in.text("crs", f.crs);
+  std::string heights;
+  in.text("heights", heights);
+  if (!error && heights != "surveyed" && heights != "fit") in.fail("heights", "is neither \"surveyed\" nor \"fit\"");
+  f.fit_to_terrain = heights == "fit";
+  in.number("max_shift_m", f.max_shift_m);
   in.count("count", f.count);
   in.number("band_m", f.band_m);
   in.number("area_m2", f.area_m2);

@@ -150,10 +150,11 @@ struct FeatureStage {
   std::optional<FeatureGraph> graph;
 };
 
-Status prepare_features(const FeatureSet& set, double band_m, const QuadtreePlan& plan, const SampleGrid& terrain,
-                        FeatureStage& stage) {
+Status prepare_features(const FeatureSet& set, const BuildOptions& options, const QuadtreePlan& plan,
+                        const SampleGrid& terrain, FeatureStage& stage) {
   const GridPlacement placement{plan.origin_x_m, plan.origin_y_m, plan.spacing_m, plan.grid_columns, plan.grid_rows};
-  auto field = FeatureField::make(set, terrain, placement, band_m);
+  auto field = FeatureField::make(set, terrain, placement, options.feature_band_m,
+                                  options.feature_heights_fit ? FeatureHeights::kFitToTerrain : FeatureHeights::kSurveyed);
   if (!field) return field.take_error();
   stage.field = std::move(*field);
   stage.grid.emplace(terrain, *stage.field);
@@ -188,7 +189,8 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
       return p.take_error();
   const std::string fingerprint =
       build_fingerprint(*plan) + (options.features ? " features " + options.features_record.sha256 + " band " +
-                                                         std::to_string(options.feature_band_m)
+                                                         std::to_string(options.feature_band_m) +
+                                                         (options.feature_heights_fit ? " fit" : " surveyed")
                                                    : "");
   if (Status s = prepare_output(options.output_dir, fingerprint, options.resume); !s) return s.take_error();
 
@@ -205,7 +207,7 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   FeatureStage features;
   HeightRange heights = cache->height_range();
   if (options.features) {
-    if (Status s = prepare_features(*options.features, options.feature_band_m, *plan, *cache, features); !s)
+    if (Status s = prepare_features(*options.features, options, *plan, *cache, features); !s)
       return s.take_error();
     const FeatureChange& change = features.field->change();
     if (change.posts > 0) heights = {std::min(heights.min_m, change.min_height_m), std::max(heights.max_m, change.max_height_m)};
@@ -278,6 +280,8 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
     record.max_cut_m = change.max_cut_m;
     record.max_fill_m = change.max_fill_m;
     record.segments = features.graph->segment_count();
+    record.fit_to_terrain = options.feature_heights_fit;
+    record.max_shift_m = change.max_shift_m;
     report.manifest.features = record;
   }
   for (const TileOutcome& o : outcomes) (o.kept ? report.tiles_kept : report.tiles_built) += 1;

@@ -44,6 +44,7 @@ struct BuildOptions {
   const FeatureSet* features = nullptr;
   formats::FeatureRecord features_record;
   double feature_band_m = 60;  // the transition band around each feature
+  bool feature_heights_fit = false;  // move given heights to the terrain's level (feature_field.h)
 };
 
 struct BuildReport {

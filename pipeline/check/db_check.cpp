@@ -172,7 +172,9 @@ Result<CheckReport> check_database(const std::string& dir, const CheckOptions& o
   if (options.features && manifest->features) {
     const GridPlacement placement{plan->origin_x_m, plan->origin_y_m, plan->spacing_m, plan->grid_columns, plan->grid_rows};
     if (sources) {
-      auto made = FeatureField::make(*options.features, *sources, placement, manifest->features->band_m);
+      auto made = FeatureField::make(*options.features, *sources, placement, manifest->features->band_m,
+                                     manifest->features->fit_to_terrain ? FeatureHeights::kFitToTerrain
+                                                                        : FeatureHeights::kSurveyed);
       if (!made) return made.take_error();
       field = std::move(*made);
       featured.emplace(*sources, *field);

@@ -158,16 +158,43 @@ Result<double> terrain_height_m(const SampleGrid& terrain, const GridPlacement& 
   return south + tv * (north - south);
 }
 
+namespace {
+
+// A feature's given heights moved as a whole to the terrain's level under it (see the header);
+// returns the shift. Its own level: its elevation, or its profile's mean height.
+Result<double> fit_to_terrain(Feature& f, const SampleGrid& terrain, const GridPlacement& g) {
+  auto level = level_under(f, terrain, g);
+  if (!level) return level.take_error();
+  double own = f.elevation_m.value_or(0);
+  if (!f.elevation_m) {
+    own = 0;
+    for (const ProfilePoint& p : f.profile) own += p.elevation_m;
+    own /= static_cast<double>(f.profile.size());
+  }
+  const double shift = *level - own;
+  if (f.elevation_m) *f.elevation_m += shift;
+  for (ProfilePoint& p : f.profile) p.elevation_m += shift;
+  return shift;
+}
+
+}  // namespace
+
 Result<FeatureField> FeatureField::make(const FeatureSet& set, const SampleGrid& terrain, const GridPlacement& placement,
-                                        double band_m) {
+                                        double band_m, FeatureHeights heights) {
   if (!(band_m >= 0) || !std::isfinite(band_m)) return Error{"the feature band must be 0 m or more"};
   FeatureField field;
   field.band_m_ = band_m;
   field.features_ = set.features;
   std::stable_sort(field.features_.begin(), field.features_.end(),
                    [](const Feature& a, const Feature& b) { return precedence(a.kind) < precedence(b.kind); });
-  for (const Feature& f : field.features_) {
+  for (Feature& f : field.features_) {
     const std::string named = set.source + ": feature '" + f.name + "': ";
+    const bool given = f.elevation_m || f.profile.size() >= 2;
+    if (heights == FeatureHeights::kFitToTerrain && given && f.kind != FeatureClass::kShore && f.kind != FeatureClass::kRiver) {
+      auto shift = fit_to_terrain(f, terrain, placement);
+      if (!shift) return Error{named + shift.error()};
+      field.change_.max_shift_m = std::max(field.change_.max_shift_m, std::abs(*shift));
+    }
     if (f.kind == FeatureClass::kRiver && f.line.size() >= 2) {
       auto centreline = river_centreline(f, terrain, placement);
       if (!centreline) return Error{named + centreline.error()};

@@ -12,6 +12,13 @@
 // A feature without an elevation or profile is levelled where it lies: an airfield surface at
 // the terrain's mean under it, water at its shore's lowest post (the lowest post within one
 // spacing outside its outline), both from the posts as resampled, before any feature.
+//
+// Heights given in the file are kept as surveyed (FeatureHeights::kSurveyed, the default), so a
+// runway lies where its survey says even when the terrain source disagrees. Over a coarse or
+// biased source that puts an airfield in a pit or on a mound (ETOPO5 reads 91 m at Shenyang
+// Taoxian, whose runway is surveyed at 52-60 m: a 49 m cut), so kFitToTerrain moves each such
+// feature's heights as a whole to the terrain's level under it, keeping its profile's shape
+// (its slope along the runway); the shift is recorded.
 #pragma once
 
 #include <cstdint>
@@ -43,6 +50,8 @@ struct FrameBox {
 };
 
 // What the features did to the terrain, over the posts they reach (the manifest records it).
+enum class FeatureHeights { kSurveyed, kFitToTerrain };
+
 struct FeatureChange {
   std::size_t features = 0;
   double area_m2 = 0;       // of the feature polygons
@@ -50,13 +59,14 @@ struct FeatureChange {
   double max_cut_m = 0;     // largest lowering of a post, >= 0
   double max_fill_m = 0;    // largest raising, >= 0
   double min_height_m = 0, max_height_m = 0;  // of the changed posts, after
+  double max_shift_m = 0;   // the largest |shift| of a feature's given heights (kFitToTerrain)
 };
 
 class FeatureField {
  public:
   // Levels the features that need it from `terrain` (the build's posts before any feature).
   static Result<FeatureField> make(const FeatureSet& set, const SampleGrid& terrain, const GridPlacement& placement,
-                                   double band_m);
+                                   double band_m, FeatureHeights heights = FeatureHeights::kSurveyed);
   // The features' outlines alone, every surface level at 0 and no post changed: what a check
   // of the outlines in the meshes needs when no source is given.
   static FeatureField outlines(const FeatureSet& set);

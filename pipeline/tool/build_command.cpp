@@ -40,6 +40,7 @@ struct BuildCli {
   std::string features;
   std::string features_crs;
   double feature_band_m = 60;
+  std::string feature_heights = "surveyed";
 };
 
 // The options as the manifest records them: canonical (fixed order, every value), so the
@@ -163,8 +164,9 @@ int run_build(const BuildCli& cli) {
     options.features_record.sha256 = *digest;
     options.features_record.crs = cli.features_crs;
     options.feature_band_m = cli.feature_band_m;
+    options.feature_heights_fit = cli.feature_heights == "fit";
     options.command_line += " features=" + cli.features + " features_crs=" + cli.features_crs +
-                            " feature_band=" + std::to_string(cli.feature_band_m);
+                            " feature_band=" + std::to_string(cli.feature_band_m) + " feature_heights=" + cli.feature_heights;
   }
   auto report = build_database(**surface, options);
   if (!report) return fail(report.error());
@@ -184,10 +186,11 @@ int run_build(const BuildCli& cli) {
   print_sample_bound(info, *report);
   if (const auto& f = report->manifest.features)
     std::printf("features: %llu from %s, %.0f m^2, %llu outline segments made edges, %llu posts changed (max cut %.2f m, "
-                "max fill %.2f m, band %.0f m)\n",
+                "max fill %.2f m, band %.0f m); heights %s%s\n",
                 static_cast<unsigned long long>(f->count), f->path.c_str(), f->area_m2,
                 static_cast<unsigned long long>(f->segments), static_cast<unsigned long long>(f->posts), f->max_cut_m,
-                f->max_fill_m, f->band_m);
+                f->max_fill_m, f->band_m, f->fit_to_terrain ? "fitted to the terrain, moved by up to " : "as surveyed",
+                f->fit_to_terrain ? (std::to_string(f->max_shift_m) + " m").c_str() : "");
   return 0;
 }
 
@@ -219,6 +222,10 @@ void add_build_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--features-crs", cli->features_crs, "CRS of --features when the file declares none (EPSG:4326, ...)");
   cmd->add_option("--feature-band", cli->feature_band_m, "Width in metres of the band that blends each feature into the terrain")
       ->check(CLI::Range(0.0, 10000.0));
+  cmd->add_option("--feature-heights", cli->feature_heights,
+                  "surveyed (default): the heights the features give; fit: each feature's given heights moved as a "
+                  "whole to the terrain's level under it (over a coarse or biased source)")
+      ->check(CLI::IsMember({"surveyed", "fit"}));
   cmd->add_option("--culture-crs", cli->culture.vector_crs, "CRS of --culture when the file declares none (EPSG:4326, ...)");
   cmd->add_option("--city", cli->culture.city, "NAME,LAT,LON: the centre of the procedural city (Shenyang,41.8,123.4)");
   cmd->callback([cli, &exit_code] { exit_code = run_build(*cli); });

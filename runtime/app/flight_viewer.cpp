@@ -77,6 +77,9 @@ Result<std::unique_ptr<FlightViewer>> FlightViewer::create(const flight::AppConf
   }
   auto setup = flight::make_flight_setup(config, v->terrain_->manifest());
   if (!setup) return setup.take_error();
+  if (setup->initial.on_ground)
+    if (Status ground = v->terrain_->load_ground_under(setup->initial.east, setup->initial.north); !ground)
+      return Error{"the ground under the start: " + ground.error()};
   auto flight = flight::Flight::create(*vehicle, std::move(*setup), v->terrain_->flight_model_terrain());
   if (!flight) return flight.take_error();
   v->flight_ = std::move(*flight);

@@ -66,6 +66,8 @@ fdm::TerrainHeight TerrainLayer::flight_model_terrain() const {
   };
 }
 
+Status TerrainLayer::load_ground_under(double x_m, double y_m) { return scene_->pager().load_ground_under(x_m, y_m); }
+
 TerrainStatus TerrainLayer::status() const {
   const paging::PagerStats& s = scene_->stats();
   TerrainStatus t;

@@ -62,6 +62,8 @@ class TerrainLayer {
   std::optional<double> height_at(double x_m, double y_m) const;
   // The same as the flight model asks for it (local north, east = database y, x); thread-safe.
   fdm::TerrainHeight flight_model_terrain() const;
+  // The ground under a start on the ground, loaded before the first frame (Pager::load_ground_under).
+  Status load_ground_under(double x_m, double y_m);
   TerrainStatus status() const;
 
  private:

@@ -15,10 +15,16 @@ constexpr double kHeadingPerOffset = 0.02;  // rad per m
 constexpr double kMaxOffsetCorrection = 0.09;
 // Airborne and this high above the runway, the climb-out's held axes take over from the rotation.
 constexpr double kClimbOutHeight_m = 5;
+// The climb is given up entirely this share of the target airspeed below it (pitch_axis).
+constexpr double kSpeedProtectionShare = 0.15;
+// After a take-off the route is climbed to at the climb speed, its own speed taken up this close
+// to its altitude.
+constexpr double kLevelOffBand_m = 100;
 }  // namespace
 
 void Autopilot::take_off(const TakeoffPlan& plan, const std::vector<Waypoint>& route) {
   disengage();
+  climbing_to_route_ = false;
   takeoff_ = plan;
   after_takeoff_ = route;
   status_.takeoff = TakeoffPhase::kRoll;
@@ -44,6 +50,7 @@ void Autopilot::advance_takeoff(const AutopilotSensors& s) {
   if (status_.takeoff == TakeoffPhase::kRoll && s.airspeed >= takeoff_.rotation_speed) status_.takeoff = TakeoffPhase::kRotate;
   if (status_.takeoff == TakeoffPhase::kRotate && !s.on_ground && s.height_agl > kClimbOutHeight_m) {
     status_.takeoff = TakeoffPhase::kClimb;
+    gear_up_ = true;  // positive rate: gear up, until the autopilot lets go
     const double climb_to = after_takeoff_.empty() ? s.altitude + 300 : after_takeoff_.front().altitude;
     hold_altitude(climb_to);
     hold_heading(takeoff_.heading);
@@ -51,7 +58,10 @@ void Autopilot::advance_takeoff(const AutopilotSensors& s) {
   }
   if (status_.takeoff == TakeoffPhase::kClimb && s.height_agl > takeoff_.clear_height_m) {
     status_.takeoff = TakeoffPhase::kNone;
-    if (!after_takeoff_.empty()) follow_route(after_takeoff_);
+    if (after_takeoff_.empty()) return;
+    follow_route(after_takeoff_);
+    climbing_to_route_ = true;  // at the climb speed until level (update)
+    hold_airspeed(takeoff_.climb_speed);
   }
 }
 
@@ -93,6 +103,8 @@ void Autopilot::release_airspeed() { status_.airspeed_hold = false; }
 void Autopilot::disengage() {
   status_ = AutopilotStatus{};
   route_.clear();
+  climbing_to_route_ = false;
+  gear_up_ = false;
 }
 
 double Autopilot::turn_lead(const AutopilotSensors& s) const {
@@ -146,8 +158,15 @@ void Autopilot::advance_route(const AutopilotSensors& s) {
 
 double Autopilot::pitch_axis(const AutopilotSensors& s, double dt, double k) {
   const AutopilotGains& g = gains_;
-  const double climb_cmd = std::clamp(g.altitude_to_climb * (status_.target_altitude - s.altitude),
-                                      -g.max_climb_rate, g.max_climb_rate);
+  double climb_cmd = std::clamp(g.altitude_to_climb * (status_.target_altitude - s.altitude),
+                                -g.max_climb_rate, g.max_climb_rate);
+  // Speed protection: the climb is given up as the airspeed falls below its target (the
+  // engine's power, not the elevator, decides how fast the aircraft can climb); without it a
+  // long climb at full throttle bleeds the speed to the stall.
+  if (status_.airspeed_hold && climb_cmd > 0 && status_.target_airspeed > 0) {
+    const double margin = kSpeedProtectionShare * status_.target_airspeed;
+    climb_cmd *= std::clamp((s.airspeed - (status_.target_airspeed - margin)) / margin, 0.0, 1.0);
+  }
   const double v = std::max(s.airspeed, 1.0);
   climb_integral_ = std::clamp(climb_integral_ + (climb_cmd - s.vertical_speed) * dt, -10.0, 10.0);
   const double gamma_cmd = std::asin(std::clamp(climb_cmd / v, -0.3, 0.3));
@@ -194,11 +213,18 @@ void Autopilot::update(const AutopilotSensors& s, double dt, Controls& c) {
   alpha_filtered_ += (s.alpha - alpha_filtered_) * std::min(dt / kAlphaFilterTime, 1.0);
   if (!engaged()) return;
   if (status_.takeoff != TakeoffPhase::kNone) advance_takeoff(s);
+  if (gear_up_) c.gear_down = false;
   if (status_.takeoff == TakeoffPhase::kRoll || status_.takeoff == TakeoffPhase::kRotate) {
     ground_run(s, c);
     return;
   }
   if (status_.route) advance_route(s);
+  if (climbing_to_route_ && std::abs(status_.target_altitude - s.altitude) < kLevelOffBand_m) {
+    climbing_to_route_ = false;
+    const double cruise = route_.empty() ? 0.0 : route_[static_cast<std::size_t>(std::max(status_.waypoint, 0))].airspeed;
+    if (cruise > 0) hold_airspeed(cruise);
+    else if (!route_.empty() && route_.front().airspeed > 0) hold_airspeed(route_.front().airspeed);
+  }
   const double k = std::clamp(gains_.reference_dynamic_pressure / std::max(s.dynamic_pressure, 1.0), 0.25, 4.0);
   if (status_.altitude_hold) c.elevator = std::clamp(pitch_axis(s, dt, k), -1.0, 1.0);
   if (status_.heading_hold) {

@@ -10,7 +10,9 @@
 // A take-off (take_off) flies from rest on a runway to the route: the roll (brakes off, full
 // throttle, nose wheel and rudder on the centreline, wings level), the rotation at the rotation
 // speed (the stick back to a set elevator until the wheels leave), then the climb-out on the
-// runway heading at the climb speed, and the route once clear of the ground.
+// runway heading at the climb speed (gear raised), and the route once clear of the ground,
+// climbed to at the climb speed. In every climb the pitch axis protects the airspeed: the commanded climb rate
+// falls to zero as the speed falls 15 % below its target.
 #pragma once
 
 #include <Eigen/Core>
@@ -103,6 +105,8 @@ class Autopilot {
   std::vector<Waypoint> route_;
   TakeoffPlan takeoff_;
   std::vector<Waypoint> after_takeoff_;
+  bool climbing_to_route_ = false;  // after a take-off, at the climb speed until the route's altitude
+  bool gear_up_ = false;            // raised in the climb-out; the pilot's lever again once disengaged
   Eigen::Vector2d leg_start_ = Eigen::Vector2d::Zero();
   bool leg_start_set_ = false;
   double climb_integral_ = 0, pitch_integral_ = 0, roll_integral_ = 0, throttle_integral_ = 0;

@@ -51,6 +51,21 @@ Result<LoadedTile> Pager::load_checked(const formats::TileKey& key) const {
   return loaded;
 }
 
+Status Pager::load_ground_under(double x_m, double y_m) {
+  std::string last;
+  for (int level = layout_.finest_level(); level >= 0; --level) {
+    const auto key = layout_.key_at(x_m, y_m, level);
+    if (!key) return Error{"no tile covers the point (" + std::to_string(x_m) + ", " + std::to_string(y_m) + ") m"};
+    auto loaded = load_checked(*key);
+    if (loaded) {
+      heights_->insert(*key, loaded->ground);
+      return Ok{};
+    }
+    last = loaded.error();
+  }
+  return Error{last};
+}
+
 void Pager::update(const PagingFrame& frame) {
   const auto start = std::chrono::steady_clock::now();
   ++frame_;

@@ -59,6 +59,11 @@ class Pager {
   std::shared_ptr<const TerrainHeightQuery> heights() const { return heights_; }
   const QuadtreeLayout& layout() const { return layout_; }
   const PagerOptions& options() const { return options_; }
+  // Loads the finest tile there is under (x, y) now, on the caller's thread, into the height
+  // query only (neither drawn nor charged to the budget): a flight that starts at rest on the
+  // ground needs the surface under its wheels before the first frame has paged anything. The
+  // pager's own load of that tile replaces it later. Fails with the last tile's error.
+  Status load_ground_under(double x_m, double y_m);
 
  private:
   struct Wanted {

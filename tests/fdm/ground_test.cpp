@@ -208,3 +208,40 @@ TEST(Ground, TheAutopilotTakesOffFromRestOnTheCentrelineAndJoinsTheRoute) {
   EXPECT_GT(*o.height_agl, 250);
   EXPECT_NEAR(wrap_pi(o.euler.yaw - ic.heading), 0, 0.1) << "still on the runway heading, towards the waypoint";
 }
+
+// The demo's flight (data/configs/shenyang_takeoff.json) as the flight model alone: from rest to
+// the paper's 3000 m on the route, at the climb speed, the airspeed never bled towards the stall
+// (the pitch axis' speed protection), then the route's 250 km/h at its altitude.
+TEST(Ground, AfterTheTakeOffItClimbsTo3000mAtTheClimbSpeedWithoutStalling) {
+  auto sim = fvss::test::make_simulation(fvss::test::shipped_vehicle("kitty_hawk_500.json"), on_field());
+  InitialCondition ic;
+  ic.on_ground = true;
+  ic.heading = 4.0;
+  ic.controls.brake_left = ic.controls.brake_right = 1;
+  ASSERT_TRUE(sim->reset(ic).ok());
+  const double rho = sim->outputs().air_density;
+  const double stall = std::sqrt(2 * 1000 * kStandardGravity / (rho * 19.0 * 1.42));  // clean, at the field
+  const Waypoint far{40000 * std::cos(0.5), 40000 * std::sin(0.5), 3000, 250 / 3.6};
+  sim->autopilot().take_off({0, 0, ic.heading, 110 / 3.6, 140 / 3.6, 0.35, 150}, {far});
+  double slowest = 1e9, highest_alpha = -1e9, reached = -1;
+  for (int i = 0; i < 120 * 1800; ++i) {
+    sim->step();
+    const Outputs& o = sim->outputs();
+    ASSERT_FALSE(o.crashed) << o.crash_detail;
+    if (*o.height_agl > 50) {
+      slowest = std::min(slowest, o.airspeed);
+      highest_alpha = std::max(highest_alpha, o.alpha);
+    }
+    if (reached < 0 && o.altitude > 2950) reached = o.time;
+  }
+  const Outputs& o = sim->outputs();
+  std::printf("climb to 3000 m: reached at %.0f s, slowest %.1f km/h (clean stall at the field %.1f), highest alpha %.1f deg, "
+              "%.0f km/h at %.0f m at 1800 s\n",
+              reached, slowest * 3.6, stall * 3.6, highest_alpha * 180 / M_PI, o.airspeed * 3.6, o.altitude);
+  EXPECT_GT(reached, 0) << "it reached 3000 m";
+  EXPECT_GT(slowest, 1.2 * stall) << "never slower than 1.2 times the stall speed in the climb";
+  EXPECT_LT(highest_alpha, 10 * M_PI / 180);
+  EXPECT_NEAR(o.altitude, 3000, 30);
+  EXPECT_NEAR(o.airspeed, 250 / 3.6, 2) << "cruising at the route's speed, gear up";
+  EXPECT_FALSE(o.controls.gear_down);
+}
