@@ -308,7 +308,9 @@ TEST(FeatureBuild, CheckFailsADatabaseWhoseOutlinesAreNotItsMeshEdges) {
 class OnTheRunway : public ::testing::Test {
  protected:
   void SetUp() override {
-    auto b = build("features_runway_fdm", surface_, set_);
+    // One scratch directory a test: ctest runs them as parallel processes.
+    auto b = build(std::string("features_fdm_") + ::testing::UnitTest::GetInstance()->current_test_info()->name(), surface_,
+                   set_);
     ASSERT_TRUE(b.ok()) << b.error();
     auto db = formats::Database::open(b->dir);
     ASSERT_TRUE(db.ok()) << db.error();
