@@ -215,6 +215,55 @@ Result<FeatureField> FeatureField::make(const FeatureSet& set, const SampleGrid&
   return field;
 }
 
+namespace {
+
+// Where one row of posts meets a polygon feature: the spans inside it (even-odd over all its
+// rings, so holes are outside) and the stretches within the band of an edge, each widened by
+// the band, so a post in neither is beyond the band for certain and a post in a span but not
+// near an edge is inside for certain. This keeps the exact distance (over every edge) to the
+// few posts along the outline: a 40 km river's box holds a million posts, its outline 20,000.
+struct RowCover {
+  std::vector<double> crossings;                   // sorted: inside between pairs
+  std::vector<std::pair<double, double>> bands;    // sorted by start, merged
+  bool inside(double x) const {
+    return (std::upper_bound(crossings.begin(), crossings.end(), x) - crossings.begin()) % 2 == 1;
+  }
+  bool near(double x) const {
+    auto it = std::upper_bound(bands.begin(), bands.end(), std::pair<double, double>{x, INFINITY});
+    return it != bands.begin() && std::prev(it)->second >= x;
+  }
+};
+
+RowCover row_cover(const Feature& f, double y, double band_m) {
+  RowCover out;
+  const double reach = band_m + 1e-6;  // a post on an edge is near it, whatever the band
+  for (const Ring& ring : f.polygon)
+    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+      const formats::FramePoint &a = ring[j], &b = ring[i];
+      if ((a.y_m > y) != (b.y_m > y)) out.crossings.push_back(a.x_m + (y - a.y_m) * (b.x_m - a.x_m) / (b.y_m - a.y_m));
+      if (y < std::min(a.y_m, b.y_m) - reach || y > std::max(a.y_m, b.y_m) + reach) continue;
+      // The part of the edge within `reach` of the row, widened by `reach` each way.
+      double t0 = 0, t1 = 1;
+      if (a.y_m != b.y_m) {
+        t0 = std::clamp((y - reach - a.y_m) / (b.y_m - a.y_m), 0.0, 1.0);
+        t1 = std::clamp((y + reach - a.y_m) / (b.y_m - a.y_m), 0.0, 1.0);
+      }
+      const double x0 = a.x_m + t0 * (b.x_m - a.x_m), x1 = a.x_m + t1 * (b.x_m - a.x_m);
+      out.bands.push_back({std::min(x0, x1) - reach, std::max(x0, x1) + reach});
+    }
+  std::sort(out.crossings.begin(), out.crossings.end());
+  std::sort(out.bands.begin(), out.bands.end());
+  std::vector<std::pair<double, double>> merged;
+  for (const auto& b : out.bands) {
+    if (!merged.empty() && b.first <= merged.back().second) merged.back().second = std::max(merged.back().second, b.second);
+    else merged.push_back(b);
+  }
+  out.bands = std::move(merged);
+  return out;
+}
+
+}  // namespace
+
 // Every post in some feature's reach, in precedence order, each feature over what the ones
 // before it made. Posts beyond the grid's edge are left out: reads clamp to the edge, and a
 // feature there must not change the edge's posts twice.
@@ -225,14 +274,21 @@ Status FeatureField::rasterise(const SampleGrid& terrain, const GridPlacement& g
     if (s.feature().polygon.empty()) continue;
     auto block = read_window(terrain, window_of(reach_[k], g));
     if (!block) return block.take_error();
-    for (std::int64_t r = block->first_row; r < block->first_row + block->rows; ++r)
+    for (std::int64_t r = block->first_row; r < block->first_row + block->rows; ++r) {
+      const RowCover cover = row_cover(s.feature(), g.at(0, r).y_m, band_m_);
       for (std::int64_t c = block->first_column; c < block->first_column + block->columns; ++c) {
         const formats::FramePoint p = g.at(c, r);
-        const double d = s.distance_to_edge(p);
-        if (d >= band_m_ && !s.contains(p, d)) continue;
+        const bool near = cover.near(p.x_m), inside = cover.inside(p.x_m);
+        if (!near && !inside) continue;  // beyond the band
+        if (near) {
+          const double d = s.distance_to_edge(p);
+          if (d >= band_m_ && !s.contains(p, d)) continue;
+        }
         auto [at, fresh] = changed.try_emplace({r, c}, block->at(c, r), block->at(c, r));
-        at->second.second = static_cast<float>(s.surface_m(p, at->second.second));
+        // Near an edge the exact blend; well inside, the rule (what surface_m gives there).
+        at->second.second = static_cast<float>(near ? s.surface_m(p, at->second.second) : s.rule_m(p));
       }
+    }
   }
   posts_.clear();
   posts_.reserve(changed.size());

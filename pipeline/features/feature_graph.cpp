@@ -1,23 +1,26 @@
 #include "pipeline/features/feature_graph.h"
 
-#include <CGAL/Cartesian.h>
-#include <CGAL/MP_Float.h>
-#include <CGAL/Quotient.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Snap_rounding_2.h>
 #include <CGAL/Snap_rounding_traits_2.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <list>
 #include <map>
+#include <numeric>
 #include <set>
 #include <string>
+#include <thread>
 
 namespace fvss::pipeline {
 namespace {
 
-using Number = CGAL::Quotient<CGAL::MP_Float>;  // exact: the predicates and the crossings
-using Kernel = CGAL::Cartesian<Number>;
+// Exact constructions, evaluated lazily behind interval filters: the crossings exact, and
+// fast where the intervals decide.
+using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using Number = Kernel::FT;
 using Traits = CGAL::Snap_rounding_traits_2<Kernel>;
 using Segment = Kernel::Segment_2;
 using Polyline = std::list<Kernel::Point_2>;
@@ -35,6 +38,53 @@ Kernel::Point_2 lattice_point(const formats::FramePoint& p, const FeatureLattice
   return {Number((p.x_m - l.origin_x_m) / l.unit_m + 0.5), Number((p.y_m - l.origin_y_m) / l.unit_m + 0.5)};
 }
 
+// Lattice units between features' boxes below which they are snap-rounded together: snapping
+// moves a point by half a unit, iterated snap rounding reroutes through hot pixels a unit away.
+constexpr double kGroupMargin = 4;
+
+struct Box {
+  double u0, v0, u1, v1;
+  void add(double u, double v) {
+    u0 = std::min(u0, u);
+    v0 = std::min(v0, v);
+    u1 = std::max(u1, u);
+    v1 = std::max(v1, v);
+  }
+};
+
+// Features whose boxes come within kGroupMargin, transitively (a sweep along u, union-find);
+// each group's features ascending, the groups by their first feature: deterministic.
+std::vector<std::vector<int>> groups_of(const std::vector<Box>& boxes) {
+  const int n = static_cast<int>(boxes.size());
+  std::vector<int> parent(static_cast<std::size_t>(n));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](int a) {
+    while (parent[static_cast<std::size_t>(a)] != a) a = parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
+    return a;
+  };
+  std::vector<int> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return boxes[static_cast<std::size_t>(a)].u0 < boxes[static_cast<std::size_t>(b)].u0; });
+  std::vector<int> active;
+  for (int a : order) {
+    const Box& x = boxes[static_cast<std::size_t>(a)];
+    if (!(x.u0 <= x.u1)) continue;  // no segment
+    std::erase_if(active, [&](int b) { return boxes[static_cast<std::size_t>(b)].u1 + kGroupMargin < x.u0; });
+    for (int b : active) {
+      const Box& y = boxes[static_cast<std::size_t>(b)];
+      if (y.v0 <= x.v1 + kGroupMargin && x.v0 <= y.v1 + kGroupMargin) parent[static_cast<std::size_t>(root(a))] = root(b);
+    }
+    active.push_back(a);
+  }
+  std::map<int, std::vector<int>> by_root;
+  for (int a = 0; a < n; ++a)
+    if (boxes[static_cast<std::size_t>(a)].u0 <= boxes[static_cast<std::size_t>(a)].u1) by_root[root(a)].push_back(a);
+  std::vector<std::vector<int>> out;
+  for (auto& [r, members] : by_root) out.push_back(std::move(members));
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.front() < b.front(); });
+  return out;
+}
+
 void add_ring(const std::vector<formats::FramePoint>& pts, bool closed, const FeatureLattice& l, std::list<Segment>& out) {
   for (std::size_t i = 1; i < pts.size(); ++i) out.emplace_back(lattice_point(pts[i - 1], l), lattice_point(pts[i], l));
   if (closed && pts.size() >= 3) out.emplace_back(lattice_point(pts.back(), l), lattice_point(pts.front(), l));
@@ -44,41 +94,23 @@ void add_ring(const std::vector<formats::FramePoint>& pts, bool closed, const Fe
 
 Result<FeatureGraph> FeatureGraph::make(const FeatureField& field, const SampleGrid* terrain,
                                         const GridPlacement& placement, const FeatureLattice& lattice) {
-  std::list<Segment> input;
-  double min_u = INFINITY, min_v = INFINITY, max_u = -INFINITY, max_v = -INFINITY;
+  // Each feature's segments and box, in snap rounding's coordinates.
+  std::vector<std::vector<Segment>> outlines;
+  std::vector<Box> boxes;
   for (const Feature& f : field.features()) {
-    for (const Ring& r : f.polygon) add_ring(r, true, lattice, input);
-    if (f.kind == FeatureClass::kShore) add_ring(f.line, false, lattice, input);
+    std::list<Segment> mine;
+    for (const Ring& r : f.polygon) add_ring(r, true, lattice, mine);
+    if (f.kind == FeatureClass::kShore) add_ring(f.line, false, lattice, mine);
+    Box b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (const Segment& sg : mine)
+      for (const auto& p : {sg.source(), sg.target()}) b.add(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+    outlines.emplace_back(mine.begin(), mine.end());
+    boxes.push_back(b);
   }
-  const std::size_t outline_segments = input.size();
-  for (const Segment& s : input)
-    for (const auto& p : {s.source(), s.target()}) {
-      min_u = std::min(min_u, CGAL::to_double(p.x()));
-      max_u = std::max(max_u, CGAL::to_double(p.x()));
-      min_v = std::min(min_v, CGAL::to_double(p.y()));
-      max_v = std::max(max_v, CGAL::to_double(p.y()));
-    }
   FeatureGraph graph;
-  if (input.empty()) return graph;
-  // The finest tiles' border lines across the outlines' extent, a tile beyond it each way.
-  const std::int64_t T = lattice.tile_units;
-  const std::int64_t x0 = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor(min_u / T))),
-                     x1 = std::min<std::int64_t>(lattice.tiles_x, static_cast<std::int64_t>(std::floor(max_u / T)) + 1);
-  const std::int64_t y0 = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor(min_v / T))),
-                     y1 = std::min<std::int64_t>(lattice.tiles_y, static_cast<std::int64_t>(std::floor(max_v / T)) + 1);
-  auto at = [](std::int64_t u, std::int64_t v) { return Kernel::Point_2(Number(u + 0.5), Number(v + 0.5)); };
-  for (std::int64_t x = x0; x <= x1; ++x) input.emplace_back(at(x * T, y0 * T), at(x * T, y1 * T));
-  for (std::int64_t y = y0; y <= y1; ++y) input.emplace_back(at(x0 * T, y * T), at(x1 * T, y * T));
-
-  std::list<Polyline> output;
-  CGAL::snap_rounding_2<Traits, std::list<Segment>::const_iterator, std::list<Polyline>>(input.begin(), input.end(),
-                                                                                         output, Number(1), true, true, 1);
-  // The outlines' polylines come first, in input order; the border lines' are dropped.
   std::map<std::pair<std::int64_t, std::int64_t>, int> index;
   std::set<std::pair<int, int>> segments;
-  auto point = [&](const Kernel::Point_2& p) -> Result<int> {
-    const double u = CGAL::to_double(p.x()), v = CGAL::to_double(p.y());
-    const auto key = std::pair{static_cast<std::int64_t>(std::llround(u)), static_cast<std::int64_t>(std::llround(v))};
+  auto point = [&](const std::pair<std::int64_t, std::int64_t>& key) -> Result<int> {
     auto [it, fresh] = index.try_emplace(key, static_cast<int>(graph.points_.size()));
     if (fresh) {
       const formats::FramePoint f{lattice.origin_x_m + static_cast<double>(key.first) * lattice.unit_m,
@@ -93,16 +125,67 @@ Result<FeatureGraph> FeatureGraph::make(const FeatureField& field, const SampleG
     }
     return it->second;
   };
-  std::size_t k = 0;
-  for (auto line = output.begin(); line != output.end() && k < outline_segments; ++line, ++k) {
-    int previous = -1;
-    for (const auto& p : *line) {
-      auto id = point(p);
-      if (!id) return id.take_error();
-      if (previous >= 0 && previous != *id) segments.insert({std::min(previous, *id), std::max(previous, *id)});
-      previous = *id;
+  const std::int64_t T = lattice.tile_units;
+  // Snap rounding is run per group of features whose boxes come within kGroupMargin of each
+  // other: groups so apart share no hot pixel, so their outputs never cross, and the cost stays
+  // that of the largest group instead of growing with every feature of the database.
+  const std::vector<std::vector<int>> groups = groups_of(boxes);
+  // Each group's rounded outline polylines, in lattice points: rounded on every core, then taken
+  // into the graph in group order, so the graph is the same whatever the thread count.
+  using LatticeLine = std::vector<std::pair<std::int64_t, std::int64_t>>;
+  std::vector<std::vector<LatticeLine>> rounded(groups.size());
+  auto round_group = [&](std::size_t g) {
+    const std::vector<int>& group = groups[g];
+    std::list<Segment> input;
+    Box b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (int k : group) {
+      input.insert(input.end(), outlines[static_cast<std::size_t>(k)].begin(), outlines[static_cast<std::size_t>(k)].end());
+      b.add(boxes[static_cast<std::size_t>(k)].u0, boxes[static_cast<std::size_t>(k)].v0);
+      b.add(boxes[static_cast<std::size_t>(k)].u1, boxes[static_cast<std::size_t>(k)].v1);
     }
-  }
+    const std::size_t outline_segments = input.size();
+    // The finest tiles' border lines across the group's box (and a margin): a line along which
+    // an outline is cut must be in the same rounding as the outline.
+    const double m = kGroupMargin;
+    auto line_at = [](double a, double b0, double b1, bool vertical) {
+      return vertical ? Segment(Kernel::Point_2(Number(a), Number(b0)), Kernel::Point_2(Number(a), Number(b1)))
+                      : Segment(Kernel::Point_2(Number(b0), Number(a)), Kernel::Point_2(Number(b1), Number(a)));
+    };
+    for (std::int64_t x = std::max<std::int64_t>(0, ceil_div(static_cast<std::int64_t>(std::floor(b.u0 - m)), T));
+         x * T <= static_cast<std::int64_t>(std::ceil(b.u1 + m)) && x <= lattice.tiles_x; ++x)
+      input.push_back(line_at(static_cast<double>(x * T) + 0.5, b.v0 - m, b.v1 + m, true));
+    for (std::int64_t y = std::max<std::int64_t>(0, ceil_div(static_cast<std::int64_t>(std::floor(b.v0 - m)), T));
+         y * T <= static_cast<std::int64_t>(std::ceil(b.v1 + m)) && y <= lattice.tiles_y; ++y)
+      input.push_back(line_at(static_cast<double>(y * T) + 0.5, b.u0 - m, b.u1 + m, false));
+    std::list<Polyline> output;
+    CGAL::snap_rounding_2<Traits, std::list<Segment>::const_iterator, std::list<Polyline>>(input.begin(), input.end(),
+                                                                                           output, Number(1), true, true, 1);
+    // The outlines' polylines come first, in input order; the border lines' are dropped.
+    std::size_t k = 0;
+    for (auto line = output.begin(); line != output.end() && k < outline_segments; ++line, ++k) {
+      LatticeLine points;
+      for (const auto& p : *line)
+        points.push_back({std::llround(CGAL::to_double(p.x())), std::llround(CGAL::to_double(p.y()))});
+      rounded[g].push_back(std::move(points));
+    }
+  };
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> workers;
+  for (unsigned t = 0; t < std::max(1u, std::thread::hardware_concurrency()); ++t)
+    workers.emplace_back([&] {
+      for (std::size_t g = next++; g < groups.size(); g = next++) round_group(g);
+    });
+  for (std::thread& w : workers) w.join();
+  for (const auto& lines : rounded)
+    for (const LatticeLine& line : lines) {
+      int previous = -1;
+      for (const auto& p : line) {
+        auto id = point(p);
+        if (!id) return id.take_error();
+        if (previous >= 0 && previous != *id) segments.insert({std::min(previous, *id), std::max(previous, *id)});
+        previous = *id;
+      }
+    }
   // Each segment to the finest tiles whose closed square holds it: one, or two along a border.
   for (const auto& [a, b] : segments) {
     const GraphPoint &p = graph.points_[static_cast<std::size_t>(a)], &q = graph.points_[static_cast<std::size_t>(b)];

@@ -8,14 +8,6 @@
 namespace fvss::pipeline {
 namespace {
 
-double segment_distance(const formats::FramePoint& p, const formats::FramePoint& a, const formats::FramePoint& b) {
-  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
-  const double length2 = dx * dx + dy * dy;
-  double t = length2 > 0 ? ((p.x_m - a.x_m) * dx + (p.y_m - a.y_m) * dy) / length2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x_m - (a.x_m + t * dx), p.y_m - (a.y_m + t * dy));
-}
-
 // Crossing number of a ring for p (even-odd), with points on an edge counted by the caller.
 bool inside_ring(const Ring& r, const formats::FramePoint& p) {
   bool in = false;
@@ -85,11 +77,32 @@ bool FeatureSurface::contains(const formats::FramePoint& p, double distance_to_e
   return true;
 }
 
+// Squared distances, edges whose box lies farther than the best so far skipped: one square root
+// a call, and about one full test an edge near the point.
 double FeatureSurface::distance_to_edge(const formats::FramePoint& p) const {
-  double best = std::numeric_limits<double>::infinity();
+  double best2 = std::numeric_limits<double>::infinity(), best = best2;
   for (const Ring& r : feature_.polygon)
-    for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) best = std::min(best, segment_distance(p, r[j], r[i]));
+    for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
+      const formats::FramePoint &a = r[j], &b = r[i];
+      if (p.x_m < std::min(a.x_m, b.x_m) - best || p.x_m > std::max(a.x_m, b.x_m) + best ||
+          p.y_m < std::min(a.y_m, b.y_m) - best || p.y_m > std::max(a.y_m, b.y_m) + best)
+        continue;
+      const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m, length2 = dx * dx + dy * dy;
+      const double t = length2 > 0 ? std::clamp(((p.x_m - a.x_m) * dx + (p.y_m - a.y_m) * dy) / length2, 0.0, 1.0) : 0.0;
+      const double ex = p.x_m - (a.x_m + t * dx), ey = p.y_m - (a.y_m + t * dy);
+      if (const double d2 = ex * ex + ey * ey; d2 < best2) {
+        best2 = d2;
+        best = std::sqrt(d2);
+      }
+    }
   return best;
+}
+
+bool FeatureSurface::inside(const formats::FramePoint& p) const {
+  if (feature_.polygon.empty() || !inside_ring(feature_.polygon[0], p)) return false;
+  for (std::size_t h = 1; h < feature_.polygon.size(); ++h)
+    if (inside_ring(feature_.polygon[h], p)) return false;
+  return true;
 }
 
 // A line's (two axis points): the projection on it, extended. A polyline's: the nearest point's.

@@ -30,6 +30,9 @@ class FeatureSurface {
 
   // Whether p is inside the polygon (on an edge counts as inside; holes are outside).
   bool contains(const formats::FramePoint& p) const;
+  // Inside by the crossing number alone (a point on an edge may fall either side): for
+  // painting, where the edge is a texel's share anyway.
+  bool inside(const formats::FramePoint& p) const;
   // The distance from p to the polygon's boundary, m.
   double distance_to_edge(const formats::FramePoint& p) const;
   // The feature's own height at p: its rule, wherever p is (the profile extended across).

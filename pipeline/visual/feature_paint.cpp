@@ -31,13 +31,20 @@ void paint_features(RgbaImage& image, const TileFootprint& tile, const FeatureFi
   std::vector<int> meeting = features.features_meeting(box);
   std::erase_if(meeting, [&](int k) { return features.surface(k).feature().polygon.empty(); });
   if (meeting.empty()) return;
+  std::vector<int> row, here;
   for (std::uint32_t j = 0; j < image.height; ++j) {
     const double y = tile.origin_y_m + j * spacing;
+    // The features this row of texels meets, then each texel's among them.
+    row.clear();
+    const FrameBox band{box.min_x_m, y - spacing / 2, box.max_x_m, y + spacing / 2};
+    for (int k : meeting)
+      if (features.reach(k).meets(band)) row.push_back(k);
+    if (row.empty()) continue;
     for (std::uint32_t i = 0; i < image.width; ++i) {
       const double x = tile.origin_x_m + i * spacing;
       const FrameBox texel{x - spacing / 2, y - spacing / 2, x + spacing / 2, y + spacing / 2};
-      std::vector<int> here;
-      for (int k : meeting)
+      here.clear();
+      for (int k : row)
         if (features.reach(k).meets(texel)) here.push_back(k);
       if (here.empty()) continue;
       std::array<double, 3> sum{0, 0, 0};
@@ -46,7 +53,7 @@ void paint_features(RgbaImage& image, const TileFootprint& tile, const FeatureFi
         for (int sx = 0; sx < kSamples; ++sx) {
           const formats::FramePoint p{x + spacing * ((sx + 0.5) / kSamples - 0.5), y + spacing * ((sy + 0.5) / kSamples - 0.5)};
           for (auto k = here.rbegin(); k != here.rend(); ++k)  // the highest precedence first
-            if (features.surface(*k).contains(p)) {
+            if (features.surface(*k).inside(p)) {
               const auto c = colour_of(features.features()[static_cast<std::size_t>(*k)].kind);
               for (int ch = 0; ch < 3; ++ch) sum[ch] += c[ch];
               ++covered;

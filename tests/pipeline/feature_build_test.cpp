@@ -16,6 +16,7 @@
 #include "pipeline/check/db_check.h"
 #include "tests/fdm/fdm_test_support.h"
 #include "tests/pipeline/analytic_surface.h"
+#include "tests/pipeline/db_files.h"
 #include "tests/support/shared_data.h"
 
 namespace fvss::pipeline {
@@ -70,11 +71,11 @@ struct Built {
   formats::Manifest manifest;
 };
 
-Result<Built> build(const std::string& name, const test::AnalyticSurface& surface, const FeatureSet& set) {
+Result<Built> build(const std::string& name, const test::AnalyticSurface& surface, const FeatureSet& set, int threads = 2) {
   BuildOptions o;
   o.output_dir = (test::scratch_dir(name) / "db").string();
   o.plan.max_error_m = 0.5;
-  o.threads = 2;
+  o.threads = threads;
   o.progress = false;
   o.created_by = "feature_build_test";
   o.name = "features";
@@ -283,6 +284,21 @@ TEST(FeatureBuild, CrossingRunwaysAreBothFlatAndBothOutlinesAreEdges) {
     }
   const CheckReport report = checked(*b, surface, set);
   EXPECT_TRUE(report.ok()) << report.failures.front();
+}
+
+TEST(FeatureBuild, IsByteIdenticalWhateverTheThreadCount) {
+  const auto surface = rough_terrain();
+  FeatureSet set = corner_runway();
+  set.features.push_back(runway({1800, 1800}, 1000, 1.6, 150, 150, "crossing"));
+  auto one = build("features_threads_1", surface, set, 1);
+  auto two = build("features_threads_2", surface, set, 2);
+  ASSERT_TRUE(one.ok() && two.ok());
+  const auto a = test::read_tree(one->dir), b = test::read_tree(two->dir);
+  ASSERT_EQ(a.size(), b.size());
+  for (const auto& [path, bytes] : a) {
+    ASSERT_TRUE(b.count(path)) << path;
+    EXPECT_TRUE(bytes == b.at(path)) << path << " differs between a 1-thread and a 2-thread build";
+  }
 }
 
 TEST(FeatureBuild, CheckFailsADatabaseWhoseOutlinesAreNotItsMeshEdges) {
