@@ -172,7 +172,7 @@ DEMO_SPACING  ?= 30
 # The demo flight (data/configs/shenyang_takeoff.json) starts at rest on Taoxian's runway 24 and
 # takes off on the autopilot; headless, its screenshots are taken at three moments of it: on
 # the runway, climbing out at about 300 m, and at the paper's 3000 m on its route.
-DEMO_RUNWAY_SECONDS ?= 3
+DEMO_RUNWAY_SECONDS ?= 0.5
 DEMO_CLIMB_SECONDS  ?= 80
 DEMO_SECONDS  ?= 900
 DEMO_CONFIG   ?= data/configs/shenyang_takeoff.json

@@ -215,7 +215,14 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   }
   const SampleGrid& grid = features.grid ? static_cast<const SampleGrid&>(*features.grid) : *cache;
   TileVisuals visuals = options.visuals;  // painted with the features; culture keeps off them
-  if (features.field) visuals.features = &*features.field;
+  std::vector<RunwayDecal> decals;
+  if (features.field) {
+    visuals.features = &*features.field;
+    if (visuals.texturer || visuals.culturist) {  // a database with visual content: marked runways
+      decals = runway_decals(*features.field);
+      visuals.runway_decals = &decals;
+    }
+  }
   const FeatureGraph* outlines = features.graph ? &*features.graph : nullptr;
   std::vector<LevelParams> levels;
   for (int level = 0; level <= plan->finest_level; ++level) {
@@ -241,7 +248,7 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   if (Status s = make_tile_directories(root, jobs); !s) return s.take_error();
   // The shared models (the aircraft's level-of-detail chain is a second of work) are one more
   // item of the tile pool, the first handed out, so they overlap the tiles.
-  const bool shared_models = options.visuals.texturer || options.visuals.culturist;
+  const bool shared_models = visuals.texturer || visuals.culturist;
   const std::int64_t first_tile = shared_models ? 1 : 0;
 
   std::vector<TileOutcome> outcomes(jobs.size());

@@ -1,6 +1,7 @@
 #include "pipeline/visual/tile_visuals.h"
 
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <system_error>
 
@@ -14,6 +15,25 @@
 
 namespace fvss::pipeline {
 
+namespace {
+
+// The runways whose first end lies in this finest tile (on its square, west and south edges
+// included), as culture instances.
+void add_runway_decals(const formats::Tile& tile, const TileVisuals& visuals, std::optional<formats::TileCulture>& culture) {
+  if (!visuals.runway_decals) return;
+  const double size = tile.size_m();
+  for (const RunwayDecal& d : *visuals.runway_decals) {
+    const double x = d.origin.x_m - tile.origin_x_m, y = d.origin.y_m - tile.origin_y_m;
+    if (x < 0 || y < 0 || x >= size || y >= size) continue;
+    if (!culture) culture.emplace();
+    culture->models.push_back(decal_reference(d));
+    culture->instances.push_back(decal_instance(d, tile.origin_x_m, tile.origin_y_m,
+                                                static_cast<std::uint16_t>(culture->models.size() - 1)));
+  }
+}
+
+}  // namespace
+
 Status add_tile_visuals(formats::Tile& tile, const HeightGrid& posts, int finest_level, const TileVisuals& visuals) {
   const TileFootprint footprint{tile.origin_x_m, tile.origin_y_m, tile.size_m()};
   if (visuals.texturer) {
@@ -21,6 +41,11 @@ Status add_tile_visuals(formats::Tile& tile, const HeightGrid& posts, int finest
     if (!image) return image.take_error();
     if (visuals.features) paint_features(image->image, footprint, *visuals.features);
     tile.extra_sections.push_back(formats::encode_texture_section(visuals.texturer->compress(std::move(*image), footprint)));
+  }
+  if (visuals.runway_decals && !visuals.culturist && tile.key.level == finest_level) {
+    std::optional<formats::TileCulture> culture;
+    add_runway_decals(tile, visuals, culture);
+    if (culture) tile.extra_sections.push_back(formats::encode_culture_section(*culture));
   }
   if (visuals.culturist && tile.key.level == finest_level) {
     const formats::TileHeightField ground(tile);
@@ -35,6 +60,7 @@ Status add_tile_visuals(formats::Tile& tile, const HeightGrid& posts, int finest
         const formats::FramePoint p{tile.origin_x_m + i.position_m[0], tile.origin_y_m + i.position_m[1]};
         return visuals.features->reaches(p, visuals.features->features_meeting({p.x_m, p.y_m, p.x_m, p.y_m}));
       });
+    add_runway_decals(tile, visuals, culture);
     if (culture && !culture->instances.empty()) tile.extra_sections.push_back(formats::encode_culture_section(*culture));
   }
   return Ok{};
@@ -51,6 +77,9 @@ Status write_shared_models(const std::string& database_dir, const TileVisuals& v
     for (const auto& [path, model] : *shared)
       if (Status s = write_model_file((std::filesystem::path(database_dir) / path).string(), model); !s) return s;
   }
+  if (visuals.runway_decals)
+    for (const RunwayDecal& d : *visuals.runway_decals)
+      if (Status s = write_model_file((std::filesystem::path(database_dir) / d.path).string(), d.model); !s) return s;
   const std::string aircraft_path = (std::filesystem::path(database_dir) / kDefaultAircraftModel).string();
   if (!visuals.default_aircraft_fvm.empty()) return write_model_bytes(aircraft_path, visuals.default_aircraft_fvm);
   OptimiseOptions options;

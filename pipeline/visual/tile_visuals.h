@@ -14,6 +14,7 @@
 #include "pipeline/features/feature_field.h"
 #include "pipeline/surface/elevation_surface.h"
 #include "pipeline/texture/tile_texturer.h"
+#include "pipeline/visual/runway_markings.h"
 
 namespace fvss::pipeline {
 
@@ -26,6 +27,9 @@ struct TileVisuals {
   // Airfields and water (null: none): painted into the textures (feature_paint.h), and culture
   // keeps off them and their transition bands.
   const FeatureField* features = nullptr;
+  // Their runways' marked surfaces (runway_markings.h): written with the shared models, each an
+  // instance of the finest tile holding its first end. Null: none.
+  const std::vector<RunwayDecal>* runway_decals = nullptr;
 };
 
 inline constexpr const char* kDefaultAircraftModel = "models/kitty_hawk_500.fvm";

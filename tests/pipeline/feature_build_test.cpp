@@ -12,8 +12,10 @@
 
 #include "formats/database.h"
 #include "formats/height_query.h"
+#include "formats/model_codec.h"
 #include "pipeline/assembly/build_driver.h"
 #include "pipeline/check/db_check.h"
+#include "pipeline/visual/runway_markings.h"
 #include "tests/fdm/fdm_test_support.h"
 #include "tests/pipeline/analytic_surface.h"
 #include "tests/pipeline/db_files.h"
@@ -284,6 +286,49 @@ TEST(FeatureBuild, CrossingRunwaysAreBothFlatAndBothOutlinesAreEdges) {
     }
   const CheckReport report = checked(*b, surface, set);
   EXPECT_TRUE(report.ok()) << report.failures.front();
+}
+
+// The marked runway surface (runway_markings.h) of a 3,200 m runway named "06/24": its model
+// round-trips through the model codec, lies along the runway at its rule, and its texture has
+// ICAO's markings where Annex 14 puts them, measured here in metres along and across.
+TEST(RunwayMarkings, TheDecalCarriesThresholdDesignatorsAndCentrelineWhereAnnex14PutsThem) {
+  Feature f = runway({5000, 5000}, 3200, 0.3, 52, 60, "ZYTX 06/24");
+  const FeatureSet set{"synthetic", {f}};
+  const FeatureField field = FeatureField::outlines(set);
+  const auto decals = runway_decals(field);
+  ASSERT_EQ(decals.size(), 1u);
+  const RunwayDecal& d = decals[0];
+  EXPECT_EQ(d.path, "models/runway_0.fvm");
+  EXPECT_NEAR(d.heading_rad, 0.3, 1e-9);
+  EXPECT_NEAR(d.origin_z_m, 52, 1e-9) << "its first end at the first threshold's elevation";
+  auto decoded = formats::decode_model(formats::encode_model(d.model));
+  ASSERT_TRUE(decoded.ok()) << decoded.error();
+  EXPECT_EQ(*decoded, d.model);
+  const auto& t = d.model.textures.at(0);
+  ASSERT_EQ(t.width * t.height * 4, t.rgba.size());
+  // Paint at (x along from the first end, y across, left positive)?
+  auto painted = [&](double x, double y) {
+    const auto j = static_cast<std::size_t>(x / 3200 * t.height), i = static_cast<std::size_t>((y + 22.5) / 45 * t.width);
+    return t.rgba[4 * (j * t.width + i)] > 150;
+  };
+  EXPECT_TRUE(painted(20, 20.1)) << "the outermost threshold stripe";
+  EXPECT_TRUE(painted(20, -20.1));
+  EXPECT_FALSE(painted(20, 0)) << "the threshold's central gap";
+  EXPECT_FALSE(painted(3, 10)) << "the first 6 m are bare";
+  EXPECT_TRUE(painted(84, 0)) << "a centreline stripe (69-99 m)";
+  EXPECT_FALSE(painted(109, 0)) << "its gap";
+  // "06" at 48-57 m: the 0's middle is bare, the 6's middle bar painted (seven segments, 9 m tall).
+  EXPECT_FALSE(painted(52.5, 2.25));
+  EXPECT_TRUE(painted(52.5, -2.25));
+  // "24" at the far end, as seen from there: the 4's upper-left stroke, the 2's has none.
+  EXPECT_TRUE(painted(3200 - 55, 0.75 + 0.3)) << "the 4 (to the right of a pilot landing on 24, left of the axis)";
+  EXPECT_TRUE(painted(410, 14)) << "the aiming point, 400 m in";
+  EXPECT_TRUE(painted(1600, 22.2)) << "the side stripe";
+  // The strip lies on the rule: 8 cm above it at both ends.
+  const auto& mesh = d.model.meshes.at(0);
+  const auto z_of = [&](const formats::ModelVertex& v) { return mesh.position_offset_m[2] + v.position_q[2] * mesh.position_step_m[2]; };
+  EXPECT_NEAR(z_of(mesh.vertices.front()), 0.08, 0.001);
+  EXPECT_NEAR(z_of(mesh.vertices.back()), 60 - 52 + 0.08, 0.001);
 }
 
 TEST(FeatureBuild, IsByteIdenticalWhateverTheThreadCount) {
