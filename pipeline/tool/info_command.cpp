@@ -44,6 +44,13 @@ int run_info(const InfoCli& cli) {
               m->data_max_x_m - m->data_min_x_m, m->data_max_y_m - m->data_min_y_m, m->min_height_m, m->max_height_m,
               m->root_size_m, m->posts_per_side, m->posts_per_side, m->synthetic_detail ? ", synthetic detail" : "");
   for (const auto& s : m->sources) std::printf("source: %s (%s, sha256 %s)\n", s.path.c_str(), s.driver.c_str(), s.sha256.c_str());
+  if (const auto& f = m->features)
+    std::printf("features: %llu from %s (sha256 %s), heights %s; %.0f m^2, band %.0f m; %llu posts changed, largest cut "
+                "%.2f m, fill %.2f m (the surface there is the features', not the sources'); %llu outline segments are mesh "
+                "edges of the finest tiles\n",
+                static_cast<unsigned long long>(f->count), f->path.c_str(), f->sha256.c_str(),
+                f->fit_to_terrain ? "fitted to the terrain" : "as surveyed", f->area_m2, f->band_m,
+                static_cast<unsigned long long>(f->posts), f->max_cut_m, f->max_fill_m, static_cast<unsigned long long>(f->segments));
   std::printf("%5s %7s %11s %12s %10s %11s %10s %10s\n", "level", "tiles", "triangles", "bytes", "spacing_m", "tile_m",
               "budget_m", "error_m");
   std::uint64_t tiles = 0, triangles = 0, bytes = 0;
