@@ -88,6 +88,10 @@ void Flight::set_autopilot(bool on) {
   }
   if (setup_.takeoff && sim_->outputs().on_ground) {
     ap.take_off(*setup_.takeoff, setup_.route);
+    // The autopilot's hands on the levers: the pilot's brakes come off with it, so that they
+    // are not still set when the pilot takes over or lands.
+    pilot_.brake_left = pilot_.brake_right = 0;
+    pilot_.throttle = 1;
     return;
   }
   if (!setup_.route.empty()) {
