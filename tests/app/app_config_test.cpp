@@ -55,6 +55,24 @@ TEST(AppConfig, ShippedF16ConfigFliesTheDaveMlF16At500KmH) {
   EXPECT_EQ(c->autopilot.route.size(), 5u);
 }
 
+// make demo's flight: at rest on Taoxian's runway 24, then the autopilot's take-off.
+TEST(AppConfig, ShippedTakeOffConfigStartsOnRunway24AndTakesOff) {
+  auto c = load_app_config(std::string(FVSS_SOURCE_DIR) + "/data/configs/shenyang_takeoff.json");
+  ASSERT_TRUE(c) << c.error();
+  EXPECT_TRUE(c->initial.on_ground);
+  EXPECT_TRUE(c->initial.gear_down);
+  EXPECT_EQ(c->initial.trim, TrimKind::kNone);
+  EXPECT_NEAR(c->initial.heading_true, 228.96 * kDeg, 1e-9);  // threshold 24 to threshold 06
+  // 40 m in from OurAirports' threshold 24 (41.649300 N, 123.498001 E).
+  EXPECT_NEAR(c->initial.place.latitude_deg, 41.6493, 0.0005);
+  EXPECT_NEAR(c->initial.place.longitude_deg, 123.498, 0.0005);
+  ASSERT_TRUE(c->autopilot.takeoff.has_value());
+  EXPECT_DOUBLE_EQ(c->autopilot.takeoff->rotation_speed, 110 / 3.6);
+  EXPECT_DOUBLE_EQ(c->autopilot.takeoff->climb_speed, 140 / 3.6);
+  EXPECT_TRUE(c->autopilot.engaged_at_start);
+  EXPECT_DOUBLE_EQ(c->autopilot.route.front().altitude_msl, 3000);
+}
+
 TEST(AppConfig, DefaultsAndUnitsOfAMinimalConfig) {
   auto c = parse_app_config(kMinimal, "/cfg", "m.json");
   ASSERT_TRUE(c) << c.error();
@@ -125,6 +143,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"tiny budget", with(kMinimal, R"("paging": {"budget_MiB": 1})"), "paging.budget_MiB"},
         BadCase{"route point without altitude", with(kMinimal, R"("autopilot": {"route": [{"north_m": 0, "east_m": 0}]})"),
                 "missing field autopilot.route[0].altitude_m"},
+        BadCase{"on the ground with the gear up",
+                with(kNoInitial, R"("initial": {"north_m": 0, "east_m": 0, "on_ground": true, "gear_down": false})"),
+                "a start on the ground has the gear down"},
+        BadCase{"take-off without speeds", with(kMinimal, R"("autopilot": {"takeoff": {"climb_speed_km_h": 140}})"),
+                "missing field rotation_speed_km_h"},
         BadCase{"trim without speed", with(kNoInitial, R"("initial": {"north_m": 0, "east_m": 0, "altitude_m": 100, "airspeed_m_s": 0})"),
                 "level flight needs an airspeed"}),
     [](const auto& param_info) {
