@@ -248,14 +248,18 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   if (Status s = make_tile_directories(root, jobs); !s) return s.take_error();
   // The shared models (the aircraft's level-of-detail chain is a second of work) are one more
   // item of the tile pool, the first handed out, so they overlap the tiles.
+  // The runway decals (a model each) follow, one item each: a hundred runways' textures are
+  // seconds of compression, spread over the workers.
   const bool shared_models = visuals.texturer || visuals.culturist;
-  const std::int64_t first_tile = shared_models ? 1 : 0;
+  const std::int64_t first_decal = shared_models ? 1 : 0;
+  const std::int64_t first_tile = first_decal + static_cast<std::int64_t>(decals.size());
 
   std::vector<TileOutcome> outcomes(jobs.size());
   std::atomic<std::int64_t> done{0};
   Progress tiles("tiles", "tiles", static_cast<std::int64_t>(jobs.size()), options.progress);
   Status status = pool.run(first_tile + static_cast<std::int64_t>(jobs.size()), [&](std::int64_t item) -> Status {
-    if (item < first_tile) return write_shared_models(options.output_dir, visuals);
+    if (item < first_decal) return write_shared_models(options.output_dir, visuals);
+    if (item < first_tile) return write_runway_decal(options.output_dir, decals[static_cast<std::size_t>(item - first_decal)]);
     const std::int64_t k = item - first_tile;
     const Job& job = jobs[static_cast<std::size_t>(k)];
     const fs::path file = root / formats::tile_path(job.key);

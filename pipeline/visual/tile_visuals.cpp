@@ -77,9 +77,6 @@ Status write_shared_models(const std::string& database_dir, const TileVisuals& v
     for (const auto& [path, model] : *shared)
       if (Status s = write_model_file((std::filesystem::path(database_dir) / path).string(), model); !s) return s;
   }
-  if (visuals.runway_decals)
-    for (const RunwayDecal& d : *visuals.runway_decals)
-      if (Status s = write_model_file((std::filesystem::path(database_dir) / d.path).string(), d.model); !s) return s;
   const std::string aircraft_path = (std::filesystem::path(database_dir) / kDefaultAircraftModel).string();
   if (!visuals.default_aircraft_fvm.empty()) return write_model_bytes(aircraft_path, visuals.default_aircraft_fvm);
   OptimiseOptions options;
@@ -87,6 +84,13 @@ Status write_shared_models(const std::string& database_dir, const TileVisuals& v
   auto aircraft = optimise_model(make_kitty_hawk(), options);
   if (!aircraft) return aircraft.take_error();
   return write_model_file(aircraft_path, aircraft->model);
+}
+
+Status write_runway_decal(const std::string& database_dir, const RunwayDecal& decal) {
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(database_dir) / "models", ec);
+  if (ec) return Error{"cannot create " + database_dir + "/models: " + ec.message()};
+  return write_model_file((std::filesystem::path(database_dir) / decal.path).string(), decal.model);
 }
 
 std::string describe_visuals(const TileVisuals& visuals, const std::string& imagery, const CultureOptions& culture) {

@@ -27,7 +27,7 @@ struct TileVisuals {
   // Airfields and water (null: none): painted into the textures (feature_paint.h), and culture
   // keeps off them and their transition bands.
   const FeatureField* features = nullptr;
-  // Their runways' marked surfaces (runway_markings.h): written with the shared models, each an
+  // Their runways' marked surfaces (runway_markings.h): written by write_runway_decal, each an
   // instance of the finest tile holding its first end. Null: none.
   const std::vector<RunwayDecal>* runway_decals = nullptr;
 };
@@ -41,6 +41,9 @@ Status add_tile_visuals(formats::Tile& tile, const HeightGrid& posts, int finest
 // Writes every shared culture model and the default aircraft under `database_dir`/models/
 // (whole files or none). Deterministic: the same build writes the same bytes.
 Status write_shared_models(const std::string& database_dir, const TileVisuals& visuals);
+
+// A runway's decal model under `database_dir` (its path in the decal), whole or not at all.
+Status write_runway_decal(const std::string& database_dir, const RunwayDecal& decal);
 
 // The options of the visual step as the manifest records them.
 std::string describe_visuals(const TileVisuals& visuals, const std::string& imagery, const CultureOptions& culture);
