@@ -198,3 +198,33 @@ TEST(ManifestIo, VertexLatticeRoundTripsAndIsChecked) {
   json["vertex_units_per_post"] = 4096;
   EXPECT_FALSE(parse_manifest_json(json.dump()).ok());
 }
+
+// A database built with --features records the file and the change it made; a bad record is
+// one error naming the field.
+TEST(ManifestIo, TheFeaturesRecordRoundTripsAndIsChecked) {
+  Manifest m = sample_manifest();
+  m.features = FeatureRecord{"data/features/shenyang_zytx.geojson", std::string(64, 'a'), "EPSG:4326", true, 42.87, 6, 60,
+                             11403327, 18552, 11.53, 7.85, 81};
+  auto back = parse_manifest_json(write_manifest_json(m));
+  ASSERT_TRUE(back.ok()) << back.error();
+  ASSERT_TRUE(back->features.has_value());
+  const FeatureRecord& f = *back->features;
+  EXPECT_EQ(f.path, m.features->path);
+  EXPECT_EQ(f.sha256, m.features->sha256);
+  EXPECT_EQ(f.crs, "EPSG:4326");
+  EXPECT_TRUE(f.fit_to_terrain);
+  EXPECT_DOUBLE_EQ(f.max_shift_m, 42.87);
+  EXPECT_EQ(f.count, 6u);
+  EXPECT_DOUBLE_EQ(f.band_m, 60);
+  EXPECT_DOUBLE_EQ(f.area_m2, 11403327);
+  EXPECT_EQ(f.posts, 18552u);
+  EXPECT_DOUBLE_EQ(f.max_cut_m, 11.53);
+  EXPECT_DOUBLE_EQ(f.max_fill_m, 7.85);
+  EXPECT_EQ(f.segments, 81u);
+  EXPECT_FALSE(parse_manifest_json(write_manifest_json(sample_manifest()))->features.has_value())
+      << "a database without features has no record";
+  m.features->sha256 = "not a digest";
+  auto bad = parse_manifest_json(write_manifest_json(m));
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("features.sha256"), std::string::npos) << bad.error();
+}

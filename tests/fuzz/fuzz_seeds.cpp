@@ -75,6 +75,12 @@ int main(int argc, char** argv) {
 
   Manifest manifest = fvss::test::sample_manifest();
   write(out / "manifest-seeds/sample.json", write_manifest_json(manifest));
+  {  // a database built with features: the manifest's features record
+    Manifest featured = manifest;
+    featured.features = fvss::formats::FeatureRecord{"data/features/shenyang_zytx.geojson", std::string(64, 'a'), "EPSG:4326",
+                                                     true, 42.9, 6, 60, 11403327, 18552, 11.5, 7.9, 81};
+    write(out / "manifest-seeds/features.json", write_manifest_json(featured));
+  }
   manifest.levels.clear();
   manifest.sources.clear();
   manifest.name.clear();
