@@ -22,6 +22,13 @@ int precedence(FeatureClass c) {
   return 0;
 }
 
+// Stable: features of one class keep the file's order (the later laid over the earlier).
+std::vector<Feature> in_precedence_order(std::vector<Feature> features) {
+  std::stable_sort(features.begin(), features.end(),
+                   [](const Feature& a, const Feature& b) { return precedence(a.kind) < precedence(b.kind); });
+  return features;
+}
+
 bool airfield(FeatureClass c) { return c == FeatureClass::kRunway || c == FeatureClass::kTaxiway || c == FeatureClass::kApron; }
 
 // A river's centreline points no farther apart than this, so that its level follows the valley.
@@ -184,9 +191,7 @@ Result<FeatureField> FeatureField::make(const FeatureSet& set, const SampleGrid&
   if (!(band_m >= 0) || !std::isfinite(band_m)) return Error{"the feature band must be 0 m or more"};
   FeatureField field;
   field.band_m_ = band_m;
-  field.features_ = set.features;
-  std::stable_sort(field.features_.begin(), field.features_.end(),
-                   [](const Feature& a, const Feature& b) { return precedence(a.kind) < precedence(b.kind); });
+  field.features_ = in_precedence_order(set.features);
   for (Feature& f : field.features_) {
     const std::string named = set.source + ": feature '" + f.name + "': ";
     const bool given = f.elevation_m || f.profile.size() >= 2;
@@ -308,9 +313,7 @@ Status FeatureField::rasterise(const SampleGrid& terrain, const GridPlacement& g
 
 FeatureField FeatureField::outlines(const FeatureSet& set) {
   FeatureField field;
-  field.features_ = set.features;
-  std::stable_sort(field.features_.begin(), field.features_.end(),
-                   [](const Feature& a, const Feature& b) { return precedence(a.kind) < precedence(b.kind); });
+  field.features_ = in_precedence_order(set.features);
   for (const Feature& f : field.features_) {
     field.surfaces_.emplace_back(f, 0.0, 0.0);
     field.reach_.push_back(box_of(f, 0));
