@@ -66,6 +66,8 @@ find_package(EXPAT REQUIRED)
 find_package(CGAL CONFIG REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)
+# The distributed build (pipeline/distributed): Open MPI from Debian. Only fvss-db links it.
+find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(OpenGL REQUIRED)
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osg osgDB osgUtil osgGA osgViewer osgText osgSim)
 

@@ -12,6 +12,7 @@ MAKEFLAGS  += --no-print-directory
 DEBIAN_PACKAGES := \
   build-essential cmake pkg-config ccache git \
   libgdal-dev gdal-bin libeigen3-dev libmeshoptimizer-dev libassimp-dev libcgal-dev \
+  openmpi-bin libopenmpi-dev \
   libopenscenegraph-dev openscenegraph \
   libgtest-dev libgmock-dev libbenchmark-dev \
   nlohmann-json3-dev libcli11-dev libpng-dev libexpat1-dev zlib1g-dev libzstd-dev libssl-dev \
@@ -22,7 +23,7 @@ DEBIAN_PACKAGES := \
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build install test bench bench-fly bench-export soak fly-interactive sanitize tsan fuzz demo demo-database demo-fly clean FORCE
+.PHONY: all deps build install test bench bench-fly bench-export bench-mpi soak fly-interactive sanitize tsan fuzz demo demo-database demo-fly clean FORCE
 
 all: build
 
@@ -82,6 +83,15 @@ bench: build
 	cmake --build $(BUILD) --target bench -j 1
 	$(MAKE) bench-fly
 	$(MAKE) bench-export
+	$(MAKE) bench-mpi
+
+# The distributed build's overhead (tests/bench/mpi_bench.sh): the MPI_BENCH_SIZE synthetic
+# built as 1 rank x 2 threads and as 2 MPI ranks x 1 thread, MPI_BENCH_RUNS times each,
+# alternating: medians, each rank's peak resident set, and whether both are the same bytes.
+MPI_BENCH_RUNS ?= 3
+MPI_BENCH_SIZE ?= 8193
+bench-mpi: build
+	tests/bench/mpi_bench.sh $(FVSS_DB) mpirun $(BUILD)/bench-mpi $(MPI_BENCH_RUNS) $(MPI_BENCH_SIZE)
 
 # The exports' figures (tests/bench/export_bench.sh): the 16385 x 16385 synthetic database
 # (5,461 tiles, built once into $(BUILD)/bench-export) exported to 3D Tiles EXPORT_BENCH_RUNS

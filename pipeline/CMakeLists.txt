@@ -1,8 +1,9 @@
 # Everything that makes a database, one room a folder, each seeing only what it uses
-# (cmake/fvss_room.cmake). From the bottom up: helpers, planning, vector features, the surface
+# (cmake/fvss_room.cmake). From the bottom up: helpers (and MPI, for the distributed build), planning, vector features, the surface
 # contract and GDAL ingest; meshing (no GDAL, OSG or assimp); visual content; the build, its check, exports;
 # the fvss-db tool on top.
 add_subdirectory(common)
+add_subdirectory(distributed)
 add_subdirectory(plan)
 add_subdirectory(features)
 add_subdirectory(ingest)

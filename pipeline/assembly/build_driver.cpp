@@ -5,6 +5,7 @@
 #include <chrono>
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <system_error>
 #include <vector>
 
@@ -15,7 +16,9 @@
 #include "formats/tile_check.h"
 #include "formats/tile_codec.h"
 #include "formats/tile_key.h"
+#include "pipeline/assembly/build_log.h"
 #include "pipeline/assembly/build_output.h"
+#include "pipeline/assembly/input_digests.h"
 #include "pipeline/assembly/sample_cache.h"
 #include "pipeline/assembly/tile_builder.h"
 #include "pipeline/common/progress.h"
@@ -143,6 +146,112 @@ formats::Manifest make_manifest(const QuadtreePlan& plan, const std::vector<Leve
 }
 
 
+// Each job's outcome comes from the rank that ran it. The others hold -0.0 in its place, which
+// adds nothing (x + -0.0 is x exactly), so the sum over the ranks is every outcome, bit for bit.
+void unite_outcomes(Cluster& cluster, std::vector<TileOutcome>& outcomes, const std::vector<std::uint8_t>& ran_here) {
+  if (cluster.ranks() == 1) return;
+  constexpr std::size_t kFields = 12;
+  std::vector<double> packed(outcomes.size() * kFields, -0.0);
+  for (std::size_t k = 0; k < outcomes.size(); ++k) {
+    if (!ran_here[k]) continue;
+    const TileOutcome& o = outcomes[k];
+    const double fields[kFields] = {static_cast<double>(o.triangles), static_cast<double>(o.bytes), o.measured_error_m,
+                                    o.kept ? 1.0 : 0.0, static_cast<double>(o.rounds),
+                                    static_cast<double>(o.samples_measured), o.cpu_seconds, o.source_error_m,
+                                    o.border_error_m, static_cast<double>(o.source_samples),
+                                    static_cast<double>(o.border_samples), static_cast<double>(o.feature_segments)};
+    std::copy(fields, fields + kFields, packed.begin() + static_cast<std::ptrdiff_t>(k * kFields));
+  }
+  cluster.sum(packed);
+  const auto count = [](double v) { return static_cast<std::uint64_t>(v); };  // integers below 2^53: exact
+  for (std::size_t k = 0; k < outcomes.size(); ++k) {
+    const double* f = packed.data() + k * kFields;
+    TileOutcome& o = outcomes[k];
+    o.triangles = count(f[0]), o.bytes = count(f[1]), o.measured_error_m = f[2], o.kept = f[3] > 0;
+    o.rounds = static_cast<int>(f[4]), o.samples_measured = count(f[5]), o.cpu_seconds = f[6];
+    o.source_error_m = f[7], o.border_error_m = f[8], o.source_samples = count(f[9]), o.border_samples = count(f[10]);
+    o.feature_segments = count(f[11]);
+  }
+}
+
+// A step only rank 0 takes (the output directory): its result, told to every rank.
+Status root_step(Cluster& cluster, Status on_root) {
+  const std::string why = cluster.broadcast(on_root ? std::string() : on_root.error());
+  if (why.empty()) return Ok{};
+  return Error{why};
+}
+
+// What an update starts from: the database as it was.
+struct OldDatabase {
+  formats::Manifest manifest;
+  std::optional<InputDigests> digests;  // none: built before updates were tracked
+};
+
+Result<OldDatabase> read_old_database(const fs::path& root) {
+  auto text = formats::read_text_file(root / kManifestFile, formats::kMaxManifestBytes);
+  if (!text) return text.take_error();
+  auto manifest = formats::parse_manifest_json(*text);
+  if (!manifest) return Error{(root / kManifestFile).string() + ": " + manifest.error()};
+  OldDatabase old{std::move(*manifest), std::nullopt};
+  auto bytes = formats::read_file(root / kInputDigestsFile, formats::kMaxDatabaseFileBytes);
+  if (bytes) {
+    auto digests = decode_input_digests(*bytes);
+    if (!digests) return Error{(root / kInputDigestsFile).string() + ": " + digests.error()};
+    old.digests = std::move(*digests);
+  }
+  return old;
+}
+
+// The options as recorded, without the list of inputs (which an update may change).
+std::string options_but_inputs(const std::string& recorded) {
+  const std::size_t cut = recorded.find(" max_error=");
+  return cut == std::string::npos ? recorded : recorded.substr(cut);
+}
+
+// Why an update cannot keep any tile (the plan, a level's height step, the options or the
+// features changed), or empty when it can keep those whose inputs are unchanged.
+std::string plan_change(const OldDatabase& old, const formats::Manifest& now, const InputDigests& after) {
+  const formats::Manifest& was = old.manifest;
+  if (!old.digests) return "the database has no input digests (built before updates were tracked)";
+  if (was.frame.proj_definition != now.frame.proj_definition) return "the frame changed";
+  if (was.root_origin_x_m != now.root_origin_x_m || was.root_origin_y_m != now.root_origin_y_m ||
+      was.root_size_m != now.root_size_m || was.posts_per_side != now.posts_per_side ||
+      was.vertex_units_per_post != now.vertex_units_per_post || was.levels.size() != now.levels.size())
+    return "the quadtree changed (the data's extent or spacing)";
+  if (was.data_min_x_m != now.data_min_x_m || was.data_min_y_m != now.data_min_y_m ||
+      was.data_max_x_m != now.data_max_x_m || was.data_max_y_m != now.data_max_y_m)
+    return "the data's extent changed";
+  for (std::size_t l = 0; l < now.levels.size(); ++l)
+    if (was.levels[l].error_budget_m != now.levels[l].error_budget_m ||
+        was.levels[l].post_spacing_m != now.levels[l].post_spacing_m)
+      return "the error budgets changed";
+  if (old.digests->levels != after.levels) return "the heights' range changed a level's height step or skirt";
+  if (old.digests->columns != after.columns || old.digests->rows != after.rows) return "the finest tile grid changed";
+  if (was.synthetic_detail != now.synthetic_detail) return "synthetic detail was turned on or off";
+  if (options_but_inputs(was.build_options) != options_but_inputs(now.build_options)) return "the build options changed";
+  const bool had = was.features.has_value(), has = now.features.has_value();
+  if (had != has || (had && (was.features->sha256 != now.features->sha256 || was.features->band_m != now.features->band_m ||
+                             was.features->fit_to_terrain != now.features->fit_to_terrain)))
+    return "the features changed";
+  return "";
+}
+
+// The tile files under DB/tiles that are not among `jobs` (the new plan has no such tile).
+std::vector<std::string> orphan_tiles(const fs::path& root, const std::vector<Job>& jobs) {
+  std::set<std::string> wanted;
+  for (const Job& job : jobs) wanted.insert(formats::tile_path(job.key));
+  std::vector<std::string> orphans;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(root / "tiles", ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    if (!it->is_regular_file()) continue;
+    const std::string path = fs::relative(it->path(), root).generic_string();
+    if (!wanted.count(path)) orphans.push_back(path);
+  }
+  std::sort(orphans.begin(), orphans.end());
+  return orphans;
+}
+
 // The features laid into the resampled grid, and their outlines on the lattice.
 struct FeatureStage {
   std::optional<FeatureField> field;
@@ -169,6 +278,12 @@ Status prepare_features(const FeatureSet& set, const BuildOptions& options, cons
 }  // namespace
 
 Result<BuildReport> build_database(const ElevationSurface& surface, const BuildOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::unique_ptr<Cluster> own_cluster;
+  Cluster& cluster = options.cluster ? *options.cluster : *(own_cluster = single_process_cluster());
+  const bool root_rank = cluster.is_root();
+  const bool progress = options.progress && root_rank;
+  const ProcessIo io_start = process_io();
   auto plan = make_plan(surface.info(), options.plan);
   if (!plan) return plan.take_error();
   // Source samples between the posts are met where they are (tile_truth.h) on a fine lattice;
@@ -192,13 +307,27 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
                                                          std::to_string(options.feature_band_m) +
                                                          (options.feature_heights_fit ? " fit" : " surveyed")
                                                    : "");
-  if (Status s = prepare_output(options.output_dir, fingerprint, options.resume); !s) return s.take_error();
+  std::optional<OutputLock> lock;  // rank 0's, until the manifest is written
+  Status prepared = Ok{};
+  if (root_rank) {
+    const OutputMode mode = options.update ? OutputMode::kUpdate : options.resume ? OutputMode::kResume : OutputMode::kFresh;
+    auto taken = prepare_output(options.output_dir, fingerprint, mode);
+    if (taken) lock.emplace(std::move(*taken));
+    else prepared = taken.take_error();
+  }
+  std::optional<OldDatabase> old;  // an update's starting point, on rank 0
+  if (root_rank && prepared && options.update) {
+    auto read = read_old_database(root);
+    if (read) old = std::move(*read);
+    else prepared = read.take_error();
+  }
+  if (Status s = root_step(cluster, std::move(prepared)); !s) return s.take_error();
 
   WorkerPool pool(options.threads);
   const auto resample_start = std::chrono::steady_clock::now();
-  Progress resampling("resampling sources:", "rows", plan->grid_rows, options.progress);
-  auto cache = SampleCache::create(surface, *plan, (root / kBuildStateDir / "samples.f32").string(), pool,
-                                   [&](std::int64_t rows) { resampling.update(rows); });
+  Progress resampling("resampling sources:", "strips", SampleCache::strip_count(*plan), progress);
+  auto cache = SampleCache::create(surface, *plan, (root / kBuildStateDir / "samples.f32").string(), cluster, pool,
+                                   [&](std::int64_t strips) { resampling.update(strips); });
   if (!cache) return cache.take_error();
   resampling.finish();
   if (cache->coverage()->finest_count() == 0)
@@ -206,8 +335,8 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   plan->coverage = cache->coverage();
   FeatureStage features;
   HeightRange heights = cache->height_range();
-  if (options.features) {
-    if (Status s = prepare_features(*options.features, options, *plan, *cache, features); !s)
+  if (options.features) {  // on every rank: the same inputs give the same outlines
+    if (Status s = cluster.agree(prepare_features(*options.features, options, *plan, *cache, features)); !s)
       return s.take_error();
     const FeatureChange& change = features.field->change();
     if (change.posts > 0) heights = {std::min(heights.min_m, change.min_height_m), std::max(heights.max_m, change.max_height_m)};
@@ -234,9 +363,9 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   std::unique_ptr<truth::SourceCache> sources;
   if (source_truth) {
     auto points = truth::SourcePoints::open(options.sources, plan->surface.frame);
-    if (!points) return points.take_error();
-    Progress placing("placing source samples in the frame:", "tile rows", plan->finest_tile_rows(), options.progress);
-    auto made = truth::SourceCache::create(**points, *plan, (root / kBuildStateDir / "points").string(), pool,
+    if (Status s = cluster.agree(points ? Status(Ok{}) : Status(Error{points.error()})); !s) return s.take_error();
+    Progress placing("placing source samples in the frame:", "tile rows", plan->finest_tile_rows(), progress);
+    auto made = truth::SourceCache::create(**points, *plan, (root / kBuildStateDir / "points").string(), cluster, pool,
                                            [&](std::int64_t rows) { placing.update(rows); });
     if (!made) return made.take_error();
     placing.finish();
@@ -245,7 +374,29 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   const double resample_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - resample_start).count();
 
   const std::vector<Job> jobs = plan_jobs(*plan, levels);
-  if (Status s = make_tile_directories(root, jobs); !s) return s.take_error();
+  InputDigests digests{plan->finest_tile_columns(), plan->finest_tile_rows(), {}, cache->tile_digests()};
+  for (const LevelParams& p : levels) digests.levels.push_back({p.height_step_m, p.skirt_depth_m});
+  if (Status s = root_step(cluster, root_rank ? make_tile_directories(root, jobs) : Status(Ok{})); !s)
+    return s.take_error();
+  std::uint64_t changed_finest = 0;
+  std::string rebuilt_all_because;
+  if (options.update) {  // rank 0 marks what is stale, then the tiles run as a resume
+    Status marked = Ok{};
+    if (root_rank) {
+      std::vector<TileOutcome> none(jobs.size());
+      rebuilt_all_because = plan_change(*old, make_manifest(*plan, levels, jobs, none, heights, options), digests);
+      std::vector<formats::TileKey> keys;
+      for (const Job& job : jobs) keys.push_back(job.key);
+      std::vector<std::uint8_t> rebuild(jobs.size(), 1);
+      if (rebuilt_all_because.empty()) rebuild = tiles_to_rebuild(*plan, *old->digests, digests, keys, changed_finest);
+      std::vector<std::string> stale = orphan_tiles(root, jobs);
+      for (std::size_t k = 0; k < jobs.size(); ++k)
+        if (rebuild[k]) stale.push_back(formats::tile_path(jobs[k].key));
+      marked = write_stale_list(options.output_dir, stale);
+    }
+    if (Status s = root_step(cluster, std::move(marked)); !s) return s.take_error();
+  }
+  const bool keep_finished = options.resume || options.update;
   // The shared models (the aircraft's level-of-detail chain is a second of work) are one more
   // item of the tile pool, the first handed out, so they overlap the tiles.
   // The runway decals (a model each) follow, one item each: a hundred runways' textures are
@@ -255,15 +406,16 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   const std::int64_t first_tile = first_decal + static_cast<std::int64_t>(decals.size());
 
   std::vector<TileOutcome> outcomes(jobs.size());
-  std::atomic<std::int64_t> done{0};
-  Progress tiles("tiles", "tiles", static_cast<std::int64_t>(jobs.size()), options.progress);
-  Status status = pool.run(first_tile + static_cast<std::int64_t>(jobs.size()), [&](std::int64_t item) -> Status {
+  std::vector<std::uint8_t> ran_here(jobs.size(), 0);
+  Progress tiles("tiles", "tiles", static_cast<std::int64_t>(jobs.size()), progress);
+  const std::int64_t items = first_tile + static_cast<std::int64_t>(jobs.size());
+  Status status = cluster.run(pool, items, [&](std::int64_t item) -> Status {
     if (item < first_decal) return write_shared_models(options.output_dir, visuals);
     if (item < first_tile) return write_runway_decal(options.output_dir, decals[static_cast<std::size_t>(item - first_decal)]);
     const std::int64_t k = item - first_tile;
     const Job& job = jobs[static_cast<std::size_t>(k)];
     const fs::path file = root / formats::tile_path(job.key);
-    std::optional<TileOutcome> kept = options.resume ? existing_tile(file, job) : std::nullopt;
+    std::optional<TileOutcome> kept = keep_finished ? existing_tile(file, job) : std::nullopt;
     if (kept) {
       outcomes[static_cast<std::size_t>(k)] = *kept;
     } else {
@@ -273,11 +425,18 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
       outcomes[static_cast<std::size_t>(k)] = *made;
       outcomes[static_cast<std::size_t>(k)].cpu_seconds = thread_cpu_seconds() - start;
     }
-    tiles.update(++done);
+    ran_here[static_cast<std::size_t>(k)] = 1;
     return Ok{};
-  });
+  }, [&](std::int64_t done) { tiles.update(std::max<std::int64_t>(done - first_tile, 0)); });
   if (!status) return status.take_error();
   tiles.finish();
+  RankLog rank_log;
+  rank_log.rank = cluster.rank();
+  rank_log.threads = pool.thread_count();
+  rank_log.figures = cluster.figures();
+  for (std::size_t k = 0; k < jobs.size(); ++k)
+    if (ran_here[k]) (outcomes[k].kept ? rank_log.tiles_kept : rank_log.tiles_built) += 1;
+  unite_outcomes(cluster, outcomes, ran_here);
 
   BuildReport report;
   report.manifest = make_manifest(*plan, levels, jobs, outcomes, heights, options);
@@ -315,11 +474,23 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
     report.level_cpu_seconds[level] += outcomes[k].cpu_seconds;
   }
   report.source_samples = (plan->last_data_column + 1) * (plan->last_data_row + 1);
-  std::error_code ec;
-  fs::remove(root / kBuildStateDir / "samples.f32", ec);
-  if (Status w = formats::write_file_atomically(root / kManifestFile, formats::write_manifest_json(report.manifest)); !w)
-    return w.take_error();
-  fs::remove_all(root / kBuildStateDir, ec);
+  report.update_changed_finest = std::stoull(cluster.broadcast(std::to_string(changed_finest)));  // rank 0's
+  report.update_rebuilt_all_because = cluster.broadcast(rebuilt_all_because);
+  rank_log.io = process_io() - io_start;
+  rank_log.peak_rss_bytes = peak_rss_bytes();
+  rank_log.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const std::vector<std::string> rank_logs = cluster.gather(rank_log.json());
+  Status finished = Ok{};
+  if (root_rank) {  // the log first, the manifest last: a database is whole once it has one
+    std::error_code ec;
+    fs::remove(root / kBuildStateDir / "samples.f32", ec);
+    finished = formats::write_file_atomically(root / kInputDigestsFile, encode_input_digests(digests));
+    if (finished) finished = formats::write_file_atomically(root / kBuildLogFile, build_log_json(rank_logs, report));
+    if (finished)
+      finished = formats::write_file_atomically(root / kManifestFile, formats::write_manifest_json(report.manifest));
+    if (finished) fs::remove_all(root / kBuildStateDir, ec);
+  }
+  if (Status s = root_step(cluster, std::move(finished)); !s) return s.take_error();
   return report;
 }
 

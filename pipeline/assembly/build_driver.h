@@ -5,7 +5,14 @@
 // DB/.fvss-build/state.json says which plan that was).
 //
 // Deterministic: a tile depends only on the plan and the samples, the manifest only on the
-// tiles, in plan order; no clock, thread id or path of the scratch files reaches any output.
+// tiles, in plan order; no clock, thread id, rank or path of the scratch files reaches any
+// output.
+//
+// Distributed (pipeline/common/cluster.h): every rank runs this same call. The resampling
+// strips, the source samples' rows and the tiles are handed out over all ranks' workers; rank 0
+// alone prepares and locks the directory, prints progress and writes the manifest, after every
+// rank's outcomes are united; DB/build-log.json beside it has each rank's figures (the run's
+// log, not part of the database: it differs from run to run).
 // Memory: each worker holds one tile's working set (tile_inputs.h, error_measure.h), not a
 // window of the input, so peak memory does not grow with the input's size.
 #pragma once
@@ -15,6 +22,7 @@
 
 #include "formats/manifest.h"
 #include "formats/result.h"
+#include "pipeline/common/cluster.h"
 #include "pipeline/features/feature_set.h"
 #include "pipeline/plan/quadtree_plan.h"
 #include "pipeline/surface/elevation_surface.h"
@@ -28,10 +36,14 @@ struct BuildOptions {
   PlanOptions plan;
   int threads = 0;     // <= 0: one per core
   bool resume = false;
+  // output_dir is a complete database to bring up to date with these inputs: only the tiles
+  // whose inputs changed (input_digests.h) and their ancestors are rebuilt.
+  bool update = false;
   bool progress = true;
   std::string name;           // of the database; default: the output directory's name
   std::string command_line;   // recorded in the manifest's build_options
   std::string created_by;     // "fvss-db 0.1.0"
+  Cluster* cluster = nullptr;  // the ranks building together; null: this process alone
   // Textures and culture (issue 7): with either, the shared models are written to DB/models/
   // before the tiles.
   TileVisuals visuals;
@@ -65,11 +77,16 @@ struct BuildReport {
   std::uint64_t finest_source_samples = 0;  // measured by the finest tiles (inside and at borders)
   std::vector<double> source_error_m, border_error_m;
   std::vector<std::uint64_t> border_samples;
+  // An update: the finest tiles whose inputs changed, and why every tile was rebuilt instead
+  // (empty when only those and their ancestors were).
+  std::uint64_t update_changed_finest = 0;
+  std::string update_rebuilt_all_because;
 };
 
 Result<BuildReport> build_database(const ElevationSurface& surface, const BuildOptions& options);
 
 inline constexpr const char* kManifestFile = "manifest.json";
+inline constexpr const char* kBuildLogFile = "build-log.json";
 inline constexpr const char* kBuildStateDir = ".fvss-build";
 
 }  // namespace fvss::pipeline

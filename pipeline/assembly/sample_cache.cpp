@@ -1,4 +1,5 @@
 #include "pipeline/assembly/sample_cache.h"
+#include "pipeline/assembly/input_digests.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -7,7 +8,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <mutex>
+#include <span>
 
 namespace fvss::pipeline {
 namespace {
@@ -58,33 +61,60 @@ std::vector<std::uint8_t> covered_tiles(const std::vector<std::uint8_t>& covered
   return tiles;
 }
 
+// The finest tiles this rank's strips cover, united over the ranks.
 std::shared_ptr<const TileCoverage> merge_strips(const QuadtreePlan& plan, std::int64_t strip_rows,
-                                                 const std::vector<std::vector<std::uint8_t>>& strip_tiles) {
-  auto coverage = std::make_shared<TileCoverage>(plan.finest_level, plan.finest_tile_columns(), plan.finest_tile_rows());
+                                                 const std::vector<std::vector<std::uint8_t>>& strip_tiles,
+                                                 Cluster& cluster) {
+  const std::uint32_t columns = plan.finest_tile_columns(), rows = plan.finest_tile_rows();
+  std::vector<std::uint8_t> cells(static_cast<std::size_t>(columns) * rows, 0);
   for (std::size_t strip = 0; strip < strip_tiles.size(); ++strip) {
     const auto y = static_cast<std::uint32_t>(static_cast<std::int64_t>(strip) * strip_rows / kTileIntervals);
     for (std::uint32_t x = 0; x < strip_tiles[strip].size(); ++x)
-      if (strip_tiles[strip][x] && y < plan.finest_tile_rows()) coverage->cover(x, y);
+      if (strip_tiles[strip][x] && y < rows) cells[static_cast<std::size_t>(y) * columns + x] = 1;
   }
+  cluster.bitwise_or(cells);
+  auto coverage = std::make_shared<TileCoverage>(plan.finest_level, columns, rows);
+  for (std::uint32_t y = 0; y < rows; ++y)
+    for (std::uint32_t x = 0; x < columns; ++x)
+      if (cells[static_cast<std::size_t>(y) * columns + x]) coverage->cover(x, y);
   return coverage;
+}
+
+std::string os_error(const char* what, const std::string& path) {
+  return std::string("cannot ") + what + " " + path + ": " + std::strerror(errno);
 }
 
 }  // namespace
 
+std::int64_t SampleCache::strip_count(const QuadtreePlan& plan) { return (plan.grid_rows + kStripRows - 1) / kStripRows; }
+
 Result<SampleCache> SampleCache::create(const ElevationSurface& surface, const QuadtreePlan& plan,
-                                        const std::string& path, WorkerPool& pool,
-                                        const std::function<void(std::int64_t)>& on_rows) {
-  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return Error{"cannot create " + path + ": " + std::strerror(errno)};
-  SampleCache cache(fd, plan.grid_columns, plan.grid_rows);
-  const std::int64_t strips = (plan.grid_rows + kStripRows - 1) / kStripRows;
-  std::vector<HeightRange> ranges(static_cast<std::size_t>(strips));
+                                        const std::string& path, Cluster& cluster, WorkerPool& pool,
+                                        const std::function<void(std::int64_t)>& on_strips) {
+  const std::int64_t bytes = plan.grid_columns * plan.grid_rows * static_cast<std::int64_t>(sizeof(float));
+  Status created = Ok{};
+  if (cluster.is_root()) {
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) created = Error{os_error("create", path)};
+    else if (::ftruncate(fd, bytes) != 0) created = Error{os_error("size", path)};
+    if (fd >= 0 && ::close(fd) != 0 && created) created = Error{os_error("close", path)};
+  }
+  if (Status s = cluster.agree(std::move(created)); !s) return s.take_error();
+  const int out = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (Status s = cluster.agree(out < 0 ? Status(Error{os_error("open", path)}) : Status(Ok{})); !s) {
+    if (out >= 0) ::close(out);
+    return s.take_error();
+  }
+  const std::int64_t strips = strip_count(plan);
+  std::vector<HeightRange> ranges(static_cast<std::size_t>(strips),
+                                  {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()});
   // A strip lies within one row of finest tiles (kTileIntervals is a multiple of kStripRows).
   static_assert(kTileIntervals % kStripRows == 0);
   std::vector<std::vector<std::uint8_t>> strip_tiles(static_cast<std::size_t>(strips));
-  std::mutex progress_mutex;
-  std::int64_t rows_done = 0;
-  Status status = pool.run(strips, [&](std::int64_t strip) -> Status {
+  const std::uint32_t tile_columns = plan.finest_tile_columns(), tile_rows = plan.finest_tile_rows();
+  std::vector<std::uint64_t> digests(static_cast<std::size_t>(tile_columns) * tile_rows, 0);
+  std::mutex digests_mutex;
+  Status status = cluster.run(pool, strips, [&](std::int64_t strip) -> Status {
     const std::int64_t row0 = strip * kStripRows;
     const int rows = static_cast<int>(std::min(kStripRows, plan.grid_rows - row0));
     GridWindow window{plan.origin_x_m, plan.origin_y_m + static_cast<double>(row0) * plan.spacing_m,
@@ -104,27 +134,36 @@ Result<SampleCache> SampleCache::create(const ElevationSurface& surface, const Q
       range.max_m = std::max<double>(range.max_m, h);
     }
     ranges[static_cast<std::size_t>(strip)] = range;
-    Status w = write_all(fd, grid->heights_m.data(), grid->heights_m.size() * sizeof(float),
-                         row0 * plan.grid_columns * static_cast<std::int64_t>(sizeof(float)));
-    if (!w) return w;
-    std::lock_guard lock(progress_mutex);
-    rows_done += rows;
-    if (on_rows) on_rows(rows_done);
-    return Ok{};
-  });
+    {
+      std::lock_guard lock(digests_mutex);
+      add_strip_digests(grid->heights_m, row0, rows, plan.grid_columns, strip, tile_columns, tile_rows, digests);
+    }
+    return write_all(out, grid->heights_m.data(), grid->heights_m.size() * sizeof(float),
+                     row0 * plan.grid_columns * static_cast<std::int64_t>(sizeof(float)));
+  }, on_strips);
+  const bool closed = ::close(out) == 0;
   if (!status) return status.take_error();
-  cache.coverage_ = merge_strips(plan, kStripRows, strip_tiles);
-  cache.range_ = ranges.front();
-  for (const HeightRange& r : ranges) {
-    cache.range_.min_m = std::min(cache.range_.min_m, r.min_m);
-    cache.range_.max_m = std::max(cache.range_.max_m, r.max_m);
+  if (Status s = cluster.agree(closed ? Status(Ok{}) : Status(Error{os_error("write", path)})); !s) return s.take_error();
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (Status s = cluster.agree(fd < 0 ? Status(Error{os_error("open", path)}) : Status(Ok{})); !s) {
+    if (fd >= 0) ::close(fd);
+    return s.take_error();
   }
+  SampleCache cache(fd, plan.grid_columns, plan.grid_rows);
+  cache.coverage_ = merge_strips(plan, kStripRows, strip_tiles, cluster);
+  cluster.sum(std::span<std::uint64_t>(digests));  // each strip added on one rank: the same sum anywhere
+  cache.digests_ = std::move(digests);
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (const HeightRange& r : ranges) low = std::min(low, r.min_m), high = std::max(high, r.max_m);
+  cluster.min(std::span<double>(&low, 1));
+  cluster.max(std::span<double>(&high, 1));
+  cache.range_ = {low, high};
   return cache;
 }
 
 SampleCache::SampleCache(SampleCache&& other) noexcept
     : fd_(other.fd_), columns_(other.columns_), rows_(other.rows_), range_(other.range_),
-      coverage_(std::move(other.coverage_)) {
+      coverage_(std::move(other.coverage_)), digests_(std::move(other.digests_)) {
   other.fd_ = -1;
 }
 

@@ -23,6 +23,20 @@ WorkerPool::WorkerPool(int threads)
 
 Status WorkerPool::run(std::int64_t count, const std::function<Status(std::int64_t)>& item) {
   std::atomic<std::int64_t> next{0};
+  return run_on(static_cast<int>(std::min<std::int64_t>(threads_, std::max<std::int64_t>(count, 1))),
+                [&]() -> std::int64_t {
+                  const std::int64_t i = next.fetch_add(1);
+                  return i < count ? i : -1;
+                },
+                item);
+}
+
+Status WorkerPool::run_pulled(const std::function<std::int64_t()>& next, const std::function<Status(std::int64_t)>& item) {
+  return run_on(threads_, next, item);
+}
+
+Status WorkerPool::run_on(int threads, const std::function<std::int64_t()>& next,
+                          const std::function<Status(std::int64_t)>& item) {
   std::atomic<bool> failed{false};
   std::mutex mutex;
   std::int64_t first_failed = std::numeric_limits<std::int64_t>::max();
@@ -30,8 +44,8 @@ Status WorkerPool::run(std::int64_t count, const std::function<Status(std::int64
   auto work = [&] {
     for (;;) {
       if (failed.load()) return;
-      const std::int64_t i = next.fetch_add(1);
-      if (i >= count) return;
+      const std::int64_t i = next();
+      if (i < 0) return;
       Status status = item(i);
       if (status) continue;
       std::lock_guard lock(mutex);
@@ -42,7 +56,6 @@ Status WorkerPool::run(std::int64_t count, const std::function<Status(std::int64
       }
     }
   };
-  const int threads = static_cast<int>(std::min<std::int64_t>(threads_, std::max<std::int64_t>(count, 1)));
   std::vector<std::thread> workers;
   for (int t = 1; t < threads; ++t) workers.emplace_back(work);
   work();

@@ -20,8 +20,12 @@ class WorkerPool {
   // Runs item(i) for i in [0, count). Stops handing out items after the first failure and
   // returns the failure of the lowest-numbered item that ran and failed, or Ok.
   Status run(std::int64_t count, const std::function<Status(std::int64_t)>& item);
+  // The same for items handed out by `next` (called from every worker, thread-safe), until it
+  // returns a negative number: how a distributed build feeds each rank's pool (cluster.h).
+  Status run_pulled(const std::function<std::int64_t()>& next, const std::function<Status(std::int64_t)>& item);
 
  private:
+  Status run_on(int threads, const std::function<std::int64_t()>& next, const std::function<Status(std::int64_t)>& item);
   int threads_;
 };
 

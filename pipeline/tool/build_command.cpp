@@ -10,6 +10,7 @@
 
 #include "pipeline/assembly/build_driver.h"
 #include "pipeline/culture/tile_culturist.h"
+#include "pipeline/distributed/mpi_cluster.h"
 #include "pipeline/ingest/feature_reader.h"
 #include "pipeline/ingest/open_surface.h"
 #include "pipeline/ingest/sha256.h"
@@ -29,6 +30,7 @@ struct BuildCli {
   double spacing_m = 0;
   int threads = 0;
   bool resume = false;
+  std::string update;  // a complete database to bring up to date
   bool quiet = false;
   // Visual content: textures and culture.
   bool no_texture = false;
@@ -62,6 +64,19 @@ std::string describe(const BuildCli& c) {
 int fail(const std::string& message) {
   std::fprintf(stderr, "fvss-db: error: %s\n", message.c_str());
   return 1;
+}
+
+// Every rank reaches the same errors (they agree on them): rank 0 says it, once.
+int fail_on(const Cluster& cluster, const std::string& message) {
+  if (cluster.is_root()) fail(message);
+  return 1;
+}
+
+// A step every rank takes for itself (opening the sources, reading the features): the ranks
+// agree on its outcome before the next, so a file one node cannot read stops them all.
+template <class T>
+Status agreed(Cluster& cluster, const Result<T>& result) {
+  return cluster.agree(result ? Status(Ok{}) : Status(Error{result.error()}));
 }
 
 // The texture and culture steps for this surface, as the options ask.
@@ -127,16 +142,24 @@ void print_sample_bound(const SurfaceInfo& info, const BuildReport& report) {
 
 int run_build(const BuildCli& cli) {
   const auto start = std::chrono::steady_clock::now();
+  auto joined = join_build_cluster();  // the MPI job, when mpirun or srun started this process
+  if (!joined) return fail(joined.error());
+  Cluster& cluster = **joined;
   auto surface_opts = surface_options(cli.surface);
-  if (!surface_opts) return fail(surface_opts.error());
+  if (!surface_opts) return fail_on(cluster, surface_opts.error());
   auto surface = open_surface(*surface_opts);
-  if (!surface) return fail(surface.error());
+  if (Status s = agreed(cluster, surface); !s) return fail_on(cluster, s.error());
   auto visuals = make_visuals(cli, (*surface)->info());
-  if (!visuals) return fail(visuals.error());
+  if (Status s = agreed(cluster, visuals); !s) return fail_on(cluster, s.error());
   BuildOptions options;
   options.visuals = {visuals->texturer.get(), visuals->culturist.get(),
                      std::span<const std::uint8_t>(kDefaultAircraftFvm, kDefaultAircraftFvmBytes), nullptr};
-  options.output_dir = cli.output;
+  if (cli.output.empty() == cli.update.empty())
+    return fail_on(cluster, "give either -o DB (a new database, or --resume) or --update DB (an existing one)");
+  if (!cli.update.empty() && cli.resume)
+    return fail_on(cluster, "--update and --resume: an update cut short is finished by --resume -o DB with the new inputs");
+  options.output_dir = cli.update.empty() ? cli.output : cli.update;
+  options.update = !cli.update.empty();
   if (cli.max_error_m > 0) options.plan.max_error_m = cli.max_error_m;
   if (cli.spacing_m > 0) options.plan.spacing_m = cli.spacing_m;
   // With detail the posts default to the spacing the detail was made for, unless a source is
@@ -146,6 +169,7 @@ int run_build(const BuildCli& cli) {
     options.plan.spacing_m = surface_opts->detail.spacing_m;
   options.sources = {surface_opts->inputs, surface_opts->source_crs};
   options.threads = cli.threads;
+  options.cluster = &cluster;
   options.resume = cli.resume;
   options.progress = !cli.quiet;
   options.name = cli.name;
@@ -155,9 +179,9 @@ int run_build(const BuildCli& cli) {
   if (!cli.features.empty()) {
     auto read = read_features(cli.features, cli.features_crs.empty() ? std::nullopt : std::optional(cli.features_crs),
                               info.frame);
-    if (!read) return fail(read.error());
+    if (Status s = agreed(cluster, read); !s) return fail_on(cluster, s.error());
     auto digest = file_sha256(cli.features);
-    if (!digest) return fail(digest.error());
+    if (Status s = agreed(cluster, digest); !s) return fail_on(cluster, s.error());
     features = std::move(*read);
     options.features = &*features;
     options.features_record.path = cli.features;
@@ -169,7 +193,8 @@ int run_build(const BuildCli& cli) {
                             " feature_band=" + std::to_string(cli.feature_band_m) + " feature_heights=" + cli.feature_heights;
   }
   auto report = build_database(**surface, options);
-  if (!report) return fail(report.error());
+  if (!report) return fail_on(cluster, report.error());
+  if (!cluster.is_root()) return 0;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::uint64_t triangles = 0, bytes = 0;
   for (const auto& l : report->manifest.levels) {
@@ -177,13 +202,23 @@ int run_build(const BuildCli& cli) {
     bytes += l.bytes;
   }
   std::printf("%s: %llu tiles in %zu levels (%lld built, %lld kept), %llu triangles, %.1f MiB, finest budget %.3g m; "
-              "%.1f s, %.2f M source samples/s\n",
-              cli.output.c_str(), static_cast<unsigned long long>(report->manifest.tile_count),
+              "%.1f s, %.2f M source samples/s%s\n",
+              options.output_dir.c_str(), static_cast<unsigned long long>(report->manifest.tile_count),
               report->manifest.levels.size(), static_cast<long long>(report->tiles_built),
               static_cast<long long>(report->tiles_kept), static_cast<unsigned long long>(triangles),
               static_cast<double>(bytes) / (1 << 20), report->manifest.levels.back().error_budget_m, seconds,
-              static_cast<double>(report->source_samples) / seconds / 1e6);
+              static_cast<double>(report->source_samples) / seconds / 1e6,
+              cluster.ranks() > 1 ? (" on " + std::to_string(cluster.ranks()) + " ranks").c_str() : "");
   print_sample_bound(info, *report);
+  if (options.update) {
+    if (report->update_rebuilt_all_because.empty())
+      std::printf("update: the inputs of %llu finest tiles changed: %lld of %llu tiles rebuilt, the others kept\n",
+                  static_cast<unsigned long long>(report->update_changed_finest), static_cast<long long>(report->tiles_built),
+                  static_cast<unsigned long long>(report->manifest.tile_count));
+    else
+      std::printf("update: every tile rebuilt (%lld): %s\n", static_cast<long long>(report->tiles_built),
+                  report->update_rebuilt_all_because.c_str());
+  }
   if (const auto& f = report->manifest.features)
     std::printf("features: %llu from %s, %.0f m^2, %llu outline segments made edges, %llu posts changed (max cut %.2f m, "
                 "max fill %.2f m, band %.0f m); heights %s%s\n",
@@ -200,7 +235,10 @@ void add_build_command(CLI::App& app, int& exit_code) {
   auto cli = std::make_shared<BuildCli>();
   CLI::App* cmd = app.add_subcommand("build", "Build a tiled, error-bounded terrain database from elevation files");
   add_surface_options(*cmd, cli->surface);
-  cmd->add_option("-o,--output", cli->output, "Database directory to create")->required();
+  cmd->add_option("-o,--output", cli->output, "Database directory to create");
+  cmd->add_option("--update", cli->update,
+                  "Bring this complete database up to date with the inputs given: rebuild only the tiles whose inputs "
+                  "changed and their ancestors");
   cmd->add_option("--max-error", cli->max_error_m,
                   "Finest level's error budget in metres, doubling per coarser level (default: spacing / 30)")
       ->check(CLI::PositiveNumber);

@@ -115,19 +115,38 @@ void SourceCache::summarise(std::span<const SourcePoint> points) {
   }
 }
 
+void SourceCache::unite_blocks(Cluster& cluster) {
+  if (cluster.ranks() == 1) return;
+  constexpr std::size_t kFields = 5;
+  // -0.0 where this rank summarised nothing: x + -0.0 is x exactly for every x (+0.0 would turn
+  // a -0.0 slope into +0.0), so each block arrives bit for bit from the rank that made it.
+  std::vector<double> packed(blocks_.size() * kFields, -0.0);
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    const SampleBlock& k = blocks_[b];
+    if (k.samples == 0) continue;
+    const double fields[kFields] = {static_cast<double>(k.samples), k.z_m, k.dz_dx, k.dz_dy, k.residual_m};
+    std::copy(fields, fields + kFields, packed.begin() + static_cast<std::ptrdiff_t>(b * kFields));
+  }
+  cluster.sum(packed);
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    const double* f = packed.data() + b * kFields;
+    blocks_[b] = f[0] > 0 ? SampleBlock{static_cast<std::uint32_t>(f[0]), f[1], f[2], f[3], f[4]} : SampleBlock{};
+  }
+}
+
 std::string SourceCache::row_file(std::int64_t row) const { return dir_ + "/row-" + std::to_string(row) + ".pts"; }
 
 Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& points, const QuadtreePlan& plan,
-                                                         const std::string& dir, WorkerPool& pool,
+                                                         const std::string& dir, Cluster& cluster, WorkerPool& pool,
                                                          const std::function<void(std::int64_t)>& rows_done) {
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) return Error{"cannot create " + dir + ": " + ec.message()};
+  if (cluster.is_root()) std::filesystem::create_directories(dir, ec);
+  if (Status s = cluster.agree(ec ? Status(Error{"cannot create " + dir + ": " + ec.message()}) : Status(Ok{})); !s)
+    return s.take_error();
   std::unique_ptr<SourceCache> cache(new SourceCache(plan, dir));
   const std::int64_t columns = plan.finest_tile_columns(), rows = plan.finest_tile_rows();
   const double tile_m = plan.tile_size_m(plan.finest_level);
-  std::atomic<std::int64_t> written{0};
-  Status status = pool.run(rows, [&](std::int64_t row) -> Status {
+  Status status = cluster.run(pool, rows, [&](std::int64_t row) -> Status {
     const FrameRect rect{plan.origin_x_m, plan.origin_y_m + static_cast<double>(row) * tile_m,
                          plan.origin_x_m + static_cast<double>(columns) * tile_m,
                          plan.origin_y_m + static_cast<double>(row + 1) * tile_m};
@@ -160,10 +179,15 @@ Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& poi
     bool ok = write_all(offsets, out.f);
     for (const auto& c : by_column) ok = ok && write_all(c, out.f);
     if (!ok || std::fflush(out.f) != 0) return Error{os_error("write", path)};
-    rows_done(++written);
+    if (std::fclose(out.f) != 0) {
+      out.f = nullptr;
+      return Error{os_error("write", path)};
+    }
+    out.f = nullptr;
     return Ok{};
-  });
+  }, rows_done);
   if (!status) return status.take_error();
+  cache->unite_blocks(cluster);
   return cache;
 }
 

@@ -20,6 +20,7 @@
 
 #include "formats/result.h"
 #include "formats/tile_key.h"
+#include "pipeline/common/cluster.h"
 #include "pipeline/common/worker_pool.h"
 #include "pipeline/plan/quadtree_plan.h"
 #include "pipeline/truth/source_points.h"
@@ -42,10 +43,13 @@ struct SampleBlock {
 
 class SourceCache {
  public:
-  // Reads and transforms every source sample of the plan's finest tile grid into `dir`.
-  // `rows_done` is told how many rows of finest tiles are written, from any thread.
+  // Reads and transforms every source sample of the plan's finest tile grid into `dir`, the
+  // rows of finest tiles handed out over every rank's pool (in a distributed build `dir` is on
+  // the output's shared filesystem; each row file is closed by its writer before any rank
+  // reads it, and the block summaries are united over the ranks). `rows_done` is told how many
+  // rows of finest tiles are written, from any thread of the root.
   static Result<std::unique_ptr<SourceCache>> create(const SourcePoints& points, const QuadtreePlan& plan,
-                                                     const std::string& dir, WorkerPool& pool,
+                                                     const std::string& dir, Cluster& cluster, WorkerPool& pool,
                                                      const std::function<void(std::int64_t)>& rows_done);
 
   // Calls `chunk` with the samples that lie in the tile's closed square (kEdgeSlackM) and in the
@@ -72,6 +76,7 @@ class SourceCache {
   SourceCache(const QuadtreePlan& plan, std::string dir);
   std::string row_file(std::int64_t row) const;
   void summarise(std::span<const SourcePoint> points);  // into blocks_, one finest tile's samples
+  void unite_blocks(Cluster& cluster);  // each block was summarised by one rank, zero elsewhere
 
   const QuadtreePlan& plan_;
   std::string dir_;

@@ -91,7 +91,7 @@ int run() {
   for (double budget : {0.5, 1.0, 2.0, 5.0}) {
     auto plan = make_plan((*surface)->info(), {std::nullopt, budget});
     if (!plan) return std::fprintf(stderr, "simplifier_bench: %s\n", plan.error().c_str()), 1;
-    auto cache = SampleCache::create(**surface, *plan, bench::scratch_dir() + "/simplifier_samples.f32", pool, nullptr);
+    auto cache = SampleCache::create(**surface, *plan, bench::scratch_dir() + "/simplifier_samples.f32", *single_process_cluster(), pool, nullptr);
     if (!cache) return std::fprintf(stderr, "simplifier_bench: %s\n", cache.error().c_str()), 1;
     auto params = level_params(*plan, plan->finest_level, cache->height_range().min_m, cache->height_range().max_m);
     const auto all = plan->tiles_of_level(plan->finest_level);

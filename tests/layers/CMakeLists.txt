@@ -48,6 +48,10 @@ fvss_forbidden_include(flight_no_terrain fvss_flight "\"runtime/terrain/terrain_
 # runtime and pipeline never meet.
 fvss_forbidden_include(runtime_no_pipeline fvss_terrain "\"pipeline/ingest/open_surface.h\"")
 fvss_forbidden_include(pipeline_no_runtime fvss_assembly "\"runtime/paging/pager.h\"")
+# MPI stays in pipeline/distributed: the build and the runtime are written without it.
+fvss_layer_probe(distributed_may_include_mpi fvss_distributed "<mpi.h>")
+fvss_forbidden_include(assembly_no_mpi fvss_assembly "<mpi.h>")
+fvss_forbidden_include(runtime_no_mpi fvss_paging "<mpi.h>")
 # Planning sees the elevation surface, not GDAL ingest; the visual stages do not reach up into
 # the build that runs them.
 fvss_forbidden_include(plan_no_ingest fvss_plan "\"pipeline/ingest/open_surface.h\"")

@@ -27,3 +27,8 @@ fvss_add_test(visual_build_tests
   SOURCES visual_build_test.cpp
   LIBS fvss_pipeline fvss_test_surfaces fvss_osg assimp::assimp)
 add_dependencies(visual_build_tests fvss-db)
+
+# The distributed build under mpirun (Open MPI oversubscribing this machine's cores).
+fvss_add_test(distributed_build_tests SOURCES distributed_build_test.cpp test_rasters.cpp LIBS fvss_pipeline GDAL::GDAL nlohmann_json::nlohmann_json)
+add_dependencies(distributed_build_tests fvss-db)
+target_compile_definitions(distributed_build_tests PRIVATE FVSS_MPIEXEC="${MPIEXEC_EXECUTABLE}")

@@ -10,10 +10,12 @@
 
 namespace fvss::test {
 
+// The database's files; not DB/build-log.json, the build's log of how it ran (timings, ranks),
+// which is not part of the database and differs from run to run.
 inline std::map<std::string, std::vector<char>> read_tree(const std::filesystem::path& root) {
   std::map<std::string, std::vector<char>> files;
   for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
-    if (!e.is_regular_file()) continue;
+    if (!e.is_regular_file() || e.path() == root / "build-log.json") continue;
     std::ifstream in(e.path(), std::ios::binary);
     files[std::filesystem::relative(e.path(), root).generic_string()] =
         std::vector<char>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -100,7 +100,7 @@ std::unique_ptr<Fixture> make_fixture(const std::string& name, double size_m, do
   EXPECT_TRUE(plan.ok()) << plan.error();
   f->plan = *plan;
   WorkerPool pool(2);
-  auto cache = SampleCache::create(f->surface, f->plan, (test::scratch_dir(name) / "samples.f32").string(), pool, nullptr);
+  auto cache = SampleCache::create(f->surface, f->plan, (test::scratch_dir(name) / "samples.f32").string(), *single_process_cluster(), pool, nullptr);
   EXPECT_TRUE(cache.ok()) << cache.error();
   f->cache.emplace(std::move(*cache));
   return f;
