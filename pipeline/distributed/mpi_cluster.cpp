@@ -21,9 +21,14 @@ namespace {
 constexpr int kRequestTag = 1;  // a rank's main thread asks rank 0 for the next item
 constexpr int kReplyTag = 2;    // the item number, or kNoMoreItems
 constexpr std::int64_t kNoMoreItems = -1;
-// How often the dispatcher looks for requests while nothing else wakes it: a request waits at
-// most this long, next to items (tiles, strips of rows) of milliseconds to seconds.
-constexpr auto kDispatchPoll = std::chrono::microseconds(200);
+// How often the dispatcher looks for requests while nothing else wakes it. A rank asks for its
+// next item as soon as its worker takes the last one, so the wait is hidden behind that item
+// (tiles and strips take milliseconds to seconds); polling faster only takes CPU from the
+// workers (measured by make bench-mpi: 200 us cost a few per cent of the build).
+constexpr auto kDispatchPoll = std::chrono::milliseconds(1);
+// How often a rank looks for rank 0's reply. A blocking MPI_Recv would spin on a core the
+// workers need (Open MPI busy-polls unless oversubscribed).
+constexpr auto kReplyPoll = std::chrono::microseconds(100);
 
 using Clock = std::chrono::steady_clock;
 
@@ -197,9 +202,12 @@ void MpiCluster::request(ItemQueue& queue, const std::atomic<bool>& pool_done,
       const std::int64_t done = completed;
       std::int64_t message[2] = {done - reported, failed ? 1 : 0};
       reported = done;
-      MPI_Send(message, 2, MPI_INT64_T, 0, kRequestTag, comm_);
       std::int64_t item = kNoMoreItems;
-      MPI_Recv(&item, 1, MPI_INT64_T, 0, kReplyTag, comm_, MPI_STATUS_IGNORE);
+      MPI_Request sent, received;
+      MPI_Isend(message, 2, MPI_INT64_T, 0, kRequestTag, comm_, &sent);
+      MPI_Irecv(&item, 1, MPI_INT64_T, 0, kReplyTag, comm_, &received);
+      for (int replied = 0; MPI_Test(&received, &replied, MPI_STATUS_IGNORE), !replied;) std::this_thread::sleep_for(kReplyPoll);
+      MPI_Wait(&sent, MPI_STATUS_IGNORE);
       if (item == kNoMoreItems) queue.close();
       else queue.push(item);
       continue;
@@ -289,6 +297,10 @@ bool launched_as_mpi_rank() {
 }
 
 Result<std::unique_ptr<Cluster>> join_mpi_job() {
+  // Open MPI's memory patcher hooks every mmap/munmap to keep pinned-memory caches coherent: the
+  // build's messages are a few bytes, so it pins nothing, but the hooks made its tiles' many
+  // large allocations about 5 % slower (make bench-mpi, 8193^2). A user's own setting wins.
+  setenv("OMPI_MCA_memory", "^patcher", 0);
   int provided = 0;
   if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
     return Error{"cannot join the MPI job (MPI_Init_thread failed)"};

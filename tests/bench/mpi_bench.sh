@@ -12,7 +12,7 @@ dem=$out/synthetic_$size.tif
 [ -f "$dem" ] || "$db_tool" synth -o "$dem" --size "$size" -q
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 median() { sort -g | awk '{ v[NR] = $1 } END { print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
-peaks() { grep -o '"peak_rss_bytes": [0-9]*' "$1/build-log.json" | grep -o '[0-9]*$' | awk '{ printf "%s%.0f", NR > 1 ? "," : "", $1 / 1048576 }'; }
+peaks() { grep -o '"peak_rss_bytes": [0-9]*' "$1/build-log.json" | grep -o '[0-9]*$' | awk '{ printf "%s%.0f", (NR > 1 ? "," : ""), $1 / 1048576 }'; }
 : > "$out/threads.times"; : > "$out/ranks.times"
 echo "mpi_bench: $dem, $runs alternating runs each; load average $(cut -d' ' -f1-3 /proc/loadavg)"
 i=1
