@@ -12,7 +12,7 @@ MAKEFLAGS  += --no-print-directory
 DEBIAN_PACKAGES := \
   build-essential cmake pkg-config ccache git \
   libgdal-dev gdal-bin libeigen3-dev libmeshoptimizer-dev libassimp-dev libcgal-dev \
-  openmpi-bin libopenmpi-dev \
+  openmpi-bin libopenmpi-dev slurm-wlm munge \
   libopenscenegraph-dev openscenegraph \
   libgtest-dev libgmock-dev libbenchmark-dev \
   nlohmann-json3-dev libcli11-dev libpng-dev libexpat1-dev zlib1g-dev libzstd-dev libssl-dev \

@@ -32,3 +32,8 @@ add_dependencies(visual_build_tests fvss-db)
 fvss_add_test(distributed_build_tests SOURCES distributed_build_test.cpp test_rasters.cpp LIBS fvss_pipeline GDAL::GDAL nlohmann_json::nlohmann_json)
 add_dependencies(distributed_build_tests fvss-db)
 target_compile_definitions(distributed_build_tests PRIVATE FVSS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+# The documented Slurm batch script on a one-node Slurm cluster the test starts and stops.
+add_test(NAME DistributedBuild.TheBatchScriptUnderSlurmGivesTheOneProcessDatabase
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/slurm_build_test.sh $<TARGET_FILE:fvss-db> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/test-scratch/slurm_build)
+set_tests_properties(DistributedBuild.TheBatchScriptUnderSlurmGivesTheOneProcessDatabase PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
