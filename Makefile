@@ -23,7 +23,7 @@ DEBIAN_PACKAGES := \
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build install test bench bench-fly bench-export bench-mpi soak fly-interactive sanitize tsan fuzz demo demo-database demo-fly clean FORCE
+.PHONY: all deps build install test bench bench-fly bench-export bench-mpi bench-scale soak fly-interactive sanitize tsan fuzz demo demo-database demo-fly clean FORCE
 
 all: build
 
@@ -84,6 +84,7 @@ bench: build
 	$(MAKE) bench-fly
 	$(MAKE) bench-export
 	$(MAKE) bench-mpi
+	$(MAKE) bench-scale
 
 # The distributed build's overhead (tests/bench/mpi_bench.sh): the MPI_BENCH_SIZE synthetic
 # built as 1 rank x 2 threads and as 2 MPI ranks x 1 thread, MPI_BENCH_RUNS times each,
@@ -92,6 +93,13 @@ MPI_BENCH_RUNS ?= 3
 MPI_BENCH_SIZE ?= 8193
 bench-mpi: build
 	tests/bench/mpi_bench.sh $(FVSS_DB) mpirun $(BUILD)/bench-mpi $(MPI_BENCH_RUNS) $(MPI_BENCH_SIZE)
+
+# Scaling past this machine, by simulation (tests/bench/scale_model.cpp): the 8193 synthetic's
+# logged tile costs replayed on 16-4096 ranks for SCALE_SAMPLES samples; table and plot.
+SCALE_SAMPLES ?= 1e11
+bench-scale: build
+	cmake --build $(BUILD) --target scale_model -j $(JOBS)
+	tests/bench/scale_bench.sh $(FVSS_DB) mpirun $(BUILD)/tests/bench/scale_model $(BUILD)/bench-scale $(MPI_BENCH_SIZE) $(SCALE_SAMPLES)
 
 # The exports' figures (tests/bench/export_bench.sh): the 16385 x 16385 synthetic database
 # (5,461 tiles, built once into $(BUILD)/bench-export) exported to 3D Tiles EXPORT_BENCH_RUNS

@@ -485,7 +485,12 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
     std::error_code ec;
     fs::remove(root / kBuildStateDir / "samples.f32", ec);
     finished = formats::write_file_atomically(root / kInputDigestsFile, encode_input_digests(digests));
-    if (finished) finished = formats::write_file_atomically(root / kBuildLogFile, build_log_json(rank_logs, report));
+    std::vector<UnitCost> units;
+    for (std::size_t k = 0; k < jobs.size(); ++k)
+      units.push_back({jobs[k].key, outcomes[k].cpu_seconds, outcomes[k].bytes, outcomes[k].kept});
+    if (finished)
+      finished = formats::write_file_atomically(root / kBuildLogFile,
+                                                build_log_json(rank_logs, report, plan->finest_level, units));
     if (finished)
       finished = formats::write_file_atomically(root / kManifestFile, formats::write_manifest_json(report.manifest));
     if (finished) fs::remove_all(root / kBuildStateDir, ec);

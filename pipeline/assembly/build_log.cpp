@@ -49,17 +49,24 @@ std::string RankLog::json() const {
   return j.dump();
 }
 
-std::string build_log_json(const std::vector<std::string>& rank_logs, const BuildReport& report) {
+std::string build_log_json(const std::vector<std::string>& rank_logs, const BuildReport& report, int finest_level,
+                           const std::vector<UnitCost>& units) {
   nlohmann::json ranks = nlohmann::json::array();
   for (const std::string& r : rank_logs) ranks.push_back(nlohmann::json::parse(r));
+  nlohmann::json tiles = nlohmann::json::array();  // [level, x, y, cpu_seconds, bytes, kept]
+  for (const UnitCost& u : units)
+    tiles.push_back({u.key.level, u.key.x, u.key.y, u.cpu_seconds, u.bytes, u.kept ? 1 : 0});
   const nlohmann::json j = {{"format", "fvss-build-log-1"},
                             {"ranks", rank_logs.size()},
                             {"tiles", report.manifest.tile_count},
+                            {"finest_level", finest_level},
+                            {"source_samples", report.source_samples},
                             {"tiles_built", report.tiles_built},
                             {"tiles_kept", report.tiles_kept},
                             {"resample_seconds", report.resample_seconds},
                             {"level_cpu_seconds", report.level_cpu_seconds},
-                            {"per_rank", ranks}};
+                            {"per_rank", ranks},
+                            {"tile_costs", tiles}};
   return j.dump(2) + "\n";
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "formats/tile_key.h"
 #include "pipeline/assembly/build_driver.h"
 #include "pipeline/common/cluster.h"
 
@@ -34,7 +35,18 @@ struct RankLog {
   std::string json() const;  // one rank's object, host name included
 };
 
-// The whole log: the job's totals and the ranks' objects (`rank_logs`, in rank order).
-std::string build_log_json(const std::vector<std::string>& rank_logs, const BuildReport& report);
+// One tile's cost, for replaying a build through a model of the scheduler on more ranks
+// (tests/bench/scale_model.cpp).
+struct UnitCost {
+  formats::TileKey key;
+  double cpu_seconds = 0;
+  std::uint64_t bytes = 0;  // of the tile file written
+  bool kept = false;        // found finished by a resume or update: not built by this run
+};
+
+// The whole log: the job's totals, the ranks' objects (`rank_logs`, in rank order) and every
+// tile's cost, in the order the tiles were handed out.
+std::string build_log_json(const std::vector<std::string>& rank_logs, const BuildReport& report, int finest_level,
+                           const std::vector<UnitCost>& units);
 
 }  // namespace fvss::pipeline

@@ -44,3 +44,7 @@ fvss_add_benchmark(visual_bench SOURCES visual_bench.cpp LIBS fvss_pipeline fvss
 fvss_add_bench_command(feature_bench SOURCES feature_bench.cpp LIBS fvss_formats)
 target_compile_definitions(feature_bench PRIVATE FVSS_DB_EXE="$<TARGET_FILE:fvss-db>" FVSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(feature_bench fvss-db)
+
+# The distributed build on 16-4096 ranks, by simulation from a real build's logged tile costs.
+add_executable(scale_model scale_model.cpp)
+target_link_libraries(scale_model PRIVATE nlohmann_json::nlohmann_json fvss_warnings)
