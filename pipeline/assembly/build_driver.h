@@ -13,6 +13,22 @@
 // alone prepares and locks the directory, prints progress and writes the manifest, after every
 // rank's outcomes are united; DB/build-log.json beside it has each rank's figures (the run's
 // log, not part of the database: it differs from run to run).
+//
+// How far that scales, and why (issue 15). Every tile is an independent work item: no tile
+// waits for another, so the critical path is the single longest tile, and today that is the
+// root, because a coarse tile streams (and verifies against) every finest sample under it: with
+// S samples and L levels the total work is O(S L) and the critical path O(S), not logarithmic in
+// the number of tiles. On the 8193^2 synthetic the root is the longest item (0.21 s of 38
+// CPU-seconds); grown to 10^11 samples it would be about 1,400 s alone, which caps 256 ranks
+// at 23 % efficiency (make bench-scale models it). The design that removes the cap, coarse
+// tiles meshed and proven against their four children's surfaces (error <= distance to the
+// children + the children's recorded error), makes each tile O(its own triangles), the total
+// work O(S) and the critical path one tile per level, O(L) = O(log4 S): the same model gives
+// 99 % at 256 ranks. It is not built yet; the scheduler (items in any order, results united on
+// rank 0) would then hand a coarse tile out once its children are done.
+// The scratch is on the output's filesystem, not on a rank's local disk, but it is still
+// proportional to the input: the resampled samples (4 bytes each) and, with samples between
+// the posts, the placed source samples and their block summaries (held by every rank).
 // Memory: each worker holds one tile's working set (tile_inputs.h, error_measure.h), not a
 // window of the input, so peak memory does not grow with the input's size.
 #pragma once
