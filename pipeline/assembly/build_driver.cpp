@@ -5,7 +5,6 @@
 #include <chrono>
 #include <filesystem>
 #include <optional>
-#include <set>
 #include <system_error>
 #include <vector>
 
@@ -18,9 +17,11 @@
 #include "formats/tile_key.h"
 #include "pipeline/assembly/build_log.h"
 #include "pipeline/assembly/build_output.h"
+#include "pipeline/assembly/build_update.h"
 #include "pipeline/assembly/input_digests.h"
 #include "pipeline/assembly/sample_cache.h"
 #include "pipeline/assembly/tile_builder.h"
+#include "pipeline/common/digest.h"
 #include "pipeline/common/progress.h"
 #include "pipeline/common/worker_pool.h"
 #include "pipeline/features/feature_field.h"
@@ -176,81 +177,27 @@ void unite_outcomes(Cluster& cluster, std::vector<TileOutcome>& outcomes, const 
 
 // A step only rank 0 takes (the output directory): its result, told to every rank.
 Status root_step(Cluster& cluster, Status on_root) {
-  const std::string why = cluster.broadcast(on_root ? std::string() : on_root.error());
-  if (why.empty()) return Ok{};
-  return Error{why};
+  const std::string told = cluster.broadcast(on_root ? std::string("ok") : "error: " + on_root.error());
+  if (told == "ok") return Ok{};
+  return Error{told.substr(7)};
 }
 
-// What an update starts from: the database as it was.
-struct OldDatabase {
-  formats::Manifest manifest;
-  std::optional<InputDigests> digests;  // none: built before updates were tracked
+// The part number the source samples' digests are mixed in with (the posts' strips are 0, 1, ...).
+constexpr std::uint64_t kSourcePointsPart = std::uint64_t{1} << 62;
+
+// The scratch copies of the inputs (the resampled samples, the placed source samples): rank 0
+// removes them however the build ends, so a failed update does not leave gigabytes inside a
+// complete database. A --resume makes them again.
+struct ScratchRemover {
+  fs::path state;
+  bool root = false;
+  ~ScratchRemover() {
+    if (!root) return;
+    std::error_code ec;
+    fs::remove(state / "samples.f32", ec);
+    fs::remove_all(state / "points", ec);
+  }
 };
-
-Result<OldDatabase> read_old_database(const fs::path& root) {
-  auto text = formats::read_text_file(root / kManifestFile, formats::kMaxManifestBytes);
-  if (!text) return text.take_error();
-  auto manifest = formats::parse_manifest_json(*text);
-  if (!manifest) return Error{(root / kManifestFile).string() + ": " + manifest.error()};
-  OldDatabase old{std::move(*manifest), std::nullopt};
-  auto bytes = formats::read_file(root / kInputDigestsFile, formats::kMaxDatabaseFileBytes);
-  if (bytes) {
-    auto digests = decode_input_digests(*bytes);
-    if (!digests) return Error{(root / kInputDigestsFile).string() + ": " + digests.error()};
-    old.digests = std::move(*digests);
-  }
-  return old;
-}
-
-// The options as recorded, without the list of inputs (which an update may change).
-std::string options_but_inputs(const std::string& recorded) {
-  const std::size_t cut = recorded.find(" max_error=");
-  return cut == std::string::npos ? recorded : recorded.substr(cut);
-}
-
-// Why an update cannot keep any tile (the plan, a level's height step, the options or the
-// features changed), or empty when it can keep those whose inputs are unchanged.
-std::string plan_change(const OldDatabase& old, const formats::Manifest& now, const InputDigests& after) {
-  const formats::Manifest& was = old.manifest;
-  if (!old.digests) return "the database has no input digests (built before updates were tracked)";
-  if (was.frame.proj_definition != now.frame.proj_definition) return "the frame changed";
-  if (was.root_origin_x_m != now.root_origin_x_m || was.root_origin_y_m != now.root_origin_y_m ||
-      was.root_size_m != now.root_size_m || was.posts_per_side != now.posts_per_side ||
-      was.vertex_units_per_post != now.vertex_units_per_post || was.levels.size() != now.levels.size())
-    return "the quadtree changed (the data's extent or spacing)";
-  if (was.data_min_x_m != now.data_min_x_m || was.data_min_y_m != now.data_min_y_m ||
-      was.data_max_x_m != now.data_max_x_m || was.data_max_y_m != now.data_max_y_m)
-    return "the data's extent changed";
-  for (std::size_t l = 0; l < now.levels.size(); ++l)
-    if (was.levels[l].error_budget_m != now.levels[l].error_budget_m ||
-        was.levels[l].post_spacing_m != now.levels[l].post_spacing_m)
-      return "the error budgets changed";
-  if (old.digests->levels != after.levels) return "the heights' range changed a level's height step or skirt";
-  if (old.digests->columns != after.columns || old.digests->rows != after.rows) return "the finest tile grid changed";
-  if (was.synthetic_detail != now.synthetic_detail) return "synthetic detail was turned on or off";
-  if (options_but_inputs(was.build_options) != options_but_inputs(now.build_options)) return "the build options changed";
-  const bool had = was.features.has_value(), has = now.features.has_value();
-  if (had != has || (had && (was.features->sha256 != now.features->sha256 || was.features->band_m != now.features->band_m ||
-                             was.features->fit_to_terrain != now.features->fit_to_terrain)))
-    return "the features changed";
-  return "";
-}
-
-// The tile files under DB/tiles that are not among `jobs` (the new plan has no such tile).
-std::vector<std::string> orphan_tiles(const fs::path& root, const std::vector<Job>& jobs) {
-  std::set<std::string> wanted;
-  for (const Job& job : jobs) wanted.insert(formats::tile_path(job.key));
-  std::vector<std::string> orphans;
-  std::error_code ec;
-  for (auto it = fs::recursive_directory_iterator(root / "tiles", ec); !ec && it != fs::recursive_directory_iterator();
-       it.increment(ec)) {
-    if (!it->is_regular_file()) continue;
-    const std::string path = fs::relative(it->path(), root).generic_string();
-    if (!wanted.count(path)) orphans.push_back(path);
-  }
-  std::sort(orphans.begin(), orphans.end());
-  return orphans;
-}
 
 // The features laid into the resampled grid, and their outlines on the lattice.
 struct FeatureStage {
@@ -302,8 +249,10 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   for (int level = 0; level <= plan->finest_level; ++level)
     if (auto p = level_params(*plan, level, surface.info().min_height_m, surface.info().max_height_m); !p)
       return p.take_error();
+  // The options too (visual ones, the imagery's and culture file's digests): a resume must not
+  // keep tiles made with other textures or culture.
   const std::string fingerprint =
-      build_fingerprint(*plan) + (options.features ? " features " + options.features_record.sha256 + " band " +
+      build_fingerprint(*plan) + "options " + options.command_line + (options.features ? " features " + options.features_record.sha256 + " band " +
                                                          std::to_string(options.feature_band_m) +
                                                          (options.feature_heights_fit ? " fit" : " surveyed")
                                                    : "");
@@ -323,6 +272,7 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   }
   if (Status s = root_step(cluster, std::move(prepared)); !s) return s.take_error();
 
+  const ScratchRemover scratch{root / kBuildStateDir, root_rank};
   WorkerPool pool(options.threads);
   const auto resample_start = std::chrono::steady_clock::now();
   Progress resampling("resampling sources:", "strips", SampleCache::strip_count(*plan), progress);
@@ -376,6 +326,9 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   const std::vector<Job> jobs = plan_jobs(*plan, levels);
   InputDigests digests{plan->finest_tile_columns(), plan->finest_tile_rows(), {}, cache->tile_digests()};
   for (const LevelParams& p : levels) digests.levels.push_back({p.height_step_m, p.skirt_depth_m});
+  if (sources)  // the source samples a tile meets count too: a change no post sees still rebuilds it
+    for (std::size_t i = 0; i < digests.digests.size(); ++i)
+      digests.digests[i] += mix_digest(sources->tile_digests()[i], kSourcePointsPart);
   if (Status s = root_step(cluster, root_rank ? make_tile_directories(root, jobs) : Status(Ok{})); !s)
     return s.take_error();
   std::uint64_t changed_finest = 0;
@@ -384,15 +337,13 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
     Status marked = Ok{};
     if (root_rank) {
       std::vector<TileOutcome> none(jobs.size());
-      rebuilt_all_because = plan_change(*old, make_manifest(*plan, levels, jobs, none, heights, options), digests);
       std::vector<formats::TileKey> keys;
       for (const Job& job : jobs) keys.push_back(job.key);
-      std::vector<std::uint8_t> rebuild(jobs.size(), 1);
-      if (rebuilt_all_because.empty()) rebuild = tiles_to_rebuild(*plan, *old->digests, digests, keys, changed_finest);
-      std::vector<std::string> stale = orphan_tiles(root, jobs);
-      for (std::size_t k = 0; k < jobs.size(); ++k)
-        if (rebuild[k]) stale.push_back(formats::tile_path(jobs[k].key));
-      marked = write_stale_list(options.output_dir, stale);
+      const UpdateChoice choice =
+          choose_rebuilds(*old, make_manifest(*plan, levels, jobs, none, heights, options), *plan, digests, keys, root);
+      changed_finest = choice.changed_finest;
+      rebuilt_all_because = choice.rebuilt_all_because;
+      marked = write_stale_list(options.output_dir, choice.stale);
     }
     if (Status s = root_step(cluster, std::move(marked)); !s) return s.take_error();
   }

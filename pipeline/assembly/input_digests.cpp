@@ -1,5 +1,7 @@
 #include "pipeline/assembly/input_digests.h"
 
+#include "pipeline/common/digest.h"
+
 #include <algorithm>
 #include <cstring>
 #include <string_view>
@@ -8,21 +10,6 @@ namespace fvss::pipeline {
 namespace {
 
 constexpr std::string_view kMagic = "FVSSDIG1";
-
-// FNV-1a over the bytes, then splitmix64's finaliser with the strip's number: strips sum to a
-// digest that does not depend on the order they were added in.
-std::uint64_t fnv1a(const float* data, std::size_t count, std::uint64_t h = 1469598103934665603ull) {
-  const auto* bytes = reinterpret_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < count * sizeof(float); ++i) h = (h ^ bytes[i]) * 1099511628211ull;
-  return h;
-}
-
-std::uint64_t mix(std::uint64_t h, std::uint64_t strip) {
-  std::uint64_t z = h + 0x9e3779b97f4a7c15ull * (strip + 1);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
 
 template <class T>
 void put(std::vector<std::uint8_t>& out, T value) {
@@ -49,19 +36,19 @@ void add_strip_digests(std::span<const float> samples, std::int64_t first_row, i
     const std::int64_t c0 = std::int64_t{tx} * kTileIntervals;
     const std::int64_t c1 = tx + 1 == tile_columns ? grid_columns : c0 + kTileIntervals;
     // The strip's rows of each tile row it touches (only the grid's last row joins the last one).
-    std::uint64_t hash = 1469598103934665603ull;
+    std::uint64_t hash = kDigestSeed;
     std::uint32_t current = std::min<std::uint32_t>(static_cast<std::uint32_t>(first_row / kTileIntervals), tile_rows - 1);
     for (int r = 0; r < rows; ++r) {
       const auto ty = std::min<std::uint32_t>(static_cast<std::uint32_t>((first_row + r) / kTileIntervals), tile_rows - 1);
       if (ty != current) {
-        digests[static_cast<std::size_t>(current) * tile_columns + tx] += mix(hash, static_cast<std::uint64_t>(strip));
-        hash = 1469598103934665603ull;
+        digests[static_cast<std::size_t>(current) * tile_columns + tx] += mix_digest(hash, static_cast<std::uint64_t>(strip));
+        hash = kDigestSeed;
         current = ty;
       }
       hash = fnv1a(samples.data() + static_cast<std::size_t>(r) * static_cast<std::size_t>(grid_columns) + c0,
-                   static_cast<std::size_t>(c1 - c0), hash);
+                   static_cast<std::size_t>(c1 - c0) * sizeof(float), hash);
     }
-    digests[static_cast<std::size_t>(current) * tile_columns + tx] += mix(hash, static_cast<std::uint64_t>(strip));
+    digests[static_cast<std::size_t>(current) * tile_columns + tx] += mix_digest(hash, static_cast<std::uint64_t>(strip));
   }
 }
 
@@ -115,13 +102,16 @@ std::vector<std::uint8_t> tiles_to_rebuild(const QuadtreePlan& plan, const Input
     return at(x1 + 1, y1 + 1) - at(x0, y1 + 1) - at(x1 + 1, y0) + at(x0, y0) > 0;
   };
   std::vector<std::uint8_t> rebuild(keys.size(), 0);
+  // A tile reads its samples from one post (stride samples) before its first to one post after
+  // its last; each sample is digested in the finest tile whose half-open square holds it.
+  const auto finest_of = [](std::int64_t sample) { return sample < 0 ? -1 : sample / kTileIntervals; };
   for (std::size_t k = 0; k < keys.size(); ++k) {
     const formats::TileKey& key = keys[k];
     const std::int64_t span = std::int64_t{1} << (plan.finest_level - key.level);  // finest tiles per side
-    // One post of this level, in finest tiles, rounded up: the margin its posts are read with.
-    const std::int64_t margin = std::max<std::int64_t>(1, (span + kTileIntervals - 1) / kTileIntervals);
-    rebuild[k] = any_changed(key.x * span - margin, key.y * span - margin, (key.x + 1) * span - 1 + margin,
-                             (key.y + 1) * span - 1 + margin);
+    const std::int64_t stride = span, size = span * kTileIntervals;                 // in samples
+    const std::int64_t c0 = key.x * size, r0 = key.y * size;
+    rebuild[k] = any_changed(std::min(finest_of(c0 - stride), key.x * span - 1), std::min(finest_of(r0 - stride), key.y * span - 1),
+                             finest_of(c0 + size + stride), finest_of(r0 + size + stride));
   }
   return rebuild;
 }

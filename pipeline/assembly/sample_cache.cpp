@@ -157,7 +157,7 @@ Result<SampleCache> SampleCache::create(const ElevationSurface& surface, const Q
   for (const HeightRange& r : ranges) low = std::min(low, r.min_m), high = std::max(high, r.max_m);
   cluster.min(std::span<double>(&low, 1));
   cluster.max(std::span<double>(&high, 1));
-  cache.range_ = {low, high};
+  cache.range_ = {low + 0.0, high + 0.0};  // -0.0 or +0.0 could win by the reduction's order: one zero
   return cache;
 }
 

@@ -197,8 +197,9 @@ void MpiCluster::request(ItemQueue& queue, const std::atomic<bool>& pool_done,
                          const std::atomic<std::int64_t>& completed, const std::atomic<bool>& failed) {
   std::int64_t reported = 0;
   for (;;) {
-    // A pool that stopped on a failure still asks once: rank 0 counts every rank it has told.
-    if (!queue.closed() && (queue.needs_item() || pool_done)) {
+    // A failure is told at once (rank 0 then stops handing out work); a pool that stopped on one
+    // still asks once: rank 0 counts every rank it has told.
+    if (!queue.closed() && (queue.needs_item() || pool_done || failed)) {
       const std::int64_t done = completed;
       std::int64_t message[2] = {done - reported, failed ? 1 : 0};
       reported = done;
@@ -322,7 +323,12 @@ Result<std::unique_ptr<Cluster>> join_mpi_job() {
 }
 
 Result<std::unique_ptr<Cluster>> join_build_cluster() {
-  if (!launched_as_mpi_rank()) return single_process_cluster();
+  if (!launched_as_mpi_rank()) {
+    // srun without a PMI plugin starts every task as a separate build of the same directory.
+    if (const char* tasks = std::getenv("SLURM_STEP_NUM_TASKS"); tasks && std::atoi(tasks) > 1)
+      return Error{std::string("srun started ") + tasks + " tasks without MPI: run it as `srun --mpi=pmix` (or mpirun)"};
+    return single_process_cluster();
+  }
   return join_mpi_job();
 }
 

@@ -174,6 +174,13 @@ int run_build(const BuildCli& cli) {
   options.progress = !cli.quiet;
   options.name = cli.name;
   options.command_line = describe(cli) + " " + describe_visuals(options.visuals, cli.imagery, cli.culture);
+  // The files' contents, not only their paths: an update or a resume must see a replaced file.
+  for (const auto& [what, path] : {std::pair<const char*, std::string>{"imagery", cli.imagery}, {"culture", cli.culture.vector_path}}) {
+    if (path.empty()) continue;
+    auto digest = file_sha256(path);
+    if (Status s = agreed(cluster, digest); !s) return fail_on(cluster, s.error());
+    options.command_line += std::string(" ") + what + "_sha256=" + *digest;
+  }
   options.created_by = std::string("fvss-db ") + FVSS_VERSION;
   std::optional<FeatureSet> features;
   if (!cli.features.empty()) {

@@ -1,5 +1,7 @@
 #include "pipeline/truth/source_cache.h"
 
+#include "pipeline/common/digest.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
@@ -37,6 +39,8 @@ template <class T>
 bool read_all(std::vector<T>& items, std::FILE* f) {
   return items.empty() || std::fread(items.data(), sizeof(T), items.size(), f) == items.size();
 }
+
+static_assert(sizeof(SourcePoint) == 3 * sizeof(double), "digested as bytes: no padding");
 
 std::int64_t bucket(double offset_m, double tile_m, std::int64_t count) {
   return std::clamp(static_cast<std::int64_t>(std::floor(offset_m / tile_m)), std::int64_t{0}, count - 1);
@@ -144,6 +148,7 @@ Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& poi
   if (Status s = cluster.agree(ec ? Status(Error{"cannot create " + dir + ": " + ec.message()}) : Status(Ok{})); !s)
     return s.take_error();
   std::unique_ptr<SourceCache> cache(new SourceCache(plan, dir));
+  cache->digests_.assign(static_cast<std::size_t>(plan.finest_tile_columns()) * plan.finest_tile_rows(), 0);
   const std::int64_t columns = plan.finest_tile_columns(), rows = plan.finest_tile_rows();
   const double tile_m = plan.tile_size_m(plan.finest_level);
   Status status = cluster.run(pool, rows, [&](std::int64_t row) -> Status {
@@ -158,6 +163,9 @@ Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& poi
       if (mine) by_column[static_cast<std::size_t>(bucket(p.x_m - plan.origin_x_m, tile_m, columns))].push_back(p);
     }
     for (const auto& c : by_column) cache->summarise(c);  // a column's blocks are its own tile's
+    for (std::size_t c = 0; c < by_column.size(); ++c)
+      cache->digests_[static_cast<std::size_t>(row) * by_column.size() + c] =
+          fnv1a(by_column[c].data(), by_column[c].size() * sizeof(SourcePoint));
     // Each column's samples within band_m of its square's edges first, then the others: a
     // neighbour reads only the band (for_each_in_tile).
     std::vector<std::uint64_t> offsets{0};
@@ -188,6 +196,7 @@ Result<std::unique_ptr<SourceCache>> SourceCache::create(const SourcePoints& poi
   }, rows_done);
   if (!status) return status.take_error();
   cache->unite_blocks(cluster);
+  cluster.sum(std::span<std::uint64_t>(cache->digests_));  // each tile's written by one rank, 0 elsewhere
   return cache;
 }
 

@@ -71,6 +71,9 @@ class SourceCache {
   std::int64_t block_of(double x_m, double y_m) const;  // column + row * block_columns()
   std::int64_t block_rows() const { return block_rows_; }
   const SampleBlock& block(std::int64_t index) const { return blocks_[static_cast<std::size_t>(index)]; }
+  // Per finest tile (row-major from the south), a digest of the samples stored in it: what an
+  // update compares besides the posts (pipeline/assembly/input_digests.h).
+  const std::vector<std::uint64_t>& tile_digests() const { return digests_; }
 
  private:
   SourceCache(const QuadtreePlan& plan, std::string dir);
@@ -83,6 +86,7 @@ class SourceCache {
   double block_m_ = 0;
   std::int64_t block_columns_ = 0, block_rows_ = 0;
   double band_m_ = 0;  // a finest tile's edge band: two lattice units (the edge samples' margin is one)
+  std::vector<std::uint64_t> digests_;
   std::vector<SampleBlock> blocks_;  // each row of finest tiles writes only its own
 };
 

@@ -347,3 +347,19 @@ TEST(DistributedBuild, AnErrorIsOneLineFromRankZeroNotOnePerRank) {
 }
 
 }  // namespace
+
+namespace {
+
+// srun without --mpi=pmix starts each task as its own build: refused before anything is written.
+TEST(DistributedBuild, SrunWithoutMpiIsRefusedInsteadOfBuildingTwice) {
+  const fs::path base = fvss::test::scratch_dir("mpi_srun_without_pmi");
+  setenv("SLURM_STEP_NUM_TASKS", "2", 1);
+  const auto r = run_process(kDb, build_args({fvss::test::etopo5_path().string()}, base / "db", {"--source-crs", "EPSG:4326"}));
+  unsetenv("SLURM_STEP_NUM_TASKS");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(fvss::test::count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("srun --mpi=pmix"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(base / "db"));
+}
+
+}  // namespace
