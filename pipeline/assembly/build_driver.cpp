@@ -313,7 +313,7 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   std::unique_ptr<truth::SourceCache> sources;
   if (source_truth) {
     auto points = truth::SourcePoints::open(options.sources, plan->surface.frame);
-    if (Status s = cluster.agree(points ? Status(Ok{}) : Status(Error{points.error()})); !s) return s.take_error();
+    if (Status s = cluster.agree_on(points); !s) return s.take_error();
     Progress placing("placing source samples in the frame:", "tile rows", plan->finest_tile_rows(), progress);
     auto made = truth::SourceCache::create(**points, *plan, (root / kBuildStateDir / "points").string(), cluster, pool,
                                            [&](std::int64_t rows) { placing.update(rows); });
@@ -433,8 +433,6 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   const std::vector<std::string> rank_logs = cluster.gather(rank_log.json());
   Status finished = Ok{};
   if (root_rank) {  // the log first, the manifest last: a database is whole once it has one
-    std::error_code ec;
-    fs::remove(root / kBuildStateDir / "samples.f32", ec);
     finished = formats::write_file_atomically(root / kInputDigestsFile, encode_input_digests(digests));
     std::vector<UnitCost> units;
     for (std::size_t k = 0; k < jobs.size(); ++k)
@@ -444,6 +442,7 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
                                                 build_log_json(rank_logs, report, plan->finest_level, units));
     if (finished)
       finished = formats::write_file_atomically(root / kManifestFile, formats::write_manifest_json(report.manifest));
+    std::error_code ec;
     if (finished) fs::remove_all(root / kBuildStateDir, ec);
   }
   if (Status s = root_step(cluster, std::move(finished)); !s) return s.take_error();

@@ -3,6 +3,7 @@
 #include "pipeline/common/digest.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <string_view>
 
@@ -10,6 +11,9 @@ namespace fvss::pipeline {
 namespace {
 
 constexpr std::string_view kMagic = "FVSSDIG1";
+
+// Strips of one tile row arrive from several threads: the sum is atomic (and order-free).
+void add(std::uint64_t& digest, std::uint64_t part) { std::atomic_ref(digest).fetch_add(part, std::memory_order_relaxed); }
 
 template <class T>
 void put(std::vector<std::uint8_t>& out, T value) {
@@ -41,14 +45,14 @@ void add_strip_digests(std::span<const float> samples, std::int64_t first_row, i
     for (int r = 0; r < rows; ++r) {
       const auto ty = std::min<std::uint32_t>(static_cast<std::uint32_t>((first_row + r) / kTileIntervals), tile_rows - 1);
       if (ty != current) {
-        digests[static_cast<std::size_t>(current) * tile_columns + tx] += mix_digest(hash, static_cast<std::uint64_t>(strip));
+        add(digests[static_cast<std::size_t>(current) * tile_columns + tx], mix_digest(hash, static_cast<std::uint64_t>(strip)));
         hash = kDigestSeed;
         current = ty;
       }
       hash = fnv1a(samples.data() + static_cast<std::size_t>(r) * static_cast<std::size_t>(grid_columns) + c0,
                    static_cast<std::size_t>(c1 - c0) * sizeof(float), hash);
     }
-    digests[static_cast<std::size_t>(current) * tile_columns + tx] += mix_digest(hash, static_cast<std::uint64_t>(strip));
+    add(digests[static_cast<std::size_t>(current) * tile_columns + tx], mix_digest(hash, static_cast<std::uint64_t>(strip)));
   }
 }
 

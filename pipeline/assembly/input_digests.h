@@ -42,7 +42,8 @@ struct InputDigests {
 };
 
 // One strip's share of its tiles' digests (the samples of `rows` grid rows from `first_row`,
-// `columns` per row), added into `digests` (columns x rows of finest tiles).
+// `columns` per row), added into `digests` (columns x rows of finest tiles). Strips may be
+// added from several threads at once: the hashing is the caller's thread's, each addition atomic.
 void add_strip_digests(std::span<const float> samples, std::int64_t first_row, int rows, std::int64_t grid_columns,
                        std::int64_t strip, std::uint32_t tile_columns, std::uint32_t tile_rows,
                        std::vector<std::uint64_t>& digests);

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <mutex>
 #include <span>
 
 namespace fvss::pipeline {
@@ -84,6 +83,16 @@ std::string os_error(const char* what, const std::string& path) {
   return std::string("cannot ") + what + " " + path + ": " + std::strerror(errno);
 }
 
+// The file opened by every rank, or the first rank's failure on all of them (none left open).
+Result<int> open_everywhere(Cluster& cluster, const std::string& path, int flags) {
+  const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
+  if (Status s = cluster.agree(fd < 0 ? Status(Error{os_error("open", path)}) : Status(Ok{})); !s) {
+    if (fd >= 0) ::close(fd);
+    return s.take_error();
+  }
+  return fd;
+}
+
 }  // namespace
 
 std::int64_t SampleCache::strip_count(const QuadtreePlan& plan) { return (plan.grid_rows + kStripRows - 1) / kStripRows; }
@@ -100,11 +109,9 @@ Result<SampleCache> SampleCache::create(const ElevationSurface& surface, const Q
     if (fd >= 0 && ::close(fd) != 0 && created) created = Error{os_error("close", path)};
   }
   if (Status s = cluster.agree(std::move(created)); !s) return s.take_error();
-  const int out = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-  if (Status s = cluster.agree(out < 0 ? Status(Error{os_error("open", path)}) : Status(Ok{})); !s) {
-    if (out >= 0) ::close(out);
-    return s.take_error();
-  }
+  auto opened = open_everywhere(cluster, path, O_WRONLY);
+  if (!opened) return opened.take_error();
+  const int out = *opened;
   const std::int64_t strips = strip_count(plan);
   std::vector<HeightRange> ranges(static_cast<std::size_t>(strips),
                                   {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()});
@@ -113,7 +120,6 @@ Result<SampleCache> SampleCache::create(const ElevationSurface& surface, const Q
   std::vector<std::vector<std::uint8_t>> strip_tiles(static_cast<std::size_t>(strips));
   const std::uint32_t tile_columns = plan.finest_tile_columns(), tile_rows = plan.finest_tile_rows();
   std::vector<std::uint64_t> digests(static_cast<std::size_t>(tile_columns) * tile_rows, 0);
-  std::mutex digests_mutex;
   Status status = cluster.run(pool, strips, [&](std::int64_t strip) -> Status {
     const std::int64_t row0 = strip * kStripRows;
     const int rows = static_cast<int>(std::min(kStripRows, plan.grid_rows - row0));
@@ -134,22 +140,16 @@ Result<SampleCache> SampleCache::create(const ElevationSurface& surface, const Q
       range.max_m = std::max<double>(range.max_m, h);
     }
     ranges[static_cast<std::size_t>(strip)] = range;
-    {
-      std::lock_guard lock(digests_mutex);
-      add_strip_digests(grid->heights_m, row0, rows, plan.grid_columns, strip, tile_columns, tile_rows, digests);
-    }
+    add_strip_digests(grid->heights_m, row0, rows, plan.grid_columns, strip, tile_columns, tile_rows, digests);
     return write_all(out, grid->heights_m.data(), grid->heights_m.size() * sizeof(float),
                      row0 * plan.grid_columns * static_cast<std::int64_t>(sizeof(float)));
   }, on_strips);
   const bool closed = ::close(out) == 0;
   if (!status) return status.take_error();
   if (Status s = cluster.agree(closed ? Status(Ok{}) : Status(Error{os_error("write", path)})); !s) return s.take_error();
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (Status s = cluster.agree(fd < 0 ? Status(Error{os_error("open", path)}) : Status(Ok{})); !s) {
-    if (fd >= 0) ::close(fd);
-    return s.take_error();
-  }
-  SampleCache cache(fd, plan.grid_columns, plan.grid_rows);
+  auto reading = open_everywhere(cluster, path, O_RDONLY);
+  if (!reading) return reading.take_error();
+  SampleCache cache(*reading, plan.grid_columns, plan.grid_rows);
   cache.coverage_ = merge_strips(plan, kStripRows, strip_tiles, cluster);
   cluster.sum(std::span<std::uint64_t>(digests));  // each strip added on one rank: the same sum anywhere
   cache.digests_ = std::move(digests);

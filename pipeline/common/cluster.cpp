@@ -21,14 +21,7 @@ class SingleProcess final : public Cluster {
           return i < count ? i : -1;
         },
         [&](std::int64_t i) -> Status {
-          const double start = thread_cpu_seconds();
-          Status s = item(i);
-          const double cpu = thread_cpu_seconds() - start;
-          {
-            std::lock_guard lock(figures_mutex);
-            ++figures_.items;
-            figures_.item_cpu_seconds += cpu;
-          }
+          Status s = run_counted(item, i, figures_mutex);
           if (on_done) on_done(++done);
           return s;
         });
@@ -47,6 +40,16 @@ class SingleProcess final : public Cluster {
 };
 
 }  // namespace
+
+Status Cluster::run_counted(const Item& item, std::int64_t i, std::mutex& mutex) {
+  const double start = thread_cpu_seconds();
+  Status s = item(i);
+  const double cpu = thread_cpu_seconds() - start;
+  std::lock_guard lock(mutex);
+  ++figures_.items;
+  figures_.item_cpu_seconds += cpu;
+  return s;
+}
 
 std::unique_ptr<Cluster> single_process_cluster() { return std::make_unique<SingleProcess>(); }
 

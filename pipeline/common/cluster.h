@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <span>
 #include <string>
 #include <vector>
@@ -53,6 +54,11 @@ class Cluster {
   // Ok on every rank when every rank's `local` is Ok; otherwise the lowest failing rank's error
   // (named with its rank when there are several) on every rank.
   virtual Status agree(Status local) = 0;
+  // The same for a step whose result is a value (opening a file, reading the sources).
+  template <class T>
+  Status agree_on(const Result<T>& local) {
+    return agree(local ? Status(Ok{}) : Status(Error{local.error()}));
+  }
   // The root's text on every rank.
   virtual std::string broadcast(const std::string& root_text) = 0;
   // Every rank's text, in rank order, on the root (empty elsewhere).
@@ -63,6 +69,8 @@ class Cluster {
   const RankFigures& figures() const { return figures_; }
 
  protected:
+  // item(i), its CPU seconds and count added to figures_ under `mutex`: what every run() records.
+  Status run_counted(const Item& item, std::int64_t i, std::mutex& mutex);
   RankFigures figures_;
 };
 

@@ -224,29 +224,21 @@ Status MpiCluster::run(WorkerPool& pool, std::int64_t count, const Item& item,
   std::atomic<bool> pool_done{false}, failed{false};
   std::atomic<std::int64_t> completed{0};
   LocalFailure failure;
-  std::mutex figures_mutex;
-  RankFigures figures;
+  std::mutex figures_mutex;  // figures_ is the workers' until they are joined
   std::thread workers([&] {
     Status ignored = pool.run_pulled(
         [&]() -> std::int64_t {
           double waited = 0;
           const std::int64_t i = queue.pop(waited);
           std::lock_guard lock(figures_mutex);
-          figures.wait_seconds += waited;
+          figures_.wait_seconds += waited;
           return i;
         },
         [&](std::int64_t i) -> Status {
-          const double start = thread_cpu_seconds();
-          Status s = item(i);
-          const double cpu = thread_cpu_seconds() - start;
+          Status s = run_counted(item, i, figures_mutex);
           if (!s) {
             failure.note(i, s.error());
             failed = true;
-          }
-          {
-            std::lock_guard lock(figures_mutex);
-            ++figures.items;
-            figures.item_cpu_seconds += cpu;
           }
           ++completed;
           queue.notify();
@@ -259,9 +251,6 @@ Status MpiCluster::run(WorkerPool& pool, std::int64_t count, const Item& item,
   if (rank_ == 0) dispatch(count, queue, pool_done, completed, failed, on_done);
   else request(queue, pool_done, completed, failed);
   workers.join();
-  figures_.items += figures.items;
-  figures_.item_cpu_seconds += figures.item_cpu_seconds;
-  figures_.wait_seconds += figures.wait_seconds;
 
   std::int64_t lowest = failure.item;
   MPI_Allreduce(MPI_IN_PLACE, &lowest, 1, MPI_INT64_T, MPI_MIN, comm_);

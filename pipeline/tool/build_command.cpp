@@ -72,12 +72,6 @@ int fail_on(const Cluster& cluster, const std::string& message) {
   return 1;
 }
 
-// A step every rank takes for itself (opening the sources, reading the features): the ranks
-// agree on its outcome before the next, so a file one node cannot read stops them all.
-template <class T>
-Status agreed(Cluster& cluster, const Result<T>& result) {
-  return cluster.agree(result ? Status(Ok{}) : Status(Error{result.error()}));
-}
 
 // The texture and culture steps for this surface, as the options ask.
 struct Visuals {
@@ -148,9 +142,9 @@ int run_build(const BuildCli& cli) {
   auto surface_opts = surface_options(cli.surface);
   if (!surface_opts) return fail_on(cluster, surface_opts.error());
   auto surface = open_surface(*surface_opts);
-  if (Status s = agreed(cluster, surface); !s) return fail_on(cluster, s.error());
+  if (Status s = cluster.agree_on(surface); !s) return fail_on(cluster, s.error());
   auto visuals = make_visuals(cli, (*surface)->info());
-  if (Status s = agreed(cluster, visuals); !s) return fail_on(cluster, s.error());
+  if (Status s = cluster.agree_on(visuals); !s) return fail_on(cluster, s.error());
   BuildOptions options;
   options.visuals = {visuals->texturer.get(), visuals->culturist.get(),
                      std::span<const std::uint8_t>(kDefaultAircraftFvm, kDefaultAircraftFvmBytes), nullptr};
@@ -178,7 +172,7 @@ int run_build(const BuildCli& cli) {
   for (const auto& [what, path] : {std::pair<const char*, std::string>{"imagery", cli.imagery}, {"culture", cli.culture.vector_path}}) {
     if (path.empty()) continue;
     auto digest = file_sha256(path);
-    if (Status s = agreed(cluster, digest); !s) return fail_on(cluster, s.error());
+    if (Status s = cluster.agree_on(digest); !s) return fail_on(cluster, s.error());
     options.command_line += std::string(" ") + what + "_sha256=" + *digest;
   }
   options.created_by = std::string("fvss-db ") + FVSS_VERSION;
@@ -186,9 +180,9 @@ int run_build(const BuildCli& cli) {
   if (!cli.features.empty()) {
     auto read = read_features(cli.features, cli.features_crs.empty() ? std::nullopt : std::optional(cli.features_crs),
                               info.frame);
-    if (Status s = agreed(cluster, read); !s) return fail_on(cluster, s.error());
+    if (Status s = cluster.agree_on(read); !s) return fail_on(cluster, s.error());
     auto digest = file_sha256(cli.features);
-    if (Status s = agreed(cluster, digest); !s) return fail_on(cluster, s.error());
+    if (Status s = cluster.agree_on(digest); !s) return fail_on(cluster, s.error());
     features = std::move(*read);
     options.features = &*features;
     options.features_record.path = cli.features;
