@@ -166,6 +166,27 @@ Result<double> mesh_within_budget(mesh::GreedyMesher& mesher, mesh::TileVerifier
   }
 }
 
+// A sample over budget at its own position though its lattice point is a vertex: its position
+// lies across an edge from that vertex, in a thin triangle whose plane is steep across it. This
+// happens where a row of samples meets nothing beyond it (a data edge in a turned frame, 12 m
+// off within 2 cm on a noisy 4-file UTM mosaic): the triangle between consecutive samples of the
+// row is a sliver. The other corners of the sample's own lattice cell, at its height, put its
+// position among vertices of its height. Corners on a post's point are left to the post, those
+// within a unit of the border to the edge polylines. Returns how many it inserted.
+int surround(mesh::GreedyMesher& mesher, const mesh::Sample& s, std::int32_t size, std::int32_t unit) {
+  const double u = s.u + static_cast<double>(s.du), v = s.v + static_cast<double>(s.dv);
+  const auto u0 = static_cast<std::int32_t>(std::floor(u)), v0 = static_cast<std::int32_t>(std::floor(v));
+  int inserted = 0;
+  for (std::int32_t cv = v0; cv <= v0 + 1; ++cv)
+    for (std::int32_t cu = u0; cu <= u0 + 1; ++cu) {
+      if (cu < 1 || cv < 1 || cu > size - 1 || cv > size - 1) continue;
+      if (cu % unit == 0 && cv % unit == 0) continue;
+      const mesh::Sample corner{cu, cv, s.z, static_cast<float>(u - cu), static_cast<float>(v - cv)};
+      inserted += mesher.insert_now(corner) ? 1 : 0;
+    }
+  return inserted;
+}
+
 std::uint64_t lattice_key(const mesh::Sample& s) {
   return static_cast<std::uint64_t>(static_cast<std::uint32_t>(s.u)) << 32 | static_cast<std::uint32_t>(s.v);
 }
@@ -177,13 +198,14 @@ std::uint64_t lattice_key(const mesh::Sample& s) {
 // posts again (`post_error_m`), so both hold at the end.
 Result<SourceSamplePass> meet_source_samples(TileTruth& truth, mesh::GreedyMesher& mesher,
                                              mesh::TileVerifier& verifier, double budget, bool all_given,
-                                             double& post_error_m, BuiltTile& built) {
+                                             double& post_error_m, BuiltTile& built, std::int32_t size,
+                                             std::int32_t unit) {
   std::unordered_set<std::uint64_t> given;
   for (;;) {
     ++built.source_rounds;
     auto pass = truth.measure(mesher.tin(), budget);
     if (!pass) return pass.take_error();
-    if (pass->over.empty()) return pass;
+    if (pass->over.empty() && pass->border_over.empty()) return pass;
     std::vector<mesh::Sample> fresh;
     std::set<int> holding;  // the triangles holding the fresh ones' own positions, to rescan
     std::map<int, std::size_t> worst_given;  // triangle -> index into over; ordered: deterministic
@@ -201,10 +223,17 @@ Result<SourceSamplePass> meet_source_samples(TileTruth& truth, mesh::GreedyMeshe
     // then it stays over and is inserted outright next round), then the outright insertions.
     if (!fresh.empty()) mesher.add_extras(fresh, std::vector<int>(holding.begin(), holding.end()));
     int inserted = 0;
-    for (const auto& [triangle, k] : worst_given) inserted += mesher.insert_now(pass->over[k]) ? 1 : 0;
+    for (const auto& [triangle, k] : worst_given) {
+      const mesh::Sample& s = pass->over[k];
+      inserted += mesher.insert_now(s) ? 1 : surround(mesher, s, size, unit);
+    }
+    // Along the edges the sample is the polyline's vertex; only the inside corners of its cell
+    // can still be added (the caller reports one that stays over).
+    for (const mesh::Sample& s : pass->border_over) inserted += surround(mesher, s, size, unit);
+    if (fresh.empty() && inserted == 0 && pass->over.empty()) return pass;
     if (fresh.empty() && inserted == 0)
       return Error{"a source sample stays " + std::to_string(pass->max_error_m) + " m from the surface, over the budget " +
-                   std::to_string(budget) + " m, though its lattice point is a vertex"};
+                   std::to_string(budget) + " m, though its lattice point and its cell's are vertices"};
     auto posts = mesh_within_budget(mesher, verifier, budget, built.verification_rounds);
     if (!posts) return posts.take_error();
     post_error_m = *posts;
@@ -286,7 +315,7 @@ Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params
   if (truth) {
     double post_error = *error;
     auto pass = meet_source_samples(*truth, mesher, verifier, params.budget_m, key.level == plan.finest_level,
-                                    post_error, built);
+                                    post_error, built, static_cast<std::int32_t>(plan.tile_units(key.level)), unit);
     if (!pass) return pass.take_error();
     // Samples along the edges are met by the shared polylines, at their lattice points: their
     // error at their own positions counts too, and cannot be mended inside this tile.

@@ -355,6 +355,10 @@ Result<SourceSamplePass> TileTruth::measure(const mesh::DelaunayTin& tin, double
           cell.border_max_m = e;
           cell.border_worst = p;
         }
+        if (e > budget_m) {
+          cell.over = true;
+          pass.border_over.push_back(s);
+        }
         continue;
       }
       ++cell.samples;

@@ -59,6 +59,7 @@ struct SourceSamplePass {
   std::uint64_t border_samples = 0;  // within a lattice unit of the border
   double border_max_error_m = 0;
   truth::SourcePoint border_worst;  // where that is (frame metres)
+  std::vector<mesh::Sample> border_over;  // those over the budget, clamped onto the tile's lattice
   std::vector<mesh::Sample> over;    // inside and over the budget, on the lattice
   std::vector<int> over_triangle;    // the triangle holding each one's own position
   std::vector<double> over_error_m;  // each one's error there

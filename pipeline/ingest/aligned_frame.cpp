@@ -2,6 +2,7 @@
 
 #include <ogr_spatialref.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -15,17 +16,66 @@ constexpr double kSquarePixels = 1e-9;
 // The rotation and scale are fitted over this distance from the origin.
 constexpr double kFitDistanceM = 1000.0;
 
-std::optional<std::string> refusal(const std::vector<SourceGeoref>& sources, const SurfaceOptions& options) {
-  if (!options.frame.empty()) return "the frame was given with --frame";
-  if (options.detail.enabled) return "--detail synthesises posts finer than the samples";
-  if (sources.size() != 1) return "several sources' grids do not coincide";
-  const SourceGeoref& g = sources.front();
+// Pixel-centre lattices count as one when their offsets are whole pixels to this fraction.
+constexpr double kSameLattice = 1e-6;
+
+std::optional<std::string> refusal_of(const SourceGeoref& g) {
   const auto& gt = g.geotransform;
   if (g.geographic) return g.path + " is on a geographic grid";
   if (gt[2] != 0 || gt[4] != 0) return g.path + " has a rotated geotransform";
   if (std::abs(std::abs(gt[1]) - std::abs(gt[5])) > kSquarePixels * std::abs(gt[1]))
     return g.path + " has pixels that are not square";
   return std::nullopt;
+}
+
+bool whole_pixels(double offset, double pixel) {
+  const double k = offset / pixel;
+  return std::abs(k - std::round(k)) <= kSameLattice;
+}
+
+// Several sources share one lattice when they are in one CRS with one pixel size and their
+// origins are whole pixels apart (tiled products: USGS, national lidar, SRTM in UTM): their
+// samples are then all points of the first one's lattice.
+std::optional<std::string> lattice_refusal(const SourceGeoref& first, const SourceGeoref& g) {
+  OGRSpatialReference a, b;
+  if (a.importFromWkt(first.crs_wkt.c_str()) != OGRERR_NONE || b.importFromWkt(g.crs_wkt.c_str()) != OGRERR_NONE ||
+      !a.IsSame(&b))
+    return g.path + " is in another CRS than " + first.path;
+  const auto &f = first.geotransform, &gt = g.geotransform;
+  if (std::abs(gt[1] - f[1]) > kSquarePixels * std::abs(f[1]) || std::abs(gt[5] - f[5]) > kSquarePixels * std::abs(f[5]))
+    return g.path + " has another pixel size than " + first.path;
+  if (!whole_pixels(gt[0] - f[0], f[1]) || !whole_pixels(gt[3] - f[3], f[5]))
+    return g.path + "'s pixels are not on " + first.path + "'s grid";
+  return std::nullopt;
+}
+
+std::optional<std::string> refusal(const std::vector<SourceGeoref>& sources, const SurfaceOptions& options) {
+  if (!options.frame.empty()) return "the frame was given with --frame";
+  if (options.detail.enabled) return "--detail synthesises posts finer than the samples";
+  if (sources.empty()) return "there is no source";
+  for (const SourceGeoref& g : sources) {
+    if (auto why = refusal_of(g)) return why;
+    if (auto why = lattice_refusal(sources.front(), g)) return "several sources' grids do not coincide: " + *why;
+  }
+  return std::nullopt;
+}
+
+// The pixel centre of the sources' common lattice nearest the centre of their union.
+void lattice_centre(const std::vector<SourceGeoref>& sources, double& x0, double& y0) {
+  double min_x = INFINITY, max_x = -INFINITY, min_y = INFINITY, max_y = -INFINITY;
+  for (const SourceGeoref& g : sources) {
+    const auto& gt = g.geotransform;
+    const double xa = gt[0], xb = gt[0] + g.width_px * gt[1], ya = gt[3], yb = gt[3] + g.height_px * gt[5];
+    min_x = std::min({min_x, xa, xb});
+    max_x = std::max({max_x, xa, xb});
+    min_y = std::min({min_y, ya, yb});
+    max_y = std::max({max_y, ya, yb});
+  }
+  const auto& gt = sources.front().geotransform;
+  const double i = std::floor((0.5 * (min_x + max_x) - gt[0]) / gt[1]);
+  const double j = std::floor((0.5 * (min_y + max_y) - gt[3]) / gt[5]);
+  x0 = gt[0] + (i + 0.5) * gt[1];
+  y0 = gt[3] + (j + 0.5) * gt[5];
 }
 
 // The source's CRS with its false easting and northing moved so that (x0, y0) becomes (0, 0).
@@ -83,8 +133,8 @@ std::optional<AlignedFrame> aligned_frame(const std::vector<SourceGeoref>& sourc
   }
   srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   const auto& gt = g.geotransform;
-  const double x0 = gt[0] + (std::floor(0.5 * g.width_px) + 0.5) * gt[1];
-  const double y0 = gt[3] + (std::floor(0.5 * g.height_px) + 0.5) * gt[5];
+  double x0 = 0, y0 = 0;
+  lattice_centre(sources, x0, y0);
   auto frame_srs = shifted(srs, x0, y0);
   char* proj = nullptr;
   if (!frame_srs || frame_srs->exportToProj4(&proj) != OGRERR_NONE || !proj) {

@@ -79,8 +79,26 @@ TEST(AlignedFrame, SaysWhyPostsCannotFallOnTheSamples) {
   EXPECT_FALSE(aligned_frame({describe(hgt.string())}, {}, transforms, &why));
   EXPECT_NE(why.find("is on a geographic grid"), std::string::npos) << why;
   const SourceGeoref sh = describe(dem.string());
-  EXPECT_FALSE(aligned_frame({sh, sh}, {}, transforms, &why));
-  EXPECT_NE(why.find("several sources"), std::string::npos) << why;
+  SourceGeoref neighbour = sh;  // the next tile of the product: whole pixels east
+  neighbour.geotransform[0] += 300 * 30.0;
+  EXPECT_TRUE(aligned_frame({sh, neighbour}, {}, transforms, &why)) << why;
+  SourceGeoref off_grid = neighbour;
+  off_grid.geotransform[0] += 10.0;
+  EXPECT_FALSE(aligned_frame({sh, off_grid}, {}, transforms, &why));
+  EXPECT_NE(why.find("are not on"), std::string::npos) << why;
+  SourceGeoref finer = neighbour;
+  finer.geotransform[1] = 10.0, finer.geotransform[5] = -10.0;
+  EXPECT_FALSE(aligned_frame({sh, finer}, {}, transforms, &why));
+  EXPECT_NE(why.find("another pixel size"), std::string::npos) << why;
+  SourceGeoref elsewhere = neighbour;
+  OGRSpatialReference utm11;
+  utm11.importFromEPSG(32611);
+  char* wkt = nullptr;
+  utm11.exportToWkt(&wkt);
+  elsewhere.crs_wkt = wkt;
+  CPLFree(wkt);
+  EXPECT_FALSE(aligned_frame({sh, elsewhere}, {}, transforms, &why));
+  EXPECT_NE(why.find("another CRS"), std::string::npos) << why;
   fvss::pipeline::SurfaceOptions detail;
   detail.detail.enabled = true;
   EXPECT_FALSE(aligned_frame({sh}, detail, transforms, &why));

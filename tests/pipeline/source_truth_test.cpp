@@ -9,6 +9,7 @@
 #include <ogr_spatialref.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +23,7 @@
 #include "formats/height_query.h"
 #include "formats/tile_key.h"
 #include "tests/pipeline/posts_only_build.h"
+#include "tests/pipeline/test_rasters.h"
 #include "tests/support/process.h"
 #include "tests/support/shared_data.h"
 
@@ -125,15 +127,50 @@ std::vector<LevelResult> measure(const fvss::formats::Database& db, const std::v
   return levels;
 }
 
-void expect_within_recorded_error(const std::string& name, const fs::path& source, const std::vector<std::string>& options) {
+// The mosaic rule for sources of one spacing, as the user reads it: where two overlap, the one
+// given first is used. A later file's sample inside an earlier one's footprint is not a
+// sample of the surface (the rasters this is used for have no voids).
+std::vector<Sample> read_mosaic(const std::vector<fs::path>& sources, const std::string& proj_definition) {
+  GDALAllRegister();
+  std::vector<Sample> all;
+  std::vector<std::array<double, 4>> footprints;  // source x0, y0, x1, y1, in the source's CRS
+  for (const fs::path& path : sources) {
+    std::unique_ptr<GDALDataset> ds(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+    double gt[6];
+    EXPECT_TRUE(ds && ds->GetGeoTransform(gt) == CE_None) << path;
+    if (!ds) return {};
+    const std::array<double, 4> box{gt[0], gt[3] + ds->GetRasterYSize() * gt[5], gt[0] + ds->GetRasterXSize() * gt[1], gt[3]};
+    // The footprints are in the sources' CRS; the samples' centres are compared there.
+    const auto in_frame = read_source(path.string(), proj_definition);
+    char* wkt = nullptr;
+    ds->GetSpatialRef()->exportToWkt(&wkt);
+    const auto own = read_source(path.string(), wkt);
+    CPLFree(wkt);
+    for (std::size_t k = 0; k < own.size(); ++k) {
+      bool taken = false;
+      for (const auto& f : footprints) taken = taken || (own[k].x >= f[0] && own[k].x < f[2] && own[k].y >= f[1] && own[k].y < f[3]);
+      if (!taken) all.push_back(in_frame[k]);
+    }
+    footprints.push_back(box);
+  }
+  return all;
+}
+
+void expect_mosaic_within_recorded_error(const std::string& name, const std::vector<fs::path>& sources,
+                                         const std::vector<std::string>& options, const std::string& frame_says = "") {
   const fs::path dir = fvss::test::scratch_dir("truth_" + name) / "db";
-  std::vector<std::string> args{"build", source.string(), "-o", dir.string(), "-q"};
+  std::vector<std::string> args{"build"};
+  for (const fs::path& s : sources) args.push_back(s.string());
+  args.insert(args.end(), {"-o", dir.string(), "-q"});
   args.insert(args.end(), options.begin(), options.end());
   const auto built = fvss::test::run_process(kDb, args);
   ASSERT_EQ(built.exit_code, 0) << built.err;
+  if (!frame_says.empty()) {
+    EXPECT_NE(built.out.find(frame_says), std::string::npos) << built.out;
+  }
   auto db = fvss::formats::Database::open(dir);
   ASSERT_TRUE(db.ok()) << db.error();
-  const auto samples = read_source(source.string(), db->manifest().frame.proj_definition);
+  const auto samples = read_mosaic(sources, db->manifest().frame.proj_definition);
   ASSERT_FALSE(samples.empty());
   const auto levels = measure(*db, samples);
   for (std::size_t l = 0; l < levels.size(); ++l) {
@@ -142,6 +179,53 @@ void expect_within_recorded_error(const std::string& name, const fs::path& sourc
     EXPECT_GT(levels[l].measured, samples.size() / 2) << name << " level " << l;
     EXPECT_EQ(levels[l].over, 0u) << name << " level " << l << ": worst excess " << levels[l].worst_excess_m << " m";
   }
+}
+
+void expect_within_recorded_error(const std::string& name, const fs::path& source, const std::vector<std::string>& options) {
+  expect_mosaic_within_recorded_error(name, {source}, options);
+}
+
+// Four 300 x 300 tiles of a 30 m UTM product, 20 columns and rows of overlap, on one grid, with
+// a one-sample ripple of 12 m (the noise that makes slivers steep). `shift_px` moves the
+// eastern tiles off the grid by a fraction of a pixel; `disagree` gives every tile the same
+// ripple in its own pixel coordinates, so the tiles differ where they overlap.
+std::vector<fs::path> utm_tiles(const std::string& name, double shift_px, bool disagree) {
+  const fs::path dir = fvss::test::scratch_dir("truth_" + name + "_sources");
+  std::vector<fs::path> out;
+  for (int k = 0; k < 4; ++k) {
+    fvss::test::RasterSpec spec;
+    spec.width = spec.height = 300;
+    const int east = k % 2, south = k / 2;
+    spec.geotransform = {500000.0 + east * (8400.0 + shift_px * 30.0), 30.0, 0.0, 4600000.0 - south * 8400.0, 0.0, -30.0};
+    const int dc = disagree ? 0 : east * 280, dr = disagree ? 0 : south * 280;
+    out.push_back(dir / ("tile_" + std::to_string(k) + ".tif"));
+    fvss::test::write_raster(out.back().string(), spec, [&](int c, int r) {
+      const int gc = c + dc, gr = r + dr;
+      return 100.0 + 0.05 * gc + 0.03 * gr + 3.0 * ((gc * 7 + gr * 13) % 5);
+    });
+  }
+  return out;
+}
+
+TEST(SourceTruth, TilesOfOneGridHavePostsOnTheirSamples) {
+  expect_mosaic_within_recorded_error("tiles_agree", utm_tiles("tiles_agree", 0, false), {"--max-error", "2", "--no-culture"},
+                                      "posts on the source's samples");
+  expect_mosaic_within_recorded_error("tiles_disagree", utm_tiles("tiles_disagree", 0, true),
+                                      {"--max-error", "2", "--no-culture"}, "posts on the source's samples");
+}
+
+// Off the grid by a third of a pixel, the samples lie between the posts of a turned frame, and
+// the rows along the data's edges meet nothing beyond them: the triangles between their
+// samples are slivers 12 m steep within 2 cm (the build once refused such a tile).
+TEST(SourceTruth, TilesOffOneGridAreMetAtTheirOwnPositions) {
+  expect_mosaic_within_recorded_error("tiles_off_grid", utm_tiles("tiles_off_grid", 1.0 / 3.0, true),
+                                      {"--max-error", "2", "--no-culture"}, "grids do not coincide");
+}
+
+TEST(SourceTruth, OneNoisyTileInAGivenFrame) {
+  const auto tiles = utm_tiles("tile_framed", 0, false);
+  expect_mosaic_within_recorded_error("tile_framed", {tiles.front()}, {"--max-error", "2", "--no-culture", "--frame", "41.5,123.2"},
+                                      "the frame was given with --frame");
 }
 
 TEST(SourceTruth, SaintHelensOnItsOwnPixels) {
