@@ -159,11 +159,11 @@ tsan: deps
 	  ctest --test-dir $(TSAN_BUILD) --output-on-failure -j $(JOBS)
 
 # libFuzzer with ASan/UBSan (clang), one fuzzer per decoder and per parser of a user's file
-# (vehicle, initial state, configuration and route JSON, DAVE-ML models), FUZZ_SECONDS each; the corpora grow
+# (vehicle, initial state, configuration and route JSON, DAVE-ML models, vector features), FUZZ_SECONDS each; the corpora grow
 # under $(FUZZ_BUILD)/fuzz-corpus. A finding stops the run non-zero and leaves the input as
 # $(FUZZ_BUILD)/crash-*; replay it with `$(FUZZ_BUILD)/tests/fuzz/fuzz_tile FILE`.
 FUZZERS := fuzz_tile fuzz_manifest fuzz_model fuzz_visual_sections fuzz_vehicle fuzz_initial_state fuzz_app_config fuzz_route \
-  fuzz_daveml
+  fuzz_daveml fuzz_features
 fuzz: deps
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
 	  -DCMAKE_CXX_COMPILER=clang++ -DFVSS_FUZZ=ON $(CMAKE_ARGS)

@@ -16,8 +16,10 @@ set(fuzz_initial_state_libs fvss_fdm_io)
 set(fuzz_daveml_libs fvss_fdm_io)
 set(fuzz_app_config_libs fvss_flight)
 set(fuzz_route_libs fvss_measure)
+# The vector features a user hands the build (airfields, water), and their snapping onto the lattice.
+set(fuzz_features_libs fvss_ingest fvss_features)
 foreach(target fuzz_tile fuzz_manifest fuzz_model fuzz_visual_sections fuzz_vehicle fuzz_initial_state fuzz_app_config
-       fuzz_route fuzz_daveml)
+       fuzz_route fuzz_daveml fuzz_features)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE ${${target}_libs} fvss_warnings)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

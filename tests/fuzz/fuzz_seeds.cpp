@@ -91,6 +91,23 @@ int main(int argc, char** argv) {
   copy_json(fs::path(FVSS_SOURCE_DIR) / "data/routes", out / "app_config-seeds");  // routes overlay a config
   copy_json(fs::path(FVSS_SOURCE_DIR) / "data/routes", out / "route-seeds");
   copy_json(fs::path(FVSS_SOURCE_DIR) / "data/routes/soak", out / "route-seeds");
+  // Vector features: the shipped airfield, and one feature of every class near its origin.
+  fs::create_directories(out / "features-seeds");
+  fs::copy_file(fs::path(FVSS_SOURCE_DIR) / "data/features/shenyang_zytx.geojson", out / "features-seeds/shenyang_zytx.geojson",
+                fs::copy_options::overwrite_existing);
+  write(out / "features-seeds/classes.geojson", std::string(R"({"type": "FeatureCollection", "features": [
+{"type": "Feature", "properties": {"fvss_class": "runway", "profile": [[123.47, 41.63, 52], [123.49, 41.64, 60]]},
+ "geometry": {"type": "Polygon", "coordinates": [[[123.47, 41.63], [123.4705, 41.6296], [123.4905, 41.6396], [123.49, 41.64], [123.47, 41.63]]]}},
+{"type": "Feature", "properties": {"fvss_class": "apron", "elevation_m": 55},
+ "geometry": {"type": "Polygon", "coordinates": [[[123.475, 41.64], [123.48, 41.64], [123.48, 41.645], [123.475, 41.645], [123.475, 41.64]],
+   [[123.476, 41.641], [123.477, 41.641], [123.477, 41.642], [123.476, 41.641]]]}},
+{"type": "Feature", "properties": {"fvss_class": "water"},
+ "geometry": {"type": "Polygon", "coordinates": [[[123.46, 41.62], [123.465, 41.62], [123.465, 41.625], [123.46, 41.62]]]}},
+{"type": "Feature", "properties": {"fvss_class": "river", "width_m": 80},
+ "geometry": {"type": "LineString", "coordinates": [[123.45, 41.61], [123.5, 41.66], [123.45, 41.66]]}},
+{"type": "Feature", "properties": {"fvss_class": "shore"},
+ "geometry": {"type": "LineString", "coordinates": [[123.44, 41.6], [123.52, 41.6]]}}]}
+)"));
   // DAVE-ML: a small model of every construct, and NASA's models when ../shared is there.
   fs::create_directories(out / "daveml-seeds");
   write(out / "daveml-seeds/constructs.dml", std::string(R"(<?xml version="1.0"?>
