@@ -84,10 +84,18 @@ std::optional<TileOutcome> existing_tile(const fs::path& file, const Job& job) {
   return TileOutcome{tile->mesh.surface_index_count / 3, bytes->size(), tile->measured_error_m, true};
 }
 
+// The features laid into the resampled grid, and their outlines on the lattice.
+struct FeatureStage {
+  std::optional<FeatureField> field;
+  std::optional<FeaturedGrid> grid;
+  std::optional<FeatureGraph> graph;
+};
+
 Result<TileOutcome> make_tile(const QuadtreePlan& plan, const SampleGrid& grid, const Job& job, const fs::path& file,
-                              const TileVisuals& visuals, const truth::SourceCache* sources, const FeatureGraph* features) {
+                              const TileVisuals& visuals, const truth::SourceCache* sources, const FeatureStage& features) {
   const bool visual = visuals.texturer || visuals.culturist;
-  auto built = build_tile(plan, *job.params, grid, job.key, visual ? &visuals : nullptr, sources, features);
+  auto built = build_tile(plan, *job.params, grid, job.key, visual ? &visuals : nullptr, sources,
+                          features.graph ? &*features.graph : nullptr, features.field ? &*features.field : nullptr);
   if (!built) return built.take_error();
   if (Status valid = formats::check_tile(built->tile); !valid)
     return Error{"internal: tile " + formats::tile_path(job.key) + " breaks the tile rules: " + valid.error()};
@@ -199,13 +207,6 @@ struct ScratchRemover {
   }
 };
 
-// The features laid into the resampled grid, and their outlines on the lattice.
-struct FeatureStage {
-  std::optional<FeatureField> field;
-  std::optional<FeaturedGrid> grid;
-  std::optional<FeatureGraph> graph;
-};
-
 Status prepare_features(const FeatureSet& set, const BuildOptions& options, const QuadtreePlan& plan,
                         const SampleGrid& terrain, FeatureStage& stage) {
   const GridPlacement placement{plan.origin_x_m, plan.origin_y_m, plan.spacing_m, plan.grid_columns, plan.grid_rows};
@@ -238,10 +239,6 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
   const bool source_truth = !options.sources.inputs.empty() &&
                             vertex_units_for(surface.info(), plan->spacing_m, plan->finest_level) > 1;
   if (source_truth || options.features) plan->vertex_units = fine_vertex_units(plan->finest_level);
-  if (source_truth && options.features)
-    return Error{"--features cannot be combined yet with sources whose samples lie between the posts (their "
-                 "samples would be measured inside the features); resample onto the source's own grid or use a "
-                 "synthetic-detail surface"};
   const fs::path root(options.output_dir);
   // A budget too small for the surface's declared height range is refused before anything is
   // written; the steps used are then those of the declared range joined with the samples'
@@ -302,7 +299,6 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
       visuals.runway_decals = &decals;
     }
   }
-  const FeatureGraph* outlines = features.graph ? &*features.graph : nullptr;
   std::vector<LevelParams> levels;
   for (int level = 0; level <= plan->finest_level; ++level) {
     auto p = level_params(*plan, level, std::min(surface.info().min_height_m, heights.min_m),
@@ -371,7 +367,7 @@ Result<BuildReport> build_database(const ElevationSurface& surface, const BuildO
       outcomes[static_cast<std::size_t>(k)] = *kept;
     } else {
       const double start = thread_cpu_seconds();
-      auto made = make_tile(*plan, grid, job, file, visuals, sources.get(), outlines);
+      auto made = make_tile(*plan, grid, job, file, visuals, sources.get(), features);
       if (!made) return Error{formats::tile_path(job.key) + ": " + made.error()};
       outcomes[static_cast<std::size_t>(k)] = *made;
       outcomes[static_cast<std::size_t>(k)].cpu_seconds = thread_cpu_seconds() - start;

@@ -265,7 +265,7 @@ Result<LevelParams> level_params(const QuadtreePlan& plan, int level, double min
 
 Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params, const SampleGrid& grid,
                              const formats::TileKey& key, const TileVisuals* visuals, const truth::SourceCache* sources,
-                             const FeatureGraph* features) {
+                             const FeatureGraph* features, const FeatureField* field) {
   const std::int32_t stride = static_cast<std::int32_t>(plan.post_step(key.level));
   const std::int32_t size = static_cast<std::int32_t>(plan.tile_samples(key.level));
   const std::int32_t unit = plan.vertex_units;
@@ -275,7 +275,7 @@ Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params
   if (!inputs) return inputs.take_error();
 
   std::optional<TileTruth> truth;
-  if (sources && unit > 1) truth.emplace(*sources, plan, key);
+  if (sources && unit > 1) truth.emplace(*sources, plan, key, field);
   std::array<std::vector<mesh::BorderPoint>, 4> edges;  // south, east, north, west (tile_truth.h)
   if (truth) {
     auto found = truth->edge_samples();

@@ -54,9 +54,10 @@ struct BuiltTile {
 // posts it was meshed from. With `sources` (and plan.vertex_units > 1), the source samples
 // between the posts are met too. With `features`, a finest tile's feature outlines become
 // exact edges of its mesh (feature_graph.h), `grid` then being the featured one
-// (feature_field.h).
+// (feature_field.h), and `field` says where the source samples give way to the features.
 Result<BuiltTile> build_tile(const QuadtreePlan& plan, const LevelParams& params, const SampleGrid& grid,
                              const formats::TileKey& key, const TileVisuals* visuals = nullptr,
-                             const truth::SourceCache* sources = nullptr, const FeatureGraph* features = nullptr);
+                             const truth::SourceCache* sources = nullptr, const FeatureGraph* features = nullptr,
+                             const FeatureField* field = nullptr);
 
 }  // namespace fvss::pipeline

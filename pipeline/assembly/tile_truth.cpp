@@ -134,7 +134,8 @@ double max_distance_to_plane(const mesh::DelaunayTin& tin, const TileTruth::Tria
 
 }  // namespace
 
-TileTruth::TileTruth(const truth::SourceCache& cache, const QuadtreePlan& plan, const formats::TileKey& key)
+TileTruth::TileTruth(const truth::SourceCache& cache, const QuadtreePlan& plan, const formats::TileKey& key,
+                     const FeatureField* features)
     : cache_(cache),
       key_(key),
       unit_(plan.vertex_units),
@@ -150,7 +151,23 @@ TileTruth::TileTruth(const truth::SourceCache& cache, const QuadtreePlan& plan, 
       coarse_(key.level < plan.finest_level),
       first_block_x_(plan.first_column(key) / truth::kBlockPosts),
       first_block_y_(plan.first_row(key) / truth::kBlockPosts),
-      blocks_per_side_(plan.tile_samples(key.level) / truth::kBlockPosts) {}
+      blocks_per_side_(plan.tile_samples(key.level) / truth::kBlockPosts) {
+  if (!features) return;
+  const double margin = kHeldMarginUnits * unit_m_;
+  const FrameBox box{origin_x_m_ - margin, origin_y_m_ - margin, origin_x_m_ + size_m_ + margin, origin_y_m_ + size_m_ + margin};
+  if (!features->features_meeting(box).empty()) features_ = features;
+}
+
+truth::SourceCache::Chunk TileTruth::outside_features(const truth::SourceCache::Chunk& chunk) const {
+  if (!features_) return chunk;
+  return [this, chunk](std::span<const truth::SourcePoint> points) -> Status {
+    std::vector<truth::SourcePoint> kept;
+    kept.reserve(points.size());
+    for (const truth::SourcePoint& p : points)
+      if (!features_->reaches({p.x_m, p.y_m})) kept.push_back(p);
+    return chunk(kept);
+  };
+}
 
 // A block's bound: the largest distance of the mesh from the block's plane over its square,
 // plus the plane's residual. NaN where there is nothing to prove (no samples, or a cell that
@@ -187,13 +204,13 @@ std::vector<double> TileTruth::block_bounds(const mesh::DelaunayTin& tin, const 
 // them for the candidates, the edges and every measuring pass.
 Status TileTruth::each_sample(const truth::SourceCache::Chunk& chunk, double margin_m,
                               const truth::SourceCache::TileFilter& wanted) const {
-  if (coarse_) return cache_.for_each_in_tile(key_, chunk, margin_m, wanted);
+  if (coarse_) return cache_.for_each_in_tile(key_, outside_features(chunk), margin_m, wanted);
   if (!held_) {
     std::vector<truth::SourcePoint> all;
-    Status read = cache_.for_each_in_tile(key_, [&](std::span<const truth::SourcePoint> points) -> Status {
+    Status read = cache_.for_each_in_tile(key_, outside_features([&](std::span<const truth::SourcePoint> points) -> Status {
       all.insert(all.end(), points.begin(), points.end());
       return Ok{};
-    }, kHeldMarginUnits * unit_m_);
+    }), kHeldMarginUnits * unit_m_);
     if (!read) return read;
     held_ = std::move(all);
   }

@@ -34,6 +34,11 @@
 // (a post may become a vertex there). Samples within one lattice unit of an edge join that
 // edge's polyline instead (edge_samples), which both tiles along it build alike; they are
 // measured at their own positions like the others and reported apart (border_*).
+//
+// Features (pipeline/features/feature_field.h): inside a feature or its band the surface is the
+// feature's by design (a runway is flat whatever the samples under it say), so the samples
+// there are neither candidates nor measured; the manifest records the features' cut and fill,
+// and `check` proves their surface against the featured posts.
 #pragma once
 
 #include <array>
@@ -43,6 +48,7 @@
 
 #include "formats/result.h"
 #include "formats/tile_key.h"
+#include "pipeline/features/feature_field.h"
 #include "pipeline/mesh/border_polyline.h"
 #include "pipeline/mesh/delaunay_tin.h"
 #include "pipeline/mesh/greedy_mesher.h"
@@ -67,7 +73,9 @@ struct SourceSamplePass {
 
 class TileTruth {
  public:
-  TileTruth(const truth::SourceCache& cache, const QuadtreePlan& plan, const formats::TileKey& key);
+  // `features`: where the samples give way to the features (null: nowhere).
+  TileTruth(const truth::SourceCache& cache, const QuadtreePlan& plan, const formats::TileKey& key,
+            const FeatureField* features = nullptr);
 
   // The tile's samples inside, on the lattice (given to the simplifier up front at the finest
   // level, where there are about as many as posts).
@@ -109,7 +117,11 @@ class TileTruth {
   Status each_sample(const truth::SourceCache::Chunk& chunk, double margin_m = 0,
                      const truth::SourceCache::TileFilter& wanted = {}) const;
 
+  // The chunk without the samples the features take (a copy only where they reach the tile).
+  truth::SourceCache::Chunk outside_features(const truth::SourceCache::Chunk& chunk) const;
+
   const truth::SourceCache& cache_;
+  const FeatureField* features_ = nullptr;  // null when none reaches the tile
   mutable std::optional<std::vector<truth::SourcePoint>> held_;
   std::vector<CellState> cells_;
   formats::TileKey key_;

@@ -311,12 +311,13 @@ Status FeatureField::rasterise(const SampleGrid& terrain, const GridPlacement& g
   return Ok{};
 }
 
-FeatureField FeatureField::outlines(const FeatureSet& set) {
+FeatureField FeatureField::outlines(const FeatureSet& set, double band_m) {
   FeatureField field;
+  field.band_m_ = band_m;
   field.features_ = in_precedence_order(set.features);
   for (const Feature& f : field.features_) {
-    field.surfaces_.emplace_back(f, 0.0, 0.0);
-    field.reach_.push_back(box_of(f, 0));
+    field.surfaces_.emplace_back(f, 0.0, band_m);
+    field.reach_.push_back(box_of(f, f.polygon.empty() ? 0 : band_m));
   }
   field.change_.features = field.features_.size();
   field.index();
@@ -386,6 +387,13 @@ bool FeatureField::reaches(const formats::FramePoint& p, const std::vector<int>&
     if (d < band_m_ || s.contains(p, d)) return true;
   }
   return false;
+}
+
+bool FeatureField::reaches(const formats::FramePoint& p) const {
+  if (buckets_.empty() || !FrameBox{p.x_m, p.y_m, p.x_m, p.y_m}.meets(all_)) return false;
+  const auto x = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.x_m - all_.min_x_m) / bucket_m_), 0, buckets_x_ - 1);
+  const auto y = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.y_m - all_.min_y_m) / bucket_m_), 0, buckets_y_ - 1);
+  return reaches(p, buckets_[static_cast<std::size_t>(y * buckets_x_ + x)]);
 }
 
 Status FeaturedGrid::read(SampleBlock& block) const {

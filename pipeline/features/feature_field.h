@@ -68,8 +68,9 @@ class FeatureField {
   static Result<FeatureField> make(const FeatureSet& set, const SampleGrid& terrain, const GridPlacement& placement,
                                    double band_m, FeatureHeights heights = FeatureHeights::kSurveyed);
   // The features' outlines alone, every surface level at 0 and no post changed: what a check
-  // of the outlines in the meshes needs when no source is given.
-  static FeatureField outlines(const FeatureSet& set);
+  // of the outlines in the meshes needs when no source is given, and (with the build's band)
+  // where the source samples give way to the features (reaches).
+  static FeatureField outlines(const FeatureSet& set, double band_m = 0);
 
   // The height at p once every feature is in the terrain, given the terrain's height there.
   double height_m(const formats::FramePoint& p, double terrain_m) const;
@@ -78,6 +79,7 @@ class FeatureField {
   double height_m(const formats::FramePoint& p, double terrain_m, const std::vector<int>& meeting) const;
   // Whether p lies inside a feature polygon or its band (where the surface is the features').
   bool reaches(const formats::FramePoint& p, const std::vector<int>& meeting) const;
+  bool reaches(const formats::FramePoint& p) const;  // the same, finding the features by p's bucket
 
   const std::vector<Feature>& features() const { return features_; }  // in precedence order
   const FeatureSurface& surface(int k) const { return surfaces_[static_cast<std::size_t>(k)]; }

@@ -4,7 +4,7 @@ fvss_room(fvss-db EXECUTABLE FOLDER pipeline/tool
     build_command.cpp check_command.cpp convert_command.cpp export_command.cpp info_command.cpp main.cpp
     model_command.cpp probe_command.cpp source_truth_cli.cpp surface_cli.cpp synth_command.cpp
   USES fvss_formats fvss_pipeline_common fvss_ingest fvss_plan fvss_texture fvss_model fvss_culture
-       fvss_assembly fvss_truth fvss_check fvss_export fvss_distributed
+       fvss_assembly fvss_truth fvss_check fvss_export fvss_distributed fvss_features
   LINKS CLI11::CLI11 fvss_version)
 
 # The default aircraft, optimised by fvss_bake_default_aircraft (pipeline/model) and embedded.

@@ -10,7 +10,8 @@
 //    manifest), so the re-measured posts are the ones the build meshed.
 // A database built with --features: its outlines are checked as mesh edges, and its posts
 // re-measured with the features laid in afresh, from the file the manifest names (or
-// --features), whose bytes must be the ones the build read.
+// --features), whose bytes must be the ones the build read; the source samples inside the
+// features and their bands are the features' by design, counted apart and held to nothing.
 #include <cstdio>
 #include <optional>
 #include <memory>
@@ -19,9 +20,7 @@
 
 #include "formats/database.h"
 #include "pipeline/check/db_check.h"
-#include "pipeline/ingest/feature_reader.h"
 #include "pipeline/ingest/open_surface.h"
-#include "pipeline/ingest/sha256.h"
 #include "pipeline/tool/commands.h"
 #include "pipeline/tool/source_truth_cli.h"
 
@@ -58,14 +57,14 @@ Result<std::unique_ptr<ElevationSurface>> open_sources(const CheckCli& cli) {
 
 // The source-sample measurement: its table on stdout, its failures on stderr; false when a
 // tile breaks its budget (or the sources cannot be read).
-bool check_against_samples(const CheckCli& cli, std::uint64_t* failures, bool* held) {
+bool check_against_samples(const CheckCli& cli, const FeatureSet* features, std::uint64_t* failures, bool* held) {
   auto db = formats::Database::open(cli.database);
   if (!db) return fail(db.error()), false;
   // The fill at the voids comes from the sources resampled as the build did (not the tiles).
   auto fill = open_sources(cli);
   if (!fill) return fail(fill.error()), false;
   auto report = measure_source_truth(*db, {cli.sources.inputs, cli.sources.source_crs, cli.threads, !cli.quiet,
-                                           cli.max_failures, fill->get()});
+                                           cli.max_failures, fill->get(), features});
   if (!report) return fail(report.error()), false;
   print_source_truth(*report);
   if (db->manifest().synthetic_detail) {
@@ -83,18 +82,7 @@ bool check_against_samples(const CheckCli& cli, std::uint64_t* failures, bool* h
 Result<std::optional<FeatureSet>> read_recorded_features(const CheckCli& cli) {
   auto db = formats::Database::open(cli.database);
   if (!db) return std::optional<FeatureSet>{};  // check_database says why it is no database
-  const auto& record = db->manifest().features;
-  if (!record) return std::optional<FeatureSet>{};
-  const std::string path = cli.features.empty() ? record->path : cli.features;
-  auto digest = file_sha256(path);
-  if (!digest) return Error{"the database's features: " + digest.error() + " (give --features FILE)"};
-  if (*digest != record->sha256)
-    return Error{path + " is not the feature file the database was built with (sha256 " + *digest + ", the manifest records " +
-                 record->sha256 + ")"};
-  const std::string crs = cli.features_crs.empty() ? record->crs : cli.features_crs;
-  auto set = read_features(path, crs.empty() ? std::nullopt : std::optional(crs), db->manifest().frame);
-  if (!set) return set.take_error();
-  return std::optional<FeatureSet>(std::move(*set));
+  return recorded_features(*db, cli.features, cli.features_crs);
 }
 
 int run_check(const CheckCli& cli) {
@@ -120,11 +108,9 @@ int run_check(const CheckCli& cli) {
                 std::to_string(report->failures.size()) + " listed above)");
   }
   bool held_to_samples = false;
-  if (*features && !cli.sources.inputs.empty() && cli.samples())
-    std::printf("features: the source-sample measurement does not know them yet; the posts' (--against posts) does\n");
-  if (!*features && !cli.sources.inputs.empty() && cli.samples()) {
+  if (!cli.sources.inputs.empty() && cli.samples()) {
     std::uint64_t over = 0;
-    if (!check_against_samples(cli, &over, &held_to_samples)) {
+    if (!check_against_samples(cli, *features ? &**features : nullptr, &over, &held_to_samples)) {
       if (over == 0) return 1;
       return fail(cli.database + ": " + std::to_string(over) +
                   " tiles break their error budget against the source samples (the first listed above)");

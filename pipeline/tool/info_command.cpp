@@ -72,7 +72,12 @@ int run_info(const InfoCli& cli) {
                 static_cast<unsigned long long>(plan->coverage->finest_count()), plan->finest_tile_columns(),
                 plan->finest_tile_rows());
   if (!cli.sources.empty()) {
-    auto truth = measure_source_truth(*db, {cli.sources, cli.source_crs, 0, false, 0, nullptr});
+    auto features = recorded_features(*db);
+    if (!features) {
+      std::fprintf(stderr, "fvss-db: error: %s\n", features.error().c_str());
+      return 1;
+    }
+    auto truth = measure_source_truth(*db, {cli.sources, cli.source_crs, 0, false, 0, nullptr, *features ? &**features : nullptr});
     if (!truth) {
       std::fprintf(stderr, "fvss-db: error: %s\n", truth.error().c_str());
       return 1;

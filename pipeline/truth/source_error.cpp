@@ -14,7 +14,7 @@ namespace {
 
 struct TileTruth {
   std::vector<float> errors_m;
-  std::uint64_t voids = 0, unplaced = 0, over = 0;
+  std::uint64_t voids = 0, unplaced = 0, over = 0, by_design = 0;
   double recorded_m = 0;
   double fill_deviation_m = 0;  // at the void positions, with TruthOptions::fill_at
   SampleMiss worst;
@@ -48,6 +48,10 @@ Result<TileTruth> measure_tile(const formats::Database& db, const formats::TileK
   t.worst.key = key;
   t.errors_m.reserve(in->points.size());
   for (const SourcePoint& p : in->points) {
+    if (options.by_design && options.by_design(p.x_m, p.y_m)) {
+      ++t.by_design;
+      continue;
+    }
     const auto z = surface.height_at(p.x_m, p.y_m);
     if (!z) {
       ++t.unplaced;
@@ -116,6 +120,7 @@ Result<TruthReport> measure_against_sources(const formats::Database& db, const S
       report.unplaced += t.unplaced;
       if (level == plan->finest_level) report.void_pixels += t.voids;
       l.void_positions += t.voids;
+      l.feature_samples += t.by_design;
       l.max_fill_deviation_m = std::max(l.max_fill_deviation_m, t.fill_deviation_m);
       if (t.worst.error_m > l.worst.error_m) l.worst = t.worst;
       if (t.worst.error_m > limit) {

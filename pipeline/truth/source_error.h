@@ -42,6 +42,9 @@ struct LevelTruth {
   // against the build's fill there, reported apart and held to nothing.
   std::uint64_t void_positions = 0;
   double max_fill_deviation_m = 0;
+  // Samples where the surface is a feature's by design (TruthOptions::by_design): counted,
+  // held to nothing here (check proves the features' surface against the featured posts).
+  std::uint64_t feature_samples = 0;
 };
 
 struct TruthReport {
@@ -59,6 +62,9 @@ struct TruthOptions {
   // The fill's height at a frame position (the elevation surface the build resampled); empty:
   // voids are only counted. Thread-safe.
   std::function<Result<double>(double x_m, double y_m)> fill_at;
+  // True where the surface is not the samples' by design (inside a feature or its band); empty:
+  // nowhere. Thread-safe.
+  std::function<bool(double x_m, double y_m)> by_design;
 };
 
 Result<TruthReport> measure_against_sources(const formats::Database& db, const SourcePoints& points,

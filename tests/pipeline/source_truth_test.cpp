@@ -228,6 +228,100 @@ TEST(SourceTruth, OneNoisyTileInAGivenFrame) {
                                       "the frame was given with --frame");
 }
 
+// A runway over a geographic source (SRTM-like: its samples lie between the posts). Inside the
+// runway and its band the surface is the runway's by design; everywhere else the samples hold.
+// The sampler tells the two apart by its own geometry: the runway's corners in the frame; a
+// sample within the band plus one post of its outline is neither (the blend).
+TEST(SourceTruth, ARunwayOverAGeographicSourceKeepsTheSamplesOutsideItsBand) {
+  const fs::path dir = fvss::test::scratch_dir("truth_runway_geo");
+  fvss::test::RasterSpec spec;
+  spec.width = spec.height = 300;
+  spec.crs = "EPSG:4326";
+  spec.geotransform = {123.40, 1.0 / 1200, 0.0, 41.72, 0.0, -1.0 / 1200};  // 3 arc-seconds
+  const fs::path dem = dir / "geo.tif";
+  fvss::test::write_raster(dem.string(), spec,
+                           [](int c, int r) { return 60.0 + 0.1 * c + 0.05 * r + 3.0 * ((c * 7 + r * 13) % 5); });
+  const std::vector<std::array<double, 2>> corners{{123.4690, 41.6300}, {123.4710, 41.6290}, {123.5010, 41.6483}, {123.4990, 41.6493}};
+  std::string ring;
+  for (std::size_t k = 0; k <= corners.size(); ++k)
+    ring += (k ? ", [" : "[") + std::to_string(corners[k % 4][0]) + ", " + std::to_string(corners[k % 4][1]) + "]";
+  const fs::path features = dir / "runway.geojson";
+  {
+    std::FILE* f = std::fopen(features.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fprintf(f, R"({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {"fvss_class": "runway",
+ "elevation_m": 56.0}, "geometry": {"type": "Polygon", "coordinates": [[%s]]}}]})", ring.c_str());
+    std::fclose(f);
+  }
+  const fs::path db_dir = dir / "db";
+  const double band_m = 60;
+  const auto built = fvss::test::run_process(kDb, {"build", dem.string(), "-o", db_dir.string(), "-q", "--max-error", "2", "--no-culture",
+                                                   "--features", features.string(), "--feature-band", std::to_string(band_m)});
+  ASSERT_EQ(built.exit_code, 0) << built.err;
+  EXPECT_NE(built.out.find("geo.tif is on a geographic grid"), std::string::npos) << built.out;
+  const auto checked = fvss::test::run_process(kDb, {"check", db_dir.string(), "--source", dem.string(), "--against", "both", "-q"});
+  EXPECT_EQ(checked.exit_code, 0) << checked.out << checked.err;
+  EXPECT_NE(checked.out.find("samples inside features and their bands"), std::string::npos) << checked.out;
+  auto db = fvss::formats::Database::open(db_dir);
+  ASSERT_TRUE(db.ok()) << db.error();
+  const std::string frame = db->manifest().frame.proj_definition;
+  // The runway's corners in the frame, with OGR.
+  OGRSpatialReference geo, in_frame;
+  geo.SetWellKnownGeogCS("WGS84");
+  geo.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  in_frame.SetFromUserInput(frame.c_str());
+  in_frame.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  std::unique_ptr<OGRCoordinateTransformation> ct(OGRCreateCoordinateTransformation(&geo, &in_frame));
+  ASSERT_NE(ct, nullptr);
+  std::vector<std::array<double, 2>> frame_corners;
+  for (auto [lon, lat] : corners) {
+    ASSERT_TRUE(ct->Transform(1, &lon, &lat));
+    frame_corners.push_back({lon, lat});
+  }
+  // Signed distance from the convex runway's outline (negative inside).
+  auto outside_m = [&](double x, double y) {
+    double nearest = 1e300;
+    int left = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const auto& a = frame_corners[k];
+      const auto& b = frame_corners[(k + 1) % 4];
+      const double ex = b[0] - a[0], ey = b[1] - a[1];
+      const double t = std::clamp(((x - a[0]) * ex + (y - a[1]) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+      nearest = std::min(nearest, std::hypot(x - a[0] - t * ex, y - a[1] - t * ey));
+      left += ex * (y - a[1]) - ey * (x - a[0]) > 0 ? 1 : 0;
+    }
+    return left == 0 || left == 4 ? -nearest : nearest;
+  };
+  const double spacing = db->manifest().levels.back().post_spacing_m;
+  std::vector<Sample> terrain, runway;
+  for (const Sample& p : read_source(dem.string(), frame)) {
+    const double d = outside_m(p.x, p.y);
+    if (d > band_m + spacing) terrain.push_back(p);
+    else if (d < -1) runway.push_back(p);
+  }
+  ASSERT_GT(runway.size(), 50u) << "samples well inside the runway";
+  const auto levels = measure(*db, terrain);
+  for (std::size_t l = 0; l < levels.size(); ++l) {
+    EXPECT_GT(levels[l].measured, terrain.size() / 2) << "level " << l;
+    EXPECT_EQ(levels[l].over, 0u) << "level " << l << ": worst excess " << levels[l].worst_excess_m << " m";
+  }
+  // Inside, the finest surface is the runway's level, whatever the samples under it say.
+  const int finest = static_cast<int>(db->manifest().levels.size()) - 1;
+  double worst = 0;
+  for (const Sample& p : runway) {
+    const auto& m = db->manifest();
+    const double size = m.levels.back().tile_size_m;
+    const fvss::formats::TileKey key{finest, static_cast<std::uint32_t>(std::floor((p.x - m.root_origin_x_m) / size)),
+                                     static_cast<std::uint32_t>(std::floor((p.y - m.root_origin_y_m) / size))};
+    auto tile = db->read_tile(key);
+    ASSERT_TRUE(tile.ok()) << tile.error();
+    const auto h = fvss::formats::TileHeightField(*tile).height_at(p.x, p.y);
+    ASSERT_TRUE(h);
+    worst = std::max(worst, std::abs(*h - 56.0));
+  }
+  EXPECT_LT(worst, 0.05) << "metres off the runway's 56 m";
+}
+
 TEST(SourceTruth, SaintHelensOnItsOwnPixels) {
   FVSS_SHARED_FILE_OR_SKIP(dem, "dem/usgsdem/SainteHelens.dem");
   expect_within_recorded_error("sainthelens", dem, {"--max-error", "1"});
