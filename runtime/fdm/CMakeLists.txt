@@ -5,7 +5,7 @@ fvss_room(fvss_fdm FOLDER runtime/fdm
     actuators.cpp aerodynamics.cpp atmosphere.cpp autopilot.cpp earth.cpp flight_model.cpp gear.cpp
     integrator.cpp linear_model.cpp propulsion.cpp rotation.cpp simulation.cpp simulation_outputs.cpp
     simulation_reset.cpp trim.cpp turbulence.cpp vehicle.cpp
-    initial_state.cpp trim_control_law.cpp daveml/airframe.cpp daveml/compile.cpp daveml/model.cpp daveml/scattered.cpp daveml/spline.cpp daveml/units.cpp
+    initial_state.cpp trim_control_law.cpp daveml/airframe.cpp daveml/compile.cpp daveml/model.cpp daveml/scattered.cpp daveml/scattered_nd.cpp daveml/spline.cpp daveml/units.cpp
   HEADERS formats/result.h
   PUBLIC_LINKS Eigen3::Eigen)
 # The model never reads errno after a math call: without it sqrt is one instruction, which

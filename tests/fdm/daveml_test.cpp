@@ -14,6 +14,7 @@
 
 #include "runtime/fdm/daveml/model.h"
 #include "runtime/fdm/daveml/scattered.h"
+#include "runtime/fdm/daveml/scattered_nd.h"
 #include "runtime/fdm/daveml/units.h"
 #include "runtime/fdm_io/daveml_file.h"
 #include "tests/support/shared_data.h"
@@ -271,8 +272,9 @@ std::string ungridded3(const std::vector<std::array<double, 3>>& at, const std::
 }  // namespace
 
 // Three variables, the points on an uneven grid written in a scrambled order: the table is that
-// grid, so the trilinear data come back exactly between its points; scattered points of three
-// variables, and two points at one place, are refused with the reason.
+// grid, so the trilinear data come back exactly between its points. One point moved off the
+// grid makes the table scattered (scattered_nd.h): every point still comes back exactly; an
+// interpolation rule on its axes, and two points at one place, are refused with the reason.
 TEST(DaveMl, UngriddedTablesOfThreeVariablesOnAGridInterpolateAsThatGrid) {
   std::vector<std::array<double, 3>> grid;
   for (double z : {0.0, 4.0})
@@ -292,11 +294,19 @@ TEST(DaveMl, UngriddedTablesOfThreeVariablesOnAGridInterpolateAsThatGrid) {
   EXPECT_TRUE(compile_text(ungridded3(grid, "cubicSpline")).ok()) << "the grid's axes take any interpolation";
   std::vector<std::array<double, 3>> scattered = grid;
   scattered[4][0] += 0.1;  // one point off the grid
-  auto bad = compile_text(ungridded3(scattered));
+  auto off = compile_text(ungridded3(scattered));
+  ASSERT_TRUE(off.ok()) << off.error();
+  for (const auto& q : scattered) {
+    off->set(*off->find("x"), q[0]);
+    off->set(*off->find("y"), q[1]);
+    off->set(*off->find("z"), q[2]);
+    off->evaluate();
+    EXPECT_NEAR(off->get(*off->find("v")), 1 + q[0] + 2 * q[1] + 3 * q[2] * q[0], 1e-12) << q[0] << " " << q[1] << " " << q[2];
+  }
+  auto bad = compile_text(ungridded3(scattered, "cubicSpline"));
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().find("test.dml:"), std::string::npos) << bad.error();
-  EXPECT_NE(bad.error().find("scattered points are interpolated in one or two variables only"), std::string::npos)
-      << bad.error();
+  EXPECT_NE(bad.error().find("interpolates linearly and never extrapolates"), std::string::npos) << bad.error();
   std::vector<std::array<double, 3>> twice = grid;
   twice[5] = twice[6];
   auto doubled = compile_text(ungridded3(twice));
@@ -512,4 +522,136 @@ TEST(DaveMl, ATriangulationOfHundredsOfRandomPointsReproducesAPlaneEverywhereIns
     worst = std::max(worst, std::abs((*table)(x, y) - (0.5 * x - 4 * y + 2)));
   }
   EXPECT_LT(worst, 1e-9);
+}
+
+namespace {
+
+using fvss::fdm::daveml::ScatteredND;
+
+// A linear function of d variables of different scales, the kind of data an ungridded table
+// reproduces exactly inside its points' hull.
+double linear(const std::vector<double>& x) {
+  double v = 2.5;
+  for (std::size_t k = 0; k < x.size(); ++k) v += (k % 2 ? -1.0 : 0.5) * static_cast<double>(k + 1) * x[k];
+  return v;
+}
+
+std::vector<double> with_value(std::vector<double> x, double value) {
+  x.push_back(value);
+  return x;
+}
+
+}  // namespace
+
+// 300 random points in three variables (alpha-like degrees, Mach, a unit interval): a linear
+// function comes back to 1e-9 everywhere inside, and every point's own value exactly.
+TEST(DaveMlScattered, RandomPointsInThreeVariablesReproduceALinearFunctionInside) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const std::array<double, 3> scale{40.0, 0.9, 1.0}, origin{-10.0, 0.1, 0.0};
+  std::vector<std::vector<double>> points;
+  for (int i = 0; i < 300; ++i) {
+    std::vector<double> x;
+    for (int k = 0; k < 3; ++k) x.push_back(origin[k] + scale[k] * unit(rng));
+    points.push_back(with_value(x, linear(x)));
+  }
+  auto table = ScatteredND::build(3, points);
+  ASSERT_TRUE(table.ok()) << table.error();
+  EXPECT_GT(table->simplices(), 900u);  // about 6.5 n tetrahedra for n points in general position
+  double worst = 0;
+  for (int i = 0; i < 3000; ++i) {
+    std::vector<double> x;
+    for (int k = 0; k < 3; ++k) x.push_back(origin[k] + scale[k] * (0.2 + 0.6 * unit(rng)));
+    worst = std::max(worst, std::abs((*table)(x) - linear(x)));
+  }
+  EXPECT_LT(worst, 1e-9);
+  for (const auto& p : points) {
+    const std::vector<double> x(p.begin(), p.end() - 1);
+    EXPECT_NEAR((*table)(x), p.back(), 1e-12);
+  }
+}
+
+// A 5 x 4 x 4 x 3 grid in four variables with a fifth of its inner points missing: every cell is
+// cospherical (the case a floating-point Delaunay test gets wrong), yet a linear function comes
+// back exactly everywhere in the box; beyond the box the value is the nearest hull point's (the
+// box's clamp), and a bilinear function's own points come back exactly.
+TEST(DaveMlScattered, APartialGridInFourVariablesIsTriangulatedSoundly) {
+  const std::vector<std::vector<double>> axes{{-10, 0, 5, 10, 20}, {0.2, 0.5, 0.8, 0.9}, {0, 1, 2, 3}, {-1, 0, 1}};
+  std::vector<std::vector<double>> points, bilinear;
+  int inner = 0;
+  for (double a : axes[0])
+    for (double b : axes[1])
+      for (double c : axes[2])
+        for (double e : axes[3]) {
+          const bool on_box = a == -10 || a == 20 || b == 0.2 || b == 0.9 || c == 0 || c == 3 || e == -1 || e == 1;
+          if (!on_box && inner++ % 5 == 2) continue;
+          const std::vector<double> x{a, b, c, e};
+          points.push_back(with_value(x, linear(x)));
+          bilinear.push_back(with_value(x, a * b + c * e));
+        }
+  auto table = ScatteredND::build(4, points);
+  ASSERT_TRUE(table.ok()) << table.error();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(0, 1);
+  double worst = 0, worst_outside = 0;
+  for (int i = 0; i < 3000; ++i) {
+    std::vector<double> x{-10 + 30 * unit(rng), 0.2 + 0.7 * unit(rng), 3 * unit(rng), -1 + 2 * unit(rng)};
+    worst = std::max(worst, std::abs((*table)(x) - linear(x)));
+    std::vector<double> beyond = x, clamped = x;
+    beyond[0] = 20 + 15 * unit(rng);  // past the last alpha
+    beyond[3] = -1 - unit(rng);       // and below the first of the fourth variable
+    clamped[0] = 20;
+    clamped[3] = -1;
+    worst_outside = std::max(worst_outside, std::abs((*table)(beyond) - linear(clamped)));
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst_outside, 1e-9);
+  auto curved = ScatteredND::build(4, bilinear);
+  ASSERT_TRUE(curved.ok()) << curved.error();
+  for (const auto& p : bilinear) EXPECT_NEAR((*curved)(std::vector<double>(p.begin(), p.end() - 1)), p.back(), 1e-12);
+}
+
+// Continuous: along a line through the points' hull, no jump between samples a millionth apart.
+TEST(DaveMlScattered, TheInterpolationHasNoJumps) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<std::vector<double>> points;
+  for (int i = 0; i < 200; ++i) {
+    const std::vector<double> x{unit(rng), unit(rng), unit(rng)};
+    points.push_back(with_value(x, std::sin(6 * x[0]) + x[1] * x[2]));
+  }
+  auto table = ScatteredND::build(3, points);
+  ASSERT_TRUE(table.ok()) << table.error();
+  double largest_step = 0, previous = (*table)(std::vector<double>{0.2, 0.3, 0.25});
+  for (int i = 1; i <= 600000; ++i) {
+    const double t = i / 600000.0;
+    const double v = (*table)(std::vector<double>{0.2 + 0.6 * t, 0.3 + 0.4 * t, 0.25 + 0.5 * t});
+    largest_step = std::max(largest_step, std::abs(v - previous));
+    previous = v;
+  }
+  EXPECT_LT(largest_step, 1e-4) << "a step of 1.6e-6 along the line; the data's slopes are under 10";
+}
+
+TEST(DaveMlScattered, DegenerateAndOversizedPointSetsAreRefusedWithTheReason) {
+  std::vector<std::vector<double>> flat;  // all on the plane z = x + y
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) flat.push_back({double(i), double(j), double(i + j), 1.0});
+  auto in_plane = ScatteredND::build(3, flat);
+  ASSERT_FALSE(in_plane.ok());
+  EXPECT_NE(in_plane.error().find("all lie in one hyperplane"), std::string::npos) << in_plane.error();
+  std::vector<std::vector<double>> twice{{0, 0, 0, 1}, {1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 0, 0, 2}};
+  auto doubled = ScatteredND::build(3, twice);
+  ASSERT_FALSE(doubled.ok());
+  EXPECT_NE(doubled.error().find("two points at the same place"), std::string::npos) << doubled.error();
+  std::vector<std::vector<double>> one_value{{0, 0, 5, 1}, {1, 0, 5, 1}, {0, 1, 5, 1}, {1, 1, 5, 1}};
+  auto constant = ScatteredND::build(3, one_value);
+  ASSERT_FALSE(constant.ok());
+  EXPECT_NE(constant.error().find("one value of variable 3"), std::string::npos) << constant.error();
+  std::vector<std::vector<double>> many(ScatteredND::kMaxPoints + 1, std::vector<double>{0, 0, 0, 0});
+  auto oversized = ScatteredND::build(3, many);
+  ASSERT_FALSE(oversized.ok());
+  EXPECT_NE(oversized.error().find("more than the 2000 supported"), std::string::npos) << oversized.error();
+  auto nan = ScatteredND::build(3, {{0, 0, 0, 1}, {1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, NAN, 1}});
+  ASSERT_FALSE(nan.ok());
+  EXPECT_NE(nan.error().find("not a finite number"), std::string::npos) << nan.error();
 }

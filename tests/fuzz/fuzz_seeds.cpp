@@ -143,6 +143,20 @@ int main(int argc, char** argv) {
 <independentVarRef varID="c"/><dependentVarRef varID="v"/><functionDefn><ungriddedTableRef utID="U"/></functionDefn></function>
 </DAVEfunc>
 )"));
+  // A scattered table of three variables (one point off the grid).
+  write(out / "daveml-seeds/scattered3.dml", std::string(R"(<?xml version="1.0"?>
+<DAVEfunc xmlns="http://daveml.org/2010/DAVEML"><fileHeader name="seed"/>
+<variableDef name="a" varID="a" units="nd"><isInput/></variableDef>
+<variableDef name="b" varID="b" units="nd"><isInput/></variableDef>
+<variableDef name="c" varID="c" units="nd"><isInput/></variableDef>
+<variableDef name="v" varID="v" units="nd"><isOutput/></variableDef>
+<ungriddedTableDef utID="U"><dataPoint>0 0 0 1</dataPoint><dataPoint>1 0 0 2</dataPoint><dataPoint>0 1 0 3</dataPoint>
+<dataPoint>1 1 0 4</dataPoint><dataPoint>0 0 1 5</dataPoint><dataPoint>1.2 0 1 6</dataPoint><dataPoint>0 1 1 7</dataPoint>
+<dataPoint>1 1 1 8</dataPoint><dataPoint>0.5 0.5 0.5 9</dataPoint></ungriddedTableDef>
+<function name="g"><independentVarRef varID="a"/><independentVarRef varID="b"/>
+<independentVarRef varID="c"/><dependentVarRef varID="v"/><functionDefn><ungriddedTableRef utID="U"/></functionDefn></function>
+</DAVEfunc>
+)"));
   const fs::path models = fs::path(FVSS_SOURCE_DIR) / "../shared/data/checkcases/models";
   std::error_code ec;
   for (const auto& e : fs::recursive_directory_iterator(models, ec))

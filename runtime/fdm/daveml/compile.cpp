@@ -142,6 +142,7 @@ class Compiler {
   std::vector<Model::Axis> axes;
   std::vector<Model::AxisUse> axis_uses;
   std::vector<Scattered2D> scattered;
+  std::vector<Model::ScatteredUse> scattered_nd;
   std::vector<double> breakpoint_values, table_values;
   std::vector<double> splines;  // spline axes' matrices
   int max_depth = 0;
@@ -267,12 +268,32 @@ class Compiler {
     return Ok{};
   }
 
+  // Scattered points of three or more variables: linear over their Delaunay triangulation
+  // (scattered_nd.h), limited and never extrapolated as two variables are.
+  Status scattered_nd_lookup(const FunctionDef& fn, const UngriddedTable& t, Model::Lookup& l, const std::string& where) {
+    const int d = static_cast<int>(fn.inputs.size());
+    if (d > kMaxAxes) return Error{where + "ungridded table '" + t.id + "' has more than " + std::to_string(kMaxAxes) + " variables"};
+    auto table = ScatteredND::build(d, t.points);
+    if (!table) return Error{where + "ungridded table '" + t.id + "': " + table.error()};
+    Model::ScatteredUse use{std::move(*table), {}, {}, {}};
+    for (const IndependentVar& in : fn.inputs) {
+      use.inputs.push_back(slot_[in.variable]);
+      use.min.push_back(in.min.value_or(-kInf));
+      use.max.push_back(in.max.value_or(kInf));
+      if (in.extrapolate != Extrapolate::kNeither || in.interpolation != Interpolation::kLinear)
+        return Error{at(s_, in.line) + "an ungridded table interpolates linearly and never extrapolates: extrapolate and "
+                                       "interpolate cannot be set on '" + in.variable + "'"};
+    }
+    l.scattered_nd = static_cast<int>(scattered_nd.size());
+    scattered_nd.push_back(std::move(use));
+    lookups.push_back(l);
+    return Ok{};
+  }
+
   // An ungridded table of three or more variables whose points lie on a rectilinear grid (every
   // combination of each variable's distinct values present once, as tables written point by
-  // point usually are) is that gridded table, and is interpolated as one. Scattered points in
-  // three or more variables would need a d-dimensional Delaunay triangulation that stays sound
-  // on the cospherical point sets aerodynamic data are made of (exact predicates), which the
-  // runtime's Eigen-only reader does not carry: they are refused, saying so.
+  // point usually are) is that gridded table, and is interpolated as one (its own axes'
+  // interpolation and extrapolation rules apply); other point sets are scattered.
   Status grid_lookup(const FunctionDef& fn, const UngriddedTable& t, Model::Lookup& l, const std::string& where) {
     const std::size_t d = fn.inputs.size();
     std::vector<std::vector<double>> values_of(d);
@@ -287,11 +308,8 @@ class Compiler {
       v.erase(std::unique(v.begin(), v.end()), v.end());
       size *= v.size();
     }
-    if (t.points.empty() || size != t.points.size())
-      return Error{where + "ungridded table '" + t.id + "' of " + std::to_string(d) + " variables has " +
-                   std::to_string(t.points.size()) + " points, not one at each of the " + std::to_string(size) +
-                   " combinations of its variables' values: scattered points are interpolated in one or two "
-                   "variables only"};
+    if (t.points.empty()) return Error{where + "ungridded table '" + t.id + "' has no points"};
+    if (size != t.points.size()) return scattered_nd_lookup(fn, t, l, where);
     std::vector<const std::vector<double>*> axes_of;
     for (const auto& v : values_of) axes_of.push_back(&v);
     const std::vector<int> strides = row_major_strides(axes_of);
@@ -573,6 +591,7 @@ Result<Model> Model::compile(const ModelSource& source) {
   m.axes_ = std::move(c.axes);
   m.axis_uses_ = std::move(c.axis_uses);
   m.scattered_ = std::move(c.scattered);
+  m.scattered_nd_ = std::move(c.scattered_nd);
   m.breakpoints_ = std::move(c.breakpoint_values);
   m.weights_.assign(m.breakpoints_.size(), 0.0);
   m.splines_ = std::move(c.splines);

@@ -27,6 +27,12 @@ double Model::lookup(Lookup& l) {
   if (l.scattered >= 0)
     return scattered_[l.scattered](std::clamp(values_[l.inputs[0]], l.min[0], l.max[0]),
                                    std::clamp(values_[l.inputs[1]], l.min[1], l.max[1]));
+  if (l.scattered_nd >= 0) {
+    ScatteredUse& use = scattered_nd_[static_cast<std::size_t>(l.scattered_nd)];
+    double x[kMaxAxes];
+    for (std::size_t k = 0; k < use.inputs.size(); ++k) x[k] = std::clamp(values_[use.inputs[k]], use.min[k], use.max[k]);
+    return use.table(std::span<const double>(x, use.inputs.size()));
+  }
   int base = l.first_value;
   double fraction[kMaxAxes];
   const AxisUse* uses = axis_uses_.data() + l.first_axis;

@@ -25,6 +25,7 @@
 
 #include "formats/result.h"
 #include "runtime/fdm/daveml/scattered.h"
+#include "runtime/fdm/daveml/scattered_nd.h"
 #include "runtime/fdm/daveml/source.h"
 
 namespace fvss::fdm::daveml {
@@ -94,9 +95,16 @@ class Model {
     int first_value = 0;  // table_values_ offset
     int first_axis = 0, axes = 0;  // axis_uses_[first_axis, first_axis + axes)
     int scattered = -1;      // a 2-D ungridded table: scattered_ index, reading the inputs below
+    int scattered_nd = -1;   // a scattered table of 3+ variables: scattered_nd_ index (its own inputs)
     bool spline = false;     // an axis is a spline: the weighted sum over every axis's weights
     std::array<int, 2> inputs{};
     std::array<double, 2> min{}, max{};  // the independent variables' limits
+  };
+
+  struct ScatteredUse {
+    ScatteredND table;
+    std::vector<int> inputs;
+    std::vector<double> min, max;  // the independent variables' limits
   };
 
  private:
@@ -111,6 +119,7 @@ class Model {
   std::vector<Lookup> lookups_;
   std::vector<Axis> axes_;
   std::vector<Scattered2D> scattered_;
+  std::vector<ScatteredUse> scattered_nd_;
   std::vector<AxisUse> axis_uses_;
   unsigned epoch_ = 0;
   std::vector<double> breakpoints_;

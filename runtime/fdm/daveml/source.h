@@ -60,7 +60,7 @@ struct GriddedTable {
 };
 
 // Scattered points: each row holds one value per independent variable, then the dependent one
-// (one or two independent variables: daveml/scattered.h).
+// (two independent variables: daveml/scattered.h; three or more off a grid: scattered_nd.h).
 struct UngriddedTable {
   std::string id;
   std::vector<std::vector<double>> points;
