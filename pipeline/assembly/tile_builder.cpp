@@ -230,10 +230,11 @@ Result<SourceSamplePass> meet_source_samples(TileTruth& truth, mesh::GreedyMeshe
     // Along the edges the sample is the polyline's vertex; only the inside corners of its cell
     // can still be added (the caller reports one that stays over).
     for (const mesh::Sample& s : pass->border_over) inserted += surround(mesher, s, size, unit);
-    if (fresh.empty() && inserted == 0 && pass->over.empty()) return pass;
-    if (fresh.empty() && inserted == 0)
+    if (fresh.empty() && inserted == 0) {
+      if (pass->over.empty()) return pass;  // only edge samples stay over: the caller names the worst
       return Error{"a source sample stays " + std::to_string(pass->max_error_m) + " m from the surface, over the budget " +
                    std::to_string(budget) + " m, though its lattice point and its cell's are vertices"};
+    }
     auto posts = mesh_within_budget(mesher, verifier, budget, built.verification_rounds);
     if (!posts) return posts.take_error();
     post_error_m = *posts;

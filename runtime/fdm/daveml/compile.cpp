@@ -245,6 +245,13 @@ class Compiler {
     return Ok{};
   }
 
+  // A scattered table's variable: interpolated linearly, never extrapolated (scattered.h).
+  Status linear_within(const IndependentVar& in) const {
+    if (in.extrapolate == Extrapolate::kNeither && in.interpolation == Interpolation::kLinear) return Ok{};
+    return Error{at(s_, in.line) + "an ungridded table interpolates linearly and never extrapolates: extrapolate and "
+                                   "interpolate cannot be set on '" + in.variable + "'"};
+  }
+
   Status scattered_lookup(const FunctionDef& fn, const UngriddedTable& t, Model::Lookup& l, const std::string& where) {
     std::vector<std::array<double, 3>> points;
     for (const auto& p : t.points) {
@@ -260,9 +267,7 @@ class Compiler {
       l.inputs[k] = slot_[in.variable];
       l.min[k] = in.min.value_or(-kInf);
       l.max[k] = in.max.value_or(kInf);
-      if (in.extrapolate != Extrapolate::kNeither || in.interpolation != Interpolation::kLinear)
-        return Error{at(s_, in.line) + "an ungridded table interpolates linearly and never extrapolates: extrapolate and "
-                                       "interpolate cannot be set on '" + in.variable + "'"};
+      if (Status st = linear_within(in); !st) return st;
     }
     lookups.push_back(l);
     return Ok{};
@@ -280,9 +285,7 @@ class Compiler {
       use.inputs.push_back(slot_[in.variable]);
       use.min.push_back(in.min.value_or(-kInf));
       use.max.push_back(in.max.value_or(kInf));
-      if (in.extrapolate != Extrapolate::kNeither || in.interpolation != Interpolation::kLinear)
-        return Error{at(s_, in.line) + "an ungridded table interpolates linearly and never extrapolates: extrapolate and "
-                                       "interpolate cannot be set on '" + in.variable + "'"};
+      if (Status st = linear_within(in); !st) return st;
     }
     l.scattered_nd = static_cast<int>(scattered_nd.size());
     scattered_nd.push_back(std::move(use));
