@@ -154,6 +154,46 @@ TEST(DaveMl, GriddedTablesInterpolateBilinearlyAsWorkedByHand) {
   EXPECT_DOUBLE_EQ(look(*m, 2.5, 1.5), 6.25);
 }
 
+// Tables sharing an axis find its interval once, when its input is final: here the input is
+// computed (u = 2 x1) and read by a 1-D and a 2-D table on the same breakpoints, and by a table
+// whose other axis has a single breakpoint.
+TEST(DaveMl, TablesSharingAComputedAxisAllSeeItsFinalValue) {
+  auto m = compile_text(R"(<variableDef name="x1" varID="x1" units="nd"><isInput/></variableDef>
+<variableDef name="x2" varID="x2" units="nd"><isInput/></variableDef>
+<variableDef name="u" varID="u" units="nd"><calculation><math xmlns="http://www.w3.org/1998/Math/MathML">
+  <apply><times/><cn>2</cn><ci>x1</ci></apply></math></calculation></variableDef>
+<variableDef name="f" varID="f" units="nd"><isOutput/></variableDef>
+<variableDef name="g" varID="g" units="nd"><isOutput/></variableDef>
+<variableDef name="h" varID="h" units="nd"><isOutput/></variableDef>
+<breakpointDef bpID="U"><bpVals>0, 10, 20</bpVals></breakpointDef>
+<breakpointDef bpID="V"><bpVals>0, 1</bpVals></breakpointDef>
+<breakpointDef bpID="ONE"><bpVals>5</bpVals></breakpointDef>
+<function name="F"><independentVarRef varID="u"/><dependentVarRef varID="f"/>
+<functionDefn><griddedTableDef><breakpointRefs><bpRef bpID="U"/></breakpointRefs>
+<dataTable>0, 100, 400</dataTable></griddedTableDef></functionDefn></function>
+<function name="G"><independentVarRef varID="u"/><independentVarRef varID="x2"/><dependentVarRef varID="g"/>
+<functionDefn><griddedTableDef><breakpointRefs><bpRef bpID="U"/><bpRef bpID="V"/></breakpointRefs>
+<dataTable>0, 1, 10, 11, 20, 21</dataTable></griddedTableDef></functionDefn></function>
+<function name="H"><independentVarRef varID="u"/><independentVarRef varID="x2"/><dependentVarRef varID="h"/>
+<functionDefn><griddedTableDef><breakpointRefs><bpRef bpID="U"/><bpRef bpID="ONE"/></breakpointRefs>
+<dataTable>0, 3, 9</dataTable></griddedTableDef></functionDefn></function>
+)");
+  ASSERT_TRUE(m.ok()) << m.error();
+  const int f = *m->find("f"), g = *m->find("g"), h = *m->find("h");
+  for (const auto& [x1, x2] : std::vector<std::array<double, 2>>{{7.5, 0.25}, {1, 1}, {9, 0}, {2.5, 0.5}}) {
+    m->set(*m->find("x1"), x1);
+    m->set(*m->find("x2"), x2);
+    m->evaluate();
+    const double u = 2 * x1;  // worked by hand: the interval of u in {0, 10, 20}
+    const int i = u < 10 ? 0 : 1;
+    const double t = (u - 10.0 * i) / 10;
+    const double fs[] = {0, 100, 400}, gs[] = {0, 10, 20}, hs[] = {0, 3, 9};
+    EXPECT_DOUBLE_EQ(m->get(f), fs[i] + t * (fs[i + 1] - fs[i])) << "u = " << u;
+    EXPECT_DOUBLE_EQ(m->get(g), gs[i] + t * (gs[i + 1] - gs[i]) + x2) << "u = " << u;
+    EXPECT_DOUBLE_EQ(m->get(h), hs[i] + t * (hs[i + 1] - hs[i])) << "u = " << u;
+  }
+}
+
 TEST(DaveMl, ExtrapolationFollowsEachEndsRuleAndMinMaxLimitTheInput) {
   auto neither = compile_text(table2d(R"(extrapolate="neither")"));
   ASSERT_TRUE(neither.ok()) << neither.error();

@@ -145,6 +145,7 @@ class Compiler {
   std::vector<Model::ScatteredUse> scattered_nd;
   std::vector<double> breakpoint_values, table_values;
   std::vector<double> splines;  // spline axes' matrices
+  std::vector<char> axis_found;  // an axis's kAxis is emitted
   int max_depth = 0;
 
  private:
@@ -503,10 +504,28 @@ class Compiler {
     const int from = static_cast<int>(vars_.size()) + kMaxTemporaries;
     const int shift = kMaxTemporaries - max_depth;
     for (Model::Instruction& in : code) {
-      if (in.code == Code::kLookup) continue;  // its `a` is a look-up, not a slot
+      if (indexes(in.code)) continue;  // its `a` is an axis or a look-up, not a slot
       for (int* slot : {&in.dst, &in.a, &in.b})
         if (*slot >= from) *slot -= shift;
     }
+  }
+
+  // A function's look-up (one per function, in the functions' order), preceded by the interval
+  // search of each axis it is the first to use: its input is final here, since the function
+  // depends on it. One or two linear axes, the F-16's every table, get their own instruction.
+  void emit_lookup(int dst, int index) {
+    const Model::Lookup& l = lookups[static_cast<std::size_t>(index)];
+    const bool gridded = l.scattered < 0 && l.scattered_nd < 0;
+    bool all_linear = gridded && !l.spline;
+    for (int k = 0; gridded && k < l.axes; ++k) {
+      const int axis = axis_uses[static_cast<std::size_t>(l.first_axis + k)].axis;
+      if (axis_found.size() <= static_cast<std::size_t>(axis)) axis_found.resize(static_cast<std::size_t>(axis) + 1, 0);
+      if (!axis_found[axis]) emit(Code::kAxis, 0, axis);
+      axis_found[axis] = 1;
+      all_linear = all_linear && axes[static_cast<std::size_t>(axis)].count > 1;
+    }
+    const Code c = !all_linear ? Code::kLookup : l.axes == 1 ? Code::kTable1 : l.axes == 2 ? Code::kTable2 : Code::kLookup;
+    emit(c, dst, index);
   }
 
   bool limited(int slot) const { return vars_[slot].min > -kInf || vars_[slot].max < kInf; }
@@ -538,7 +557,7 @@ class Compiler {
         if (nodes_[v].calculation) {
           compute_into(*nodes_[v].calculation, v, 0);
         } else if (nodes_[v].function >= 0) {
-          emit(Code::kLookup, v, nodes_[v].function);  // one look-up per function, in the functions' order
+          emit_lookup(v, nodes_[v].function);
         }
         if (vars_[v].computed && limited(v)) emit(Code::kLimit, v);
         path.pop_back();

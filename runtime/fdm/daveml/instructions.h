@@ -17,6 +17,9 @@ inline constexpr int kMaxTemporaries = 1024;  // intermediate results of one cal
 // one list: the enum and the evaluator's dispatch are made from it, so they cannot disagree.
 #define FVSS_DAVEML_CODES(X)                                                          \
   X(kCopy, out = a)                                                                   \
+  X(kAxis, find_interval(axes_[in->a]))                                               \
+  X(kTable1, out = linear1(lookups_[in->a]))                                          \
+  X(kTable2, out = linear2(lookups_[in->a]))                                          \
   X(kLookup, out = lookup(lookups_[in->a]))                                           \
   X(kSelect, if (truth(B)) out = a)                                                   \
   X(kLimit, out = std::clamp(out, variables_[in->dst].min, variables_[in->dst].max))  \
@@ -60,5 +63,10 @@ enum class Model::Code : std::uint8_t { FVSS_DAVEML_CODES(FVSS_DAVEML_ENUM) };
 #undef FVSS_DAVEML_ENUM
 
 inline bool truth(double v) { return v != 0.0; }
+
+// Whether an instruction's `a` is an index (of an axis or a look-up) rather than a slot.
+inline bool indexes(Model::Code c) {
+  return c == Model::Code::kAxis || c == Model::Code::kTable1 || c == Model::Code::kTable2 || c == Model::Code::kLookup;
+}
 
 }  // namespace fvss::fdm::daveml

@@ -23,7 +23,61 @@ void Model::reset() {
   values_.insert(values_.end(), constants_.begin(), constants_.end());
 }
 
-double Model::lookup(Lookup& l) {
+// The interval of an axis's input and the fraction within it (spline axes: every breakpoint's
+// weight), found once per evaluation by the axis's kAxis and read by every table on the axis.
+void Model::find_interval(Axis& a) {
+  a.fraction = 0;
+  if (a.count <= 1) {
+    a.cursor = 0;
+    if (a.spline >= 0) weights_[a.first] = 1;
+    return;
+  }
+  const double* bp = breakpoints_.data() + a.first;
+  const double x = std::clamp(values_[a.input], a.min, a.max);
+  int i = std::clamp(a.cursor, 0, a.count - 2);  // the last evaluation's interval: usually still right
+  while (i > 0 && x < bp[i]) --i;
+  while (i < a.count - 2 && x >= bp[i + 1]) ++i;
+  a.cursor = i;
+  double f = (x - bp[i]) / (bp[i + 1] - bp[i]);
+  if (f < 0 && !a.below) f = 0;
+  if (f > 1 && !a.above) f = 1;
+  switch (a.interpolation) {
+    case Interpolation::kLinear: break;
+    case Interpolation::kFloor: f = f >= 1 ? 1.0 : 0.0; break;
+    case Interpolation::kCeiling: f = f <= 0 ? 0.0 : 1.0; break;
+    case Interpolation::kDiscrete: f = f < 0.5 ? 0.0 : 1.0; break;
+    case Interpolation::kQuadraticSpline:
+    case Interpolation::kCubicSpline: break;
+  }
+  if (!(f == f)) f = 0;  // a NaN input looks up the first point rather than poisoning the model
+  a.fraction = f;
+  if (a.spline >= 0) spline_weights(a.interpolation, bp, a.count, splines_.data() + a.spline, i, f, weights_.data() + a.first);
+}
+
+// A table of one axis with two or more breakpoints, not a spline.
+double Model::linear1(const Lookup& l) const {
+  const AxisUse& u = axis_uses_[l.first_axis];
+  const Axis& a = axes_[u.axis];
+  const double* t = table_values_.data() + l.first_value + a.cursor * u.stride;
+  return t[0] + a.fraction * (t[u.stride] - t[0]);
+}
+
+// A table of two such axes: bilinear over the cell.
+double Model::linear2(const Lookup& l) const {
+  const AxisUse& u0 = axis_uses_[l.first_axis];
+  const AxisUse& u1 = axis_uses_[l.first_axis + 1];
+  const Axis& a0 = axes_[u0.axis];
+  const Axis& a1 = axes_[u1.axis];
+  const int s0 = u0.stride, s1 = u1.stride;
+  const double* t = table_values_.data() + l.first_value + a0.cursor * s0 + a1.cursor * s1;
+  const double low = t[0] + a1.fraction * (t[s1] - t[0]);
+  const double high = t[s0] + a1.fraction * (t[s0 + s1] - t[s0]);
+  return low + a0.fraction * (high - low);
+}
+
+// Any other table: scattered points, splines, 3+ axes, or an axis of one breakpoint. Its axes'
+// intervals are already found.
+double Model::lookup(const Lookup& l) {
   if (l.scattered >= 0)
     return scattered_[l.scattered](std::clamp(values_[l.inputs[0]], l.min[0], l.max[0]),
                                    std::clamp(values_[l.inputs[1]], l.min[1], l.max[1]));
@@ -33,57 +87,17 @@ double Model::lookup(Lookup& l) {
     for (std::size_t k = 0; k < use.inputs.size(); ++k) x[k] = std::clamp(values_[use.inputs[k]], use.min[k], use.max[k]);
     return use.table(std::span<const double>(x, use.inputs.size()));
   }
+  if (l.spline) return weighted_sum(l, 0, l.first_value);
   int base = l.first_value;
   double fraction[kMaxAxes];
   const AxisUse* uses = axis_uses_.data() + l.first_axis;
   for (int k = 0; k < l.axes; ++k) {
-    Axis& a = axes_[uses[k].axis];
-    if (a.epoch != epoch_) {
-      a.epoch = epoch_;
-      a.fraction = 0;
-      if (a.count > 1) {
-        const double* bp = breakpoints_.data() + a.first;
-        const double x = std::clamp(values_[a.input], a.min, a.max);
-        int i = std::clamp(a.cursor, 0, a.count - 2);
-        while (i > 0 && x < bp[i]) --i;
-        while (i < a.count - 2 && x >= bp[i + 1]) ++i;
-        a.cursor = i;
-        double f = (x - bp[i]) / (bp[i + 1] - bp[i]);
-        if (f < 0 && !a.below) f = 0;
-        if (f > 1 && !a.above) f = 1;
-        switch (a.interpolation) {
-          case Interpolation::kLinear: break;
-          case Interpolation::kFloor: f = f >= 1 ? 1.0 : 0.0; break;
-          case Interpolation::kCeiling: f = f <= 0 ? 0.0 : 1.0; break;
-          case Interpolation::kDiscrete: f = f < 0.5 ? 0.0 : 1.0; break;
-          case Interpolation::kQuadraticSpline:
-          case Interpolation::kCubicSpline: break;
-        }
-        if (!(f == f)) f = 0;  // a NaN input looks up the first point rather than poisoning the model
-        a.fraction = f;
-        if (a.spline >= 0)
-          spline_weights(a.interpolation, bp, a.count, splines_.data() + a.spline, i, f, weights_.data() + a.first);
-      } else {
-        a.cursor = 0;
-        if (a.spline >= 0) weights_[a.first] = 1;
-      }
-    }
+    const Axis& a = axes_[uses[k].axis];
     fraction[k] = a.fraction;
     base += a.cursor * uses[k].stride;
   }
-  if (l.spline) return weighted_sum(l, 0, l.first_value);
-  const double* t = table_values_.data() + base;
-  if (l.axes == 1) {
-    const Axis& a = axes_[uses[0].axis];
-    return a.count == 1 ? t[0] : t[0] + fraction[0] * (t[uses[0].stride] - t[0]);
-  }
-  if (l.axes == 2 && axes_[uses[0].axis].count > 1 && axes_[uses[1].axis].count > 1) {
-    const int s0 = uses[0].stride, s1 = uses[1].stride;
-    const double low = t[0] + fraction[1] * (t[s1] - t[0]);
-    const double high = t[s0] + fraction[1] * (t[s0 + s1] - t[s0]);
-    return low + fraction[0] * (high - low);
-  }
-  // Multilinear: the weighted sum over the 2^n corners of the cell.
+  // Multilinear: the weighted sum over the 2^n corners of the cell (an axis of one breakpoint
+  // weighs only its one).
   double sum = 0;
   const int corners = 1 << l.axes;
   for (int c = 0; c < corners; ++c) {
@@ -133,7 +147,6 @@ double Model::weighted_sum(const Lookup& l, int k, int offset) const {
 #pragma clang diagnostic ignored "-Wgnu-label-as-value"
 #endif
 void Model::evaluate() {
-  ++epoch_;  // every shared axis is found afresh, once
   double* v = values_.data();
   const Instruction* in = code_.data();
   const Instruction* const end = in + code_.size();
@@ -158,7 +171,6 @@ void Model::evaluate() {
 #pragma GCC diagnostic pop
 #else
 void Model::evaluate() {
-  ++epoch_;
   double* v = values_.data();
   for (const Instruction* in = code_.data(), *end = in + code_.size(); in != end; ++in) {
     [[maybe_unused]] const double a = v[in->a];

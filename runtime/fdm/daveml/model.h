@@ -66,15 +66,16 @@ class Model {
 
   // Implementation types, public so the compiler (model.cpp) can build them.
   enum class Code : std::uint8_t;
-  // values_[dst] = values_[a] op values_[b] (a alone for unary operators; for kLookup, `a` is
-  // the look-up's index; for kSelect, dst = a when values_[b] is true).
+  // values_[dst] = values_[a] op values_[b] (a alone for unary operators; for kAxis `a` is the
+  // axis's index, for kTable1, kTable2 and kLookup the look-up's; for kSelect, dst = a when
+  // values_[b] is true).
   struct Instruction {
     Code code;
     int dst = 0, a = 0, b = 0;
   };
   // One independent variable on one breakpoint set with its rules: shared by every table that
   // looks it up the same way (the F-16's tables mostly share alpha), so its interval and
-  // fraction are found once per evaluation.
+  // fraction are found once per evaluation, by one kAxis instruction before the first table.
   struct Axis {
     int input = 0;            // slot of the independent variable
     double min = 0, max = 0;  // limits applied first (+-inf when none)
@@ -84,7 +85,6 @@ class Model {
     int cursor = 0;            // the interval found, kept between evaluations as the start of the search
     double fraction = 0;
     int spline = -1;           // a spline axis: its matrix at splines_[spline]; weights_[first, first + count)
-    unsigned epoch = 0;        // the evaluation `cursor` and `fraction` belong to
   };
   struct AxisUse {
     int axis = 0;
@@ -108,7 +108,10 @@ class Model {
   };
 
  private:
-  double lookup(Lookup& l);
+  void find_interval(Axis& a);
+  double linear1(const Lookup& l) const;
+  double linear2(const Lookup& l) const;
+  double lookup(const Lookup& l);
   double weighted_sum(const Lookup& l, int axis, int offset) const;
 
   std::string file_;
@@ -121,7 +124,6 @@ class Model {
   std::vector<Scattered2D> scattered_;
   std::vector<ScatteredUse> scattered_nd_;
   std::vector<AxisUse> axis_uses_;
-  unsigned epoch_ = 0;
   std::vector<double> breakpoints_;
   std::vector<double> splines_;  // spline axes' matrices (spline.h)
   std::vector<double> weights_;  // spline axes' weights of this evaluation, beside breakpoints_
