@@ -215,10 +215,7 @@ void FlightViewer::frame(double flight_dt_s) {
   viewer_->frame(t - start_s_);
   frame_ms_ = (now_s() - t) * 1000;
   ++frames_;
-  if (t >= next_trim_s_) {  // see release_free_heap_pages
-    flight::release_free_heap_pages();
-    next_trim_s_ = t + kTrimPeriodS;
-  }
+  free_pages_.tick();
   if (pending_screenshot_) {
     osg::ref_ptr<osg::Image> image = capture_->take();
     const Status written = image ? scene::write_png(*image, *pending_screenshot_) : Status(Error{"nothing was drawn"});

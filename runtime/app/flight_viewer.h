@@ -24,6 +24,7 @@
 #include "runtime/flight/flight.h"
 #include "runtime/flight/flight_log.h"
 #include "runtime/flight/pilot_controls.h"
+#include "runtime/flight/process_memory.h"
 #include "runtime/scene/aircraft_node.h"
 #include "runtime/scene/camera_views.h"
 #include "runtime/scene/environment.h"
@@ -114,8 +115,7 @@ class FlightViewer {
   double wall_dt_ = 0;
   double frame_ms_ = 0;
   double start_s_ = 0, last_frame_s_ = 0;
-  static constexpr double kTrimPeriodS = 10;  // wall seconds between returns of free heap pages
-  double next_trim_s_ = 0;
+  flight::FreePageReturn free_pages_;
   std::uint64_t frames_ = 0;
   std::optional<std::filesystem::path> pending_screenshot_;  // the screenshot key's
   std::string message_;

@@ -63,6 +63,13 @@ void release_free_heap_pages() {
 #endif
 }
 
+void FreePageReturn::tick() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now < next_) return;
+  release_free_heap_pages();
+  next_ = now + kPeriod;
+}
+
 void return_large_blocks_to_the_system() {
 #if defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, 256 * 1024);  // a fixed threshold: no dynamic raising

@@ -81,6 +81,7 @@ void HeadlessFlight::frame(bool fly, int phase) {
   std::vector<paging::ViewCamera> predicted;
   if (samples > 0) predicted = paging::predict_cameras(now, s.velocity_db, s.turn_rate, horizon, samples);
   pager_->update({clock_s_, now, predicted});
+  free_pages_.tick();
   const bool due = options_.record_every_s <= 0 || clock_s_ - last_record_s_ >= options_.record_every_s - 1e-9;
   if (phase > 0 && due) {
     record(s, phase);

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "formats/result.h"
+#include "runtime/flight/process_memory.h"
 #include "runtime/measure/aircraft_motion.h"
 #include "runtime/measure/route_file.h"
 #include "runtime/paging/database_loader.h"
@@ -100,6 +101,7 @@ class HeadlessFlight {
   std::unique_ptr<paging::Pager> pager_;
   std::unique_ptr<AircraftMotion> motion_;
   std::vector<FrameRecord> records_;
+  flight::FreePageReturn free_pages_;  // as the viewer: the same memory for the same flight
   std::unordered_set<formats::TileKey, paging::TileKeyHash> drawn_ever_;
   double clock_s_ = 0, route_start_s_ = 0, distance_m_ = 0, flown_s_ = 0;
   std::optional<paging::Vec3> last_position_;

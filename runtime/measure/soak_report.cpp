@@ -71,7 +71,7 @@ SoakReport soak_report(const std::vector<FrameRecord>& records, const std::vecto
     t.push_back(r.time_s);
     rss.push_back(static_cast<double>(r.rss_bytes) - static_cast<double>(r.recorder_bytes));
     resident.push_back(static_cast<double>(r.resident_bytes));
-    heap.push_back(static_cast<double>(r.heap_bytes));
+    heap.push_back(static_cast<double>(r.heap_bytes) - static_cast<double>(r.recorder_bytes));  // the records are heap too
   }
   if (out.flown_s < 3 * warm_up_s || t.size() < 10) {
     out.failures.push_back("the flight is too short for a soak: " + std::to_string(out.flown_s) + " s flown, " +

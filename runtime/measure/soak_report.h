@@ -40,6 +40,8 @@ struct SoakReport {
   double flown_s = 0, warm_up_s = 0;
   std::uint64_t records = 0;
   double rss_mean_bytes = 0;
+  // Fitted after the warm-up. The resident set's and the heap's are net of the recorder's own
+  // records; `resident` is the pager's tiles.
   double rss_slope_bytes_per_h = 0, resident_slope_bytes_per_h = 0, heap_slope_bytes_per_h = 0;
   double rss_growth_bytes = 0, growth_limit_bytes = 0;  // slope x span after the warm-up
   SoakWindow first, last;

@@ -66,8 +66,12 @@ TEST(SoakReport, TheRecordersOwnGrowthIsNotALeak) {
   for (auto& r : f.records) {
     r.recorder_bytes = static_cast<std::uint64_t>(r.time_s) * 240;
     r.rss_bytes += r.recorder_bytes;
+    r.heap_bytes = (20u << 20) + r.recorder_bytes;  // the records are on the heap too
   }
-  EXPECT_TRUE(f.judge().failures.empty());
+  const auto r = f.judge();
+  EXPECT_TRUE(r.failures.empty());
+  EXPECT_NEAR(r.heap_slope_bytes_per_h, 0, 1);
+  EXPECT_NEAR(r.rss_slope_bytes_per_h, 0, 1);
 }
 
 TEST(SoakReport, ALeakedFileAMinuteFails) {
