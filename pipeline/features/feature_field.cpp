@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
+#include <unordered_map>
 #include <string>
 
 namespace fvss::pipeline {
@@ -267,13 +267,37 @@ RowCover row_cover(const Feature& f, double y, double band_m) {
   return out;
 }
 
+// The columns of a row worth visiting, within [first, last]: those of the stretches near an
+// edge and the spans inside, a column to spare each side (every post is still judged by the
+// cover itself). A long feature's box holds many more posts than its outline and inside.
+std::vector<std::pair<std::int64_t, std::int64_t>> columns_to_visit(const RowCover& cover, const GridPlacement& g,
+                                                                   std::int64_t first, std::int64_t last) {
+  std::vector<std::pair<double, double>> spans = cover.bands;
+  const std::vector<double>& x = cover.crossings;
+  for (std::size_t i = 0; i < x.size(); i += 2) spans.push_back({x[i], i + 1 < x.size() ? x[i + 1] : INFINITY});
+  std::sort(spans.begin(), spans.end());
+  std::vector<std::pair<std::int64_t, std::int64_t>> out;
+  for (const auto& [x0, x1] : spans) {
+    const double k0 = std::floor((x0 - g.origin_x_m) / g.spacing_m) - 1, k1 = std::ceil((x1 - g.origin_x_m) / g.spacing_m) + 1;
+    std::int64_t c0 = std::max(first, static_cast<std::int64_t>(std::clamp(k0, -1.0, 9.0e15)));
+    const std::int64_t c1 = std::min(last, static_cast<std::int64_t>(std::clamp(k1, -1.0, 9.0e15)));
+    if (!out.empty()) c0 = std::max(c0, out.back().second + 1);
+    if (c0 > c1) continue;
+    if (!out.empty() && c0 == out.back().second + 1) out.back().second = c1;
+    else out.push_back({c0, c1});
+  }
+  return out;
+}
+
 }  // namespace
 
 // Every post in some feature's reach, in precedence order, each feature over what the ones
 // before it made. Posts beyond the grid's edge are left out: reads clamp to the edge, and a
 // feature there must not change the edge's posts twice.
 Status FeatureField::rasterise(const SampleGrid& terrain, const GridPlacement& g) {
-  std::map<std::pair<std::int64_t, std::int64_t>, std::pair<float, float>> changed;  // -> (terrain, now)
+  // Post r * columns + c -> (terrain, now); hashed, as a tree of 190,000 posts (the benchmark's
+  // 1,000 features) cost half of this step, then put in row order once.
+  std::unordered_map<std::int64_t, std::pair<float, float>> changed;
   for (std::size_t k = 0; k < surfaces_.size(); ++k) {
     const FeatureSurface& s = surfaces_[k];
     if (s.feature().polygon.empty()) continue;
@@ -281,26 +305,32 @@ Status FeatureField::rasterise(const SampleGrid& terrain, const GridPlacement& g
     if (!block) return block.take_error();
     for (std::int64_t r = block->first_row; r < block->first_row + block->rows; ++r) {
       const RowCover cover = row_cover(s.feature(), g.at(0, r).y_m, band_m_);
-      for (std::int64_t c = block->first_column; c < block->first_column + block->columns; ++c) {
-        const formats::FramePoint p = g.at(c, r);
-        const bool near = cover.near(p.x_m), inside = cover.inside(p.x_m);
-        if (!near && !inside) continue;  // beyond the band
-        if (near) {
-          const double d = s.distance_to_edge(p);
-          if (d >= band_m_ && !s.contains(p, d)) continue;
+      for (const auto& [c0, c1] : columns_to_visit(cover, g, block->first_column, block->first_column + block->columns - 1))
+        for (std::int64_t c = c0; c <= c1; ++c) {
+          const formats::FramePoint p = g.at(c, r);
+          const bool near = cover.near(p.x_m), inside = cover.inside(p.x_m);
+          if (!near && !inside) continue;  // beyond the band
+          if (near) {
+            const double d = s.distance_to_edge(p);
+            if (d >= band_m_ && !s.contains(p, d)) continue;
+          }
+          auto [at, fresh] = changed.try_emplace(r * g.columns + c, block->at(c, r), block->at(c, r));
+          // Near an edge the exact blend; well inside, the rule (what surface_m gives there).
+          at->second.second = static_cast<float>(near ? s.surface_m(p, at->second.second) : s.rule_m(p));
         }
-        auto [at, fresh] = changed.try_emplace({r, c}, block->at(c, r), block->at(c, r));
-        // Near an edge the exact blend; well inside, the rule (what surface_m gives there).
-        at->second.second = static_cast<float>(near ? s.surface_m(p, at->second.second) : s.rule_m(p));
-      }
     }
   }
   posts_.clear();
   posts_.reserve(changed.size());
   change_.min_height_m = std::numeric_limits<double>::infinity();
   change_.max_height_m = -std::numeric_limits<double>::infinity();
-  for (const auto& [rc, z] : changed) {
-    posts_.push_back({rc.first, rc.second, z.second});
+  std::vector<std::int64_t> order;
+  order.reserve(changed.size());
+  for (const auto& entry : changed) order.push_back(entry.first);
+  std::sort(order.begin(), order.end());
+  for (const std::int64_t post : order) {
+    const std::pair<float, float>& z = changed.at(post);
+    posts_.push_back({post / g.columns, post % g.columns, z.second});
     change_.max_cut_m = std::max(change_.max_cut_m, static_cast<double>(z.first) - z.second);
     change_.max_fill_m = std::max(change_.max_fill_m, static_cast<double>(z.second) - z.first);
     change_.min_height_m = std::min(change_.min_height_m, static_cast<double>(z.second));
@@ -308,7 +338,21 @@ Status FeatureField::rasterise(const SampleGrid& terrain, const GridPlacement& g
   }
   change_.posts = posts_.size();
   if (posts_.empty()) change_.min_height_m = change_.max_height_m = 0;
+  row_first_.clear();
+  if (!posts_.empty()) {
+    first_row_ = posts_.front().row;
+    row_first_.assign(static_cast<std::size_t>(posts_.back().row - first_row_ + 2), 0);
+    for (const ChangedPost& p : posts_) ++row_first_[static_cast<std::size_t>(p.row - first_row_ + 1)];
+    for (std::size_t r = 1; r < row_first_.size(); ++r) row_first_[r] += row_first_[r - 1];
+  }
   return Ok{};
+}
+
+std::pair<std::size_t, std::size_t> FeatureField::changed_in_row(std::int64_t row) const {
+  if (row_first_.empty() || row < first_row_ || row - first_row_ + 1 >= static_cast<std::int64_t>(row_first_.size()))
+    return {0, 0};
+  const auto r = static_cast<std::size_t>(row - first_row_);
+  return {row_first_[r], row_first_[r + 1]};
 }
 
 FeatureField FeatureField::outlines(const FeatureSet& set, double band_m) {
@@ -399,13 +443,13 @@ bool FeatureField::reaches(const formats::FramePoint& p) const {
 Status FeaturedGrid::read(SampleBlock& block) const {
   if (Status s = terrain_.read(block); !s) return s;
   const auto& posts = field_.changed_posts();
-  auto before = [](const FeatureField::ChangedPost& p, std::pair<std::int64_t, std::int64_t> rc) {
-    return p.row != rc.first ? p.row < rc.first : p.column < rc.second;
-  };
   for (int r = 0; r < block.rows; ++r) {
     const std::int64_t row = block.first_row + r, end_column = block.first_column + block.columns;
-    auto it = std::lower_bound(posts.begin(), posts.end(), std::pair{row, block.first_column}, before);
-    for (; it != posts.end() && it->row == row && it->column < end_column; ++it)
+    const auto [first, end] = field_.changed_in_row(row);
+    const auto row_end = posts.begin() + static_cast<std::ptrdiff_t>(end);
+    auto it = std::lower_bound(posts.begin() + static_cast<std::ptrdiff_t>(first), row_end, block.first_column,
+                               [](const FeatureField::ChangedPost& p, std::int64_t column) { return p.column < column; });
+    for (; it != row_end && it->column < end_column; ++it)
       block.heights_m[static_cast<std::size_t>(r) * static_cast<std::size_t>(block.columns) +
                       static_cast<std::size_t>(it->column - block.first_column)] = it->z;
   }

@@ -93,6 +93,8 @@ class FeatureField {
     float z = 0;
   };
   const std::vector<ChangedPost>& changed_posts() const { return posts_; }
+  // The changed posts of one row: posts_[first, end), found without searching them all.
+  std::pair<std::size_t, std::size_t> changed_in_row(std::int64_t row) const;
 
  private:
   FeatureField() = default;
@@ -105,6 +107,8 @@ class FeatureField {
   double band_m_ = 0;
   FeatureChange change_;
   std::vector<ChangedPost> posts_;
+  std::vector<std::size_t> row_first_;  // posts_ of row r from row_first_[r - first_row_]
+  std::int64_t first_row_ = 0;
   // A bucket grid over the features' reach, so a block finds its few features quickly.
   FrameBox all_{};
   double bucket_m_ = 1;

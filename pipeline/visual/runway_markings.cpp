@@ -147,71 +147,89 @@ std::uint16_t quantise(double value, double offset, double step) {
   return static_cast<std::uint16_t>(std::clamp(std::lround((value - offset) / step), 0L, 65535L));
 }
 
+// Whether feature k is a runway long and wide enough to be marked.
+bool marked(const FeatureField& features, int k) {
+  const Feature& f = features.features()[static_cast<std::size_t>(k)];
+  if (f.kind != FeatureClass::kRunway || f.polygon.empty()) return false;
+  const Axis a = axis_of(f);
+  return a.length_m > 10 && a.width_m > 1;
+}
+
+// The decal of runway k, the index-th marked one.
+RunwayDecal decal_of(const FeatureField& features, int k, std::size_t index) {
+  const Feature& f = features.features()[static_cast<std::size_t>(k)];
+  const Axis a = axis_of(f);
+  const FeatureSurface& rule = features.surface(k);
+  RunwayDecal d;
+  char path[48];
+  std::snprintf(path, sizeof path, "models/runway_%zu.fvm", index);
+  d.path = path;
+  d.origin = a.start;
+  d.origin_z_m = rule.rule_m(a.start);
+  d.heading_rad = std::atan2(a.uy, a.ux);
+
+  d.length_m = a.length_m;
+  d.width_m = a.width_m;
+  d.designators = designators(f, a);
+  formats::Model& m = d.model;
+  m.name = "runway " + f.name;
+  m.lods = {{kVisibilityRange_m, 0}};
+  m.textures.push_back({"markings", kTexelsAcross, kTexelsAlong, false, {}});  // painted by decal_model
+  formats::ModelMaterial material;
+  material.name = "runway";
+  material.texture = 0;
+  m.materials.push_back(material);
+  formats::ModelMesh mesh;
+  const int steps = std::max(1, static_cast<int>(std::ceil(a.length_m / kStripStep_m)));
+  std::vector<double> z(static_cast<std::size_t>(steps) + 1);
+  for (int i = 0; i <= steps; ++i) {
+    const double x = a.length_m * i / steps;
+    z[static_cast<std::size_t>(i)] = rule.rule_m({a.start.x_m + x * a.ux, a.start.y_m + x * a.uy}) - d.origin_z_m + kAboveRule_m;
+  }
+  const auto [z_lo, z_hi] = std::minmax_element(z.begin(), z.end());
+  mesh.position_offset_m = {0, static_cast<float>(-a.width_m / 2), static_cast<float>(*z_lo)};
+  mesh.position_step_m = {static_cast<float>(a.length_m / 65535), static_cast<float>(a.width_m / 65535),
+                          static_cast<float>(std::max(*z_hi - *z_lo, 0.01) / 65535)};
+  mesh.uv_step = {1.0f / 65535, 1.0f / 65535};
+  const auto up = formats::encode_oct_normal(0, 0, 1);
+  for (int i = 0; i <= steps; ++i)
+    for (double y : {-a.width_m / 2, a.width_m / 2}) {
+      formats::ModelVertex v;
+      const double x = a.length_m * i / steps;
+      v.position_q = {quantise(x, 0, mesh.position_step_m[0]), quantise(y, mesh.position_offset_m[1], mesh.position_step_m[1]),
+                      quantise(z[static_cast<std::size_t>(i)], mesh.position_offset_m[2], mesh.position_step_m[2])};
+      v.normal_oct = up;
+      v.uv_q = {static_cast<std::uint16_t>(y > 0 ? 65535 : 0), quantise(static_cast<double>(i) / steps, 0, 1.0 / 65535)};
+      mesh.vertices.push_back(v);
+    }
+  for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(steps); ++i) {
+    const std::uint32_t a0 = 2 * i, a1 = 2 * i + 1, b0 = 2 * i + 2, b1 = 2 * i + 3;  // 0: right (-y), 1: left
+    mesh.indices.insert(mesh.indices.end(), {a0, b0, b1, a0, b1, a1});
+  }
+  m.meshes.push_back(std::move(mesh));
+  formats::ModelNode node;
+  node.name = "runway";
+  node.lod_meshes = {{0}};
+  m.nodes.push_back(node);
+  return d;
+}
+
 }  // namespace
 
 std::vector<RunwayDecal> runway_decals(const FeatureField& features) {
   std::vector<RunwayDecal> out;
-  for (int k = 0; k < static_cast<int>(features.features().size()); ++k) {
-    const Feature& f = features.features()[static_cast<std::size_t>(k)];
-    if (f.kind != FeatureClass::kRunway || f.polygon.empty()) continue;
-    const Axis a = axis_of(f);
-    if (!(a.length_m > 10) || !(a.width_m > 1)) continue;
-    const FeatureSurface& rule = features.surface(k);
-    RunwayDecal d;
-    char path[48];
-    std::snprintf(path, sizeof path, "models/runway_%zu.fvm", out.size());
-    d.path = path;
-    d.origin = a.start;
-    d.origin_z_m = rule.rule_m(a.start);
-    d.heading_rad = std::atan2(a.uy, a.ux);
-
-    MarkingPainter painter(a.length_m, a.width_m);
-    const auto names = designators(f, a);
-    paint_end(painter, a.length_m, a.width_m, names[0], false);
-    paint_end(painter, a.length_m, a.width_m, names[1], true);
-    formats::Model& m = d.model;
-    m.name = "runway " + f.name;
-    m.lods = {{kVisibilityRange_m, 0}};
-    m.textures.push_back({"markings", kTexelsAcross, kTexelsAlong, false, painter.take()});
-    formats::ModelMaterial material;
-    material.name = "runway";
-    material.texture = 0;
-    m.materials.push_back(material);
-    formats::ModelMesh mesh;
-    const int steps = std::max(1, static_cast<int>(std::ceil(a.length_m / kStripStep_m)));
-    std::vector<double> z(static_cast<std::size_t>(steps) + 1);
-    for (int i = 0; i <= steps; ++i) {
-      const double x = a.length_m * i / steps;
-      z[static_cast<std::size_t>(i)] = rule.rule_m({a.start.x_m + x * a.ux, a.start.y_m + x * a.uy}) - d.origin_z_m + kAboveRule_m;
-    }
-    const auto [z_lo, z_hi] = std::minmax_element(z.begin(), z.end());
-    mesh.position_offset_m = {0, static_cast<float>(-a.width_m / 2), static_cast<float>(*z_lo)};
-    mesh.position_step_m = {static_cast<float>(a.length_m / 65535), static_cast<float>(a.width_m / 65535),
-                            static_cast<float>(std::max(*z_hi - *z_lo, 0.01) / 65535)};
-    mesh.uv_step = {1.0f / 65535, 1.0f / 65535};
-    const auto up = formats::encode_oct_normal(0, 0, 1);
-    for (int i = 0; i <= steps; ++i)
-      for (double y : {-a.width_m / 2, a.width_m / 2}) {
-        formats::ModelVertex v;
-        const double x = a.length_m * i / steps;
-        v.position_q = {quantise(x, 0, mesh.position_step_m[0]), quantise(y, mesh.position_offset_m[1], mesh.position_step_m[1]),
-                        quantise(z[static_cast<std::size_t>(i)], mesh.position_offset_m[2], mesh.position_step_m[2])};
-        v.normal_oct = up;
-        v.uv_q = {static_cast<std::uint16_t>(y > 0 ? 65535 : 0), quantise(static_cast<double>(i) / steps, 0, 1.0 / 65535)};
-        mesh.vertices.push_back(v);
-      }
-    for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(steps); ++i) {
-      const std::uint32_t a0 = 2 * i, a1 = 2 * i + 1, b0 = 2 * i + 2, b1 = 2 * i + 3;  // 0: right (-y), 1: left
-      mesh.indices.insert(mesh.indices.end(), {a0, b0, b1, a0, b1, a1});
-    }
-    m.meshes.push_back(std::move(mesh));
-    formats::ModelNode node;
-    node.name = "runway";
-    node.lod_meshes = {{0}};
-    m.nodes.push_back(node);
-    out.push_back(std::move(d));
-  }
+  for (int k = 0; k < static_cast<int>(features.features().size()); ++k)
+    if (marked(features, k)) out.push_back(decal_of(features, k, out.size()));
   return out;
+}
+
+formats::Model decal_model(const RunwayDecal& decal) {
+  MarkingPainter painter(decal.length_m, decal.width_m);
+  paint_end(painter, decal.length_m, decal.width_m, decal.designators[0], false);
+  paint_end(painter, decal.length_m, decal.width_m, decal.designators[1], true);
+  formats::Model m = decal.model;
+  m.textures.at(0).rgba = painter.take();
+  return m;
 }
 
 formats::CultureModelRef decal_reference(const RunwayDecal& decal) {

@@ -16,6 +16,7 @@
 // in 50 m steps, 8 cm above it.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,7 +29,11 @@ namespace fvss::pipeline {
 
 struct RunwayDecal {
   std::string path;  // under the database, "models/runway_0.fvm"
+  // The strip and its material; its texture's pixels (2 MiB) are painted by decal_model when
+  // the file is written, so a hundred runways do not hold 200 MiB through the build.
   formats::Model model;
+  double length_m = 0, width_m = 0;  // along and across the marked surface
+  std::array<int, 2> designators{};  // the first end's, then the far end's
   formats::FramePoint origin;  // the model's origin in the frame: the first end's centre
   double origin_z_m = 0;       // the rule there
   double heading_rad = 0;      // of the model's +x (along the runway), counter-clockwise from east
@@ -36,6 +41,8 @@ struct RunwayDecal {
 
 // One decal per runway of the field, in its order (the same in every call).
 std::vector<RunwayDecal> runway_decals(const FeatureField& features);
+// The decal's model with its markings painted: what its file holds.
+formats::Model decal_model(const RunwayDecal& decal);
 
 // The culture reference and instance of a decal for the tile whose south-west corner is given.
 formats::CultureModelRef decal_reference(const RunwayDecal& decal);

@@ -90,7 +90,7 @@ Status write_runway_decal(const std::string& database_dir, const RunwayDecal& de
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(database_dir) / "models", ec);
   if (ec) return Error{"cannot create " + database_dir + "/models: " + ec.message()};
-  return write_model_file((std::filesystem::path(database_dir) / decal.path).string(), decal.model);
+  return write_model_file((std::filesystem::path(database_dir) / decal.path).string(), decal_model(decal));
 }
 
 std::string describe_visuals(const TileVisuals& visuals, const std::string& imagery, const CultureOptions& culture) {

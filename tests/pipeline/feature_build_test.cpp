@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <numbers>
 #include <optional>
 
 #include "formats/database.h"
@@ -15,6 +16,7 @@
 #include "formats/model_codec.h"
 #include "pipeline/assembly/build_driver.h"
 #include "pipeline/check/db_check.h"
+#include "pipeline/visual/feature_paint.h"
 #include "pipeline/visual/runway_markings.h"
 #include "tests/fdm/fdm_test_support.h"
 #include "tests/pipeline/analytic_surface.h"
@@ -301,10 +303,11 @@ TEST(RunwayMarkings, TheDecalCarriesThresholdDesignatorsAndCentrelineWhereAnnex1
   EXPECT_EQ(d.path, "models/runway_0.fvm");
   EXPECT_NEAR(d.heading_rad, 0.3, 1e-9);
   EXPECT_NEAR(d.origin_z_m, 52, 1e-9) << "its first end at the first threshold's elevation";
-  auto decoded = formats::decode_model(formats::encode_model(d.model));
+  const formats::Model model = decal_model(d);
+  auto decoded = formats::decode_model(formats::encode_model(model));
   ASSERT_TRUE(decoded.ok()) << decoded.error();
-  EXPECT_EQ(*decoded, d.model);
-  const auto& t = d.model.textures.at(0);
+  EXPECT_EQ(*decoded, model);
+  const auto& t = model.textures.at(0);
   ASSERT_EQ(t.width * t.height * 4, t.rgba.size());
   // Paint at (x along from the first end, y across, left positive)?
   auto painted = [&](double x, double y) {
@@ -455,5 +458,63 @@ TEST_F(OnTheRunway, TheTakeOffFromTheThresholdLiftsOffBeforeTheEnd) {
   EXPECT_LT(liftoff, 1490) << "lifted off " << liftoff << " m from the start of a 1,490 m run";
 }
 
+// The painted airfield (feature_paint.h): each texel blended by the share of its 4 x 4 samples
+// that a feature covers, the feature of highest precedence where they overlap. Checked texel by
+// texel against FeatureSurface::inside asked at every sample point: a lake with an island (a
+// hole), an apron over its shore and a runway across both, at angles to the texel grid.
+TEST(FeaturePaint, EachTexelIsBlendedByTheSamplesEachFeatureCoversAsThePointRuleSays) {
+  auto ring = [](FramePoint c, double a, double b, double heading, int corners) {
+    Ring r;
+    for (int k = 0; k < corners; ++k) {
+      const double t = 2 * std::numbers::pi * k / corners, x = a * std::cos(t), y = b * std::sin(t);
+      r.push_back({c.x_m + x * std::cos(heading) - y * std::sin(heading), c.y_m + x * std::sin(heading) + y * std::cos(heading)});
+    }
+    return r;
+  };
+  Feature lake{FeatureClass::kWater, "lake", {ring({1000, 1000}, 600, 400, 0.2, 40)}, {}, 30.0, {}, {}};
+  Ring island = ring({1100, 950}, 150, 120, 0.0, 24);
+  std::reverse(island.begin(), island.end());  // a hole runs clockwise
+  lake.polygon.push_back(island);
+  Feature apron{FeatureClass::kApron, "apron", {ring({1500, 700}, 300, 200, 0.7, 4)}, {}, 40.0, {}, {}};
+  const Feature strip = runway({1000, 900}, 1800, 0.35, 40, 40, "09/27");
+  const FeatureField field = FeatureField::outlines(FeatureSet{"synthetic", {lake, apron, strip}});
+  const TileFootprint tile{200, 200, 1600};
+  RgbaImage image(129, 129);
+  for (std::size_t t = 0; t < image.texels.size(); ++t) image.texels[t] = 200;
+  paint_features(image, tile, field);
+
+  const double spacing = texel_spacing_m(tile, image.width);
+  int mixed = 0, in_hole = 0;
+  for (std::uint32_t j = 0; j < image.height; ++j)
+    for (std::uint32_t i = 0; i < image.width; ++i) {
+      const double x = tile.origin_x_m + i * spacing, y = tile.origin_y_m + j * spacing;
+      double expected[3] = {0, 0, 0};
+      int covered = 0;
+      for (int sy = 0; sy < 4; ++sy)
+        for (int sx = 0; sx < 4; ++sx) {
+          const FramePoint p{x + spacing * ((sx + 0.5) / 4 - 0.5), y + spacing * ((sy + 0.5) / 4 - 0.5)};
+          for (int k = static_cast<int>(field.features().size()) - 1; k >= 0; --k)  // the highest precedence first
+            if (field.surface(k).inside(p)) {
+              const FeatureClass c = field.features()[static_cast<std::size_t>(k)].kind;
+              const double rgb[3][3] = {{40, 72, 104}, {146, 146, 140}, {58, 60, 63}};  // water, apron, runway (feature_paint.cpp)
+              const int row = c == FeatureClass::kWater ? 0 : c == FeatureClass::kApron ? 1 : 2;
+              for (int ch = 0; ch < 3; ++ch) expected[ch] += rgb[row][ch];
+              ++covered;
+              break;
+            }
+        }
+      const double share = covered / 16.0;
+      for (int ch = 0; ch < 3; ++ch)
+        ASSERT_EQ(image.at(i, j)[ch], static_cast<std::uint8_t>(std::lround(200 * (1 - share) + expected[ch] / 16)))
+            << "texel " << i << ", " << j << " channel " << ch;
+      mixed += covered > 0 && covered < 16;
+      in_hole += field.surface(0).feature().kind == FeatureClass::kWater &&
+                 std::hypot((x - 1100) / 150, (y - 950) / 120) < 0.8 && covered == 0;
+    }
+  EXPECT_GT(mixed, 100) << "the edges blend";
+  EXPECT_GT(in_hole, 5) << "the island stays unpainted";
+}
+
 }  // namespace
 }  // namespace fvss::pipeline
+
