@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
+#include <optional>
 #include <string>
+#include <unordered_map>
+
+#include "pipeline/features/feature_groups.h"
 
 namespace fvss::pipeline {
 namespace {
@@ -186,31 +189,54 @@ Result<double> fit_to_terrain(Feature& f, const SampleGrid& terrain, const GridP
 
 }  // namespace
 
+namespace {
+
+// What one feature needs from the terrain before its surface can be made: computed for every
+// feature at once (each reads the terrain and changes only its own feature).
+struct FeatureLevels {
+  std::optional<Error> error;
+  double shift_m = 0;                      // fit_to_terrain's move
+  std::vector<ProfilePoint> centreline;    // a river line's
+  std::optional<double> level_m;           // a polygon's without heights of its own
+};
+
+FeatureLevels levels_of(Feature& f, const SampleGrid& terrain, const GridPlacement& placement, FeatureHeights heights) {
+  FeatureLevels out;
+  const bool given = f.elevation_m || f.profile.size() >= 2;
+  if (heights == FeatureHeights::kFitToTerrain && given && f.kind != FeatureClass::kShore && f.kind != FeatureClass::kRiver) {
+    auto shift = fit_to_terrain(f, terrain, placement);
+    if (!shift) return {shift.take_error(), 0, {}, {}};
+    out.shift_m = *shift;
+  }
+  if (f.kind == FeatureClass::kRiver && f.line.size() >= 2) {
+    auto centreline = river_centreline(f, terrain, placement);
+    if (!centreline) return {centreline.take_error(), 0, {}, {}};
+    out.centreline = std::move(*centreline);
+  } else if (!(f.kind == FeatureClass::kShore || f.elevation_m || f.profile.size() >= 2)) {
+    auto level = level_under(f, terrain, placement);
+    if (!level) return {level.take_error(), 0, {}, {}};
+    out.level_m = *level;
+  }
+  return out;
+}
+
+}  // namespace
+
 Result<FeatureField> FeatureField::make(const FeatureSet& set, const SampleGrid& terrain, const GridPlacement& placement,
                                         double band_m, FeatureHeights heights) {
   if (!(band_m >= 0) || !std::isfinite(band_m)) return Error{"the feature band must be 0 m or more"};
   FeatureField field;
   field.band_m_ = band_m;
   field.features_ = in_precedence_order(set.features);
-  for (Feature& f : field.features_) {
-    const std::string named = set.source + ": feature '" + f.name + "': ";
-    const bool given = f.elevation_m || f.profile.size() >= 2;
-    if (heights == FeatureHeights::kFitToTerrain && given && f.kind != FeatureClass::kShore && f.kind != FeatureClass::kRiver) {
-      auto shift = fit_to_terrain(f, terrain, placement);
-      if (!shift) return Error{named + shift.error()};
-      field.change_.max_shift_m = std::max(field.change_.max_shift_m, std::abs(*shift));
-    }
-    if (f.kind == FeatureClass::kRiver && f.line.size() >= 2) {
-      auto centreline = river_centreline(f, terrain, placement);
-      if (!centreline) return Error{named + centreline.error()};
-      field.surfaces_.emplace_back(f, *centreline, band_m);
-    } else if (f.kind == FeatureClass::kShore || f.elevation_m || f.profile.size() >= 2) {
-      field.surfaces_.emplace_back(f, 0.0, band_m);
-    } else {
-      auto level = level_under(f, terrain, placement);
-      if (!level) return Error{named + level.error()};
-      field.surfaces_.emplace_back(f, *level, band_m);
-    }
+  std::vector<FeatureLevels> levels(field.features_.size());
+  on_every_core(levels.size(), [&](std::size_t k) { levels[k] = levels_of(field.features_[k], terrain, placement, heights); });
+  for (std::size_t k = 0; k < field.features_.size(); ++k) {  // the first feature at fault, whatever the threads
+    const Feature& f = field.features_[k];
+    FeatureLevels& l = levels[k];
+    if (l.error) return Error{set.source + ": feature '" + f.name + "': " + l.error->message};
+    field.change_.max_shift_m = std::max(field.change_.max_shift_m, std::abs(l.shift_m));
+    if (f.kind == FeatureClass::kRiver && f.line.size() >= 2) field.surfaces_.emplace_back(f, l.centreline, band_m);
+    else field.surfaces_.emplace_back(f, l.level_m.value_or(0.0), band_m);
     field.reach_.push_back(box_of(f, f.polygon.empty() ? 0 : band_m));
     for (std::size_t r = 0; r < f.polygon.size(); ++r) field.change_.area_m2 += ring_area_m2(f.polygon[r]);
   }
@@ -289,47 +315,68 @@ std::vector<std::pair<std::int64_t, std::int64_t>> columns_to_visit(const RowCov
   return out;
 }
 
+using ChangedPosts = std::unordered_map<std::int64_t, std::pair<float, float>>;  // post r * columns + c -> (terrain, now)
+
+// One feature over what the features before it made of the posts in its reach.
+Status rasterise_one(const FeatureSurface& s, const FrameBox& reach, double band_m, const SampleGrid& terrain,
+                     const GridPlacement& g, ChangedPosts& changed) {
+  auto block = read_window(terrain, window_of(reach, g));
+  if (!block) return block.take_error();
+  for (std::int64_t r = block->first_row; r < block->first_row + block->rows; ++r) {
+    const RowCover cover = row_cover(s.feature(), g.at(0, r).y_m, band_m);
+    for (const auto& [c0, c1] : columns_to_visit(cover, g, block->first_column, block->first_column + block->columns - 1))
+      for (std::int64_t c = c0; c <= c1; ++c) {
+        const formats::FramePoint p = g.at(c, r);
+        const bool near = cover.near(p.x_m), inside = cover.inside(p.x_m);
+        if (!near && !inside) continue;  // beyond the band
+        if (near) {
+          const double d = s.distance_to_edge(p);
+          if (d >= band_m && !s.contains(p, d)) continue;
+        }
+        auto [at, fresh] = changed.try_emplace(r * g.columns + c, block->at(c, r), block->at(c, r));
+        // Near an edge the exact blend; well inside, the rule (what surface_m gives there).
+        at->second.second = static_cast<float>(near ? s.surface_m(p, at->second.second) : s.rule_m(p));
+      }
+  }
+  return Ok{};
+}
+
 }  // namespace
 
 // Every post in some feature's reach, in precedence order, each feature over what the ones
 // before it made. Posts beyond the grid's edge are left out: reads clamp to the edge, and a
-// feature there must not change the edge's posts twice.
+// feature there must not change the edge's posts twice. Features whose reaches do not meet
+// change no post in common, so such groups are done on every core, each in precedence order.
+// The posts are hashed (a tree of the benchmark's 190,000 cost half of this step), then put in
+// row order once.
 Status FeatureField::rasterise(const SampleGrid& terrain, const GridPlacement& g) {
-  // Post r * columns + c -> (terrain, now); hashed, as a tree of 190,000 posts (the benchmark's
-  // 1,000 features) cost half of this step, then put in row order once.
-  std::unordered_map<std::int64_t, std::pair<float, float>> changed;
-  for (std::size_t k = 0; k < surfaces_.size(); ++k) {
-    const FeatureSurface& s = surfaces_[k];
-    if (s.feature().polygon.empty()) continue;
-    auto block = read_window(terrain, window_of(reach_[k], g));
-    if (!block) return block.take_error();
-    for (std::int64_t r = block->first_row; r < block->first_row + block->rows; ++r) {
-      const RowCover cover = row_cover(s.feature(), g.at(0, r).y_m, band_m_);
-      for (const auto& [c0, c1] : columns_to_visit(cover, g, block->first_column, block->first_column + block->columns - 1))
-        for (std::int64_t c = c0; c <= c1; ++c) {
-          const formats::FramePoint p = g.at(c, r);
-          const bool near = cover.near(p.x_m), inside = cover.inside(p.x_m);
-          if (!near && !inside) continue;  // beyond the band
-          if (near) {
-            const double d = s.distance_to_edge(p);
-            if (d >= band_m_ && !s.contains(p, d)) continue;
-          }
-          auto [at, fresh] = changed.try_emplace(r * g.columns + c, block->at(c, r), block->at(c, r));
-          // Near an edge the exact blend; well inside, the rule (what surface_m gives there).
-          at->second.second = static_cast<float>(near ? s.surface_m(p, at->second.second) : s.rule_m(p));
-        }
+  std::vector<FrameBox> boxes = reach_;
+  for (std::size_t k = 0; k < boxes.size(); ++k)
+    if (surfaces_[k].feature().polygon.empty()) boxes[k] = {1, 1, 0, 0};  // no surface: in no group
+  const std::vector<std::vector<int>> groups = groups_of(boxes, 0);
+  std::vector<ChangedPosts> changed(groups.size());
+  std::vector<std::optional<std::pair<int, Error>>> failed(groups.size());  // the group's first feature at fault
+  on_every_core(groups.size(), [&](std::size_t i) {
+    for (int k : groups[i]) {
+      const auto u = static_cast<std::size_t>(k);
+      if (Status st = rasterise_one(surfaces_[u], reach_[u], band_m_, terrain, g, changed[i]); !st) {
+        failed[i] = {k, st.take_error()};
+        return;
+      }
     }
-  }
+  });
+  const std::optional<std::pair<int, Error>>* first = nullptr;
+  for (const auto& f : failed)
+    if (f && (!first || f->first < (*first)->first)) first = &f;
+  if (first) return (*first)->second;
+  std::vector<std::pair<std::int64_t, std::pair<float, float>>> all;
+  for (const ChangedPosts& c : changed) all.insert(all.end(), c.begin(), c.end());
+  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   posts_.clear();
-  posts_.reserve(changed.size());
+  posts_.reserve(all.size());
   change_.min_height_m = std::numeric_limits<double>::infinity();
   change_.max_height_m = -std::numeric_limits<double>::infinity();
-  std::vector<std::int64_t> order;
-  order.reserve(changed.size());
-  for (const auto& entry : changed) order.push_back(entry.first);
-  std::sort(order.begin(), order.end());
-  for (const std::int64_t post : order) {
-    const std::pair<float, float>& z = changed.at(post);
+  for (const auto& [post, z] : all) {
     posts_.push_back({post / g.columns, post % g.columns, z.second});
     change_.max_cut_m = std::max(change_.max_cut_m, static_cast<double>(z.first) - z.second);
     change_.max_fill_m = std::max(change_.max_fill_m, static_cast<double>(z.second) - z.first);

@@ -5,14 +5,13 @@
 #include <CGAL/Snap_rounding_traits_2.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <list>
 #include <map>
-#include <numeric>
 #include <set>
 #include <string>
-#include <thread>
+
+#include "pipeline/features/feature_groups.h"
 
 namespace fvss::pipeline {
 namespace {
@@ -51,39 +50,6 @@ struct Box {
     v1 = std::max(v1, v);
   }
 };
-
-// Features whose boxes come within kGroupMargin, transitively (a sweep along u, union-find);
-// each group's features ascending, the groups by their first feature: deterministic.
-std::vector<std::vector<int>> groups_of(const std::vector<Box>& boxes) {
-  const int n = static_cast<int>(boxes.size());
-  std::vector<int> parent(static_cast<std::size_t>(n));
-  std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&](int a) {
-    while (parent[static_cast<std::size_t>(a)] != a) a = parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
-    return a;
-  };
-  std::vector<int> order(static_cast<std::size_t>(n));
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return boxes[static_cast<std::size_t>(a)].u0 < boxes[static_cast<std::size_t>(b)].u0; });
-  std::vector<int> active;
-  for (int a : order) {
-    const Box& x = boxes[static_cast<std::size_t>(a)];
-    if (!(x.u0 <= x.u1)) continue;  // no segment
-    std::erase_if(active, [&](int b) { return boxes[static_cast<std::size_t>(b)].u1 + kGroupMargin < x.u0; });
-    for (int b : active) {
-      const Box& y = boxes[static_cast<std::size_t>(b)];
-      if (y.v0 <= x.v1 + kGroupMargin && x.v0 <= y.v1 + kGroupMargin) parent[static_cast<std::size_t>(root(a))] = root(b);
-    }
-    active.push_back(a);
-  }
-  std::map<int, std::vector<int>> by_root;
-  for (int a = 0; a < n; ++a)
-    if (boxes[static_cast<std::size_t>(a)].u0 <= boxes[static_cast<std::size_t>(a)].u1) by_root[root(a)].push_back(a);
-  std::vector<std::vector<int>> out;
-  for (auto& [r, members] : by_root) out.push_back(std::move(members));
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.front() < b.front(); });
-  return out;
-}
 
 void add_ring(const std::vector<formats::FramePoint>& pts, bool closed, const FeatureLattice& l, std::list<Segment>& out) {
   for (std::size_t i = 1; i < pts.size(); ++i) out.emplace_back(lattice_point(pts[i - 1], l), lattice_point(pts[i], l));
@@ -129,7 +95,9 @@ Result<FeatureGraph> FeatureGraph::make(const FeatureField& field, const SampleG
   // Snap rounding is run per group of features whose boxes come within kGroupMargin of each
   // other: groups so apart share no hot pixel, so their outputs never cross, and the cost stays
   // that of the largest group instead of growing with every feature of the database.
-  const std::vector<std::vector<int>> groups = groups_of(boxes);
+  std::vector<FrameBox> group_boxes;  // in lattice units
+  for (const Box& b : boxes) group_boxes.push_back({b.u0, b.v0, b.u1, b.v1});
+  const std::vector<std::vector<int>> groups = groups_of(group_boxes, kGroupMargin);
   // Each group's rounded outline polylines, in lattice points: rounded on every core, then taken
   // into the graph in group order, so the graph is the same whatever the thread count.
   using LatticeLine = std::vector<std::pair<std::int64_t, std::int64_t>>;
@@ -169,13 +137,7 @@ Result<FeatureGraph> FeatureGraph::make(const FeatureField& field, const SampleG
       rounded[g].push_back(std::move(points));
     }
   };
-  std::atomic<std::size_t> next{0};
-  std::vector<std::thread> workers;
-  for (unsigned t = 0; t < std::max(1u, std::thread::hardware_concurrency()); ++t)
-    workers.emplace_back([&] {
-      for (std::size_t g = next++; g < groups.size(); g = next++) round_group(g);
-    });
-  for (std::thread& w : workers) w.join();
+  on_every_core(groups.size(), round_group);
   for (const auto& lines : rounded)
     for (const LatticeLine& line : lines) {
       int previous = -1;
