@@ -57,6 +57,26 @@ SoakWindow window(const std::vector<FrameRecord>& records, const std::vector<dou
   return w;
 }
 
+// The loads completed after the warm-up, each at its record's time: their least-squares trend
+// over the flight, and the limit it is held to (the first window's median again, plus 50 ms).
+void latency_trend(const std::vector<FrameRecord>& records, const std::vector<double>& latencies, double warm_up_s,
+                   SoakReport& out) {
+  std::vector<double> t, y, first;
+  for (const FrameRecord& r : records) {
+    if (r.phase != 1 || r.time_s < warm_up_s) continue;
+    for (std::size_t k = r.loads_before; k < r.loads_before + r.loads_ready && k < latencies.size(); ++k) {
+      t.push_back(r.time_s);
+      y.push_back(latencies[k]);
+      if (r.time_s <= out.first.to_s) first.push_back(latencies[k]);
+    }
+  }
+  if (t.size() < 2 || first.empty()) return;
+  std::nth_element(first.begin(), first.begin() + static_cast<std::ptrdiff_t>(first.size() / 2), first.end());
+  out.latency_median_s = first[first.size() / 2];
+  out.latency_growth_s = slope(t, y) * (t.back() - t.front());
+  out.latency_growth_limit_s = out.latency_median_s + 0.05;
+}
+
 }  // namespace
 
 SoakReport soak_report(const std::vector<FrameRecord>& records, const std::vector<double>& latencies_s, double warm_up_s) {
@@ -95,9 +115,10 @@ SoakReport soak_report(const std::vector<FrameRecord>& records, const std::vecto
                   out.rss_growth_bytes / 1048576, span_s, out.growth_limit_bytes / 1048576);
     out.failures.push_back(line);
   }
-  if (out.last.latency_p99_s > 2 * out.first.latency_p99_s + 0.05) {
-    std::snprintf(line, sizeof line, "load latency p99 rose from %.3f s to %.3f s", out.first.latency_p99_s,
-                  out.last.latency_p99_s);
+  latency_trend(records, latencies_s, warm_up_s, out);
+  if (out.latency_growth_s > out.latency_growth_limit_s) {
+    std::snprintf(line, sizeof line, "load latency grew %.3f s over the flight after the warm-up, fitted (limit %.3f s)",
+                  out.latency_growth_s, out.latency_growth_limit_s);
     out.failures.push_back(line);
   }
   if (out.last.late_tiles_mean > 2 * out.first.late_tiles_mean + 1) {
@@ -118,13 +139,13 @@ std::string describe_soak(const SoakReport& r) {
   std::snprintf(text, sizeof text,
                 "soak %s: %.0f s flown (%llu records, warm-up %.0f s); resident set %.1f MiB mean, slope %+.2f MiB/h "
                 "(%+.2f MiB over the flight, limit %.1f MiB), the heap in use %+.2f MiB/h, the pager's tiles %+.2f MiB/h; "
-                "load latency p99 %.3f s "
+                "load latency median %.3f s, fitted %+.3f s over the flight (limit %.3f s), p99 %.3f s "
                 "first %.0f s (%llu loads), %.3f s last (%llu loads); late tiles %.2f then %.2f a record; open files "
                 "%d..%d then %d..%d",
                 r.failures.empty() ? "sound" : "FAILED", r.flown_s, static_cast<unsigned long long>(r.records),
                 r.warm_up_s, r.rss_mean_bytes / 1048576, r.rss_slope_bytes_per_h / 1048576,
                 r.rss_growth_bytes / 1048576, r.growth_limit_bytes / 1048576, r.heap_slope_bytes_per_h / 1048576,
-                r.resident_slope_bytes_per_h / 1048576,
+                r.resident_slope_bytes_per_h / 1048576, r.latency_median_s, r.latency_growth_s, r.latency_growth_limit_s,
                 r.first.latency_p99_s, r.first.to_s - r.first.from_s, static_cast<unsigned long long>(r.first.loads),
                 r.last.latency_p99_s, static_cast<unsigned long long>(r.last.loads), r.first.late_tiles_mean,
                 r.last.late_tiles_mean, r.first.open_files_min, r.first.open_files_max, r.last.open_files_min,

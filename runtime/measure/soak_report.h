@@ -8,9 +8,13 @@
 //    span measured: growth beyond kMaxGrowthFraction of the mean resident set (at least
 //    kMinGrowthLimitBytes: allocator and page-cache noise) fails. The pager's own resident bytes
 //    (tiles held against its budget) get the same fit, reported.
-//  - Latency: p99 of the loads completed in the first and the last window (half an hour each
-//    when the flight after the warm-up is at least 1.5 h, else its first and last third): the
-//    last above twice the first plus 50 ms fails.
+//  - Latency: the least-squares trend of every load's latency (request to ready) over the
+//    flight after the warm-up, times its span: growth beyond the first window's median plus
+//    50 ms (loads taking twice as long as they did) fails. The p99 of the first and the last window (half an hour each
+//    when the flight after the warm-up is at least 1.5 h, else its first and last third) is
+//    reported: with some 75 loads a window it is the slowest one or two, which one burst of
+//    predicted requests queued behind each other decides (at 24x real time a load's 5 ms of
+//    wall clock are 0.12 s of the flight's), so it is no verdict.
 //  - Late tiles (the pager's count of tiles drawn coarser than wanted, per record): the last
 //    window's mean above twice the first's plus one fails.
 //  - Files: the open descriptors after the warm-up may vary by the loaders in flight, not grow:
@@ -44,6 +48,8 @@ struct SoakReport {
   // records; `resident` is the pager's tiles.
   double rss_slope_bytes_per_h = 0, resident_slope_bytes_per_h = 0, heap_slope_bytes_per_h = 0;
   double rss_growth_bytes = 0, growth_limit_bytes = 0;  // slope x span after the warm-up
+  // The first window's median load latency; the fitted growth of all after the warm-up.
+  double latency_median_s = 0, latency_growth_s = 0, latency_growth_limit_s = 0;
   SoakWindow first, last;
   std::vector<std::string> failures;  // empty: sound
 };

@@ -87,7 +87,33 @@ TEST(SoakReport, LoadsGettingSlowerFail) {
   for (std::size_t k = 0; k < f.latencies.size(); ++k) f.latencies[k] = 0.02 + 0.5 * k / 3600.0;  // 20 ms to 1 s
   const auto r = f.judge();
   ASSERT_FALSE(r.failures.empty());
-  EXPECT_NE(r.failures.front().find("load latency p99 rose"), std::string::npos) << r.failures.front();
+  EXPECT_NE(r.failures.front().find("load latency grew"), std::string::npos) << r.failures.front();
+}
+
+// What a 24x soak over the demo database showed: about 75 loads a half hour of about 0.1 s,
+// and once in the last half hour four predicted requests queued behind each other, the slowest
+// 0.37 s. The window's p99 is that one burst; the fitted trend is not moved by it.
+TEST(SoakReport, OneBurstOfQueuedLoadsIsNoDrift) {
+  Flight f(7200);
+  f.latencies.clear();
+  for (auto& r : f.records) {
+    r.loads_before = f.latencies.size();
+    r.loads_ready = static_cast<int>(r.time_s) % 24 == 0 ? 1 : 0;
+    const bool burst = r.time_s == 6480;
+    if (burst) r.loads_ready = 4;
+    for (std::size_t k = 0; k < r.loads_ready; ++k) f.latencies.push_back(burst ? 0.1 + 0.09 * static_cast<double>(k) : 0.1);
+  }
+  const auto r = f.judge();
+  EXPECT_TRUE(r.failures.empty()) << fvss::measure::describe_soak(r);
+  EXPECT_GT(r.last.latency_p99_s, 2 * r.first.latency_p99_s + 0.05) << "the burst is what the last window's p99 shows";
+}
+
+TEST(SoakReport, LoadsSlowerByTheirOwnMedianInTheLastHourFail) {
+  Flight f(7200);
+  for (std::size_t k = 3600; k < f.latencies.size(); ++k) f.latencies[k] = 0.1;  // 20 ms, then 100 ms
+  const auto r = f.judge();
+  ASSERT_FALSE(r.failures.empty());
+  EXPECT_NE(r.failures.front().find("load latency grew"), std::string::npos) << r.failures.front();
 }
 
 TEST(SoakReport, ATooShortFlightIsNoSoak) {
