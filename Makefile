@@ -23,7 +23,7 @@ DEBIAN_PACKAGES := \
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build install test bench bench-fly bench-export bench-mpi bench-scale soak fly-interactive sanitize tsan fuzz demo demo-database demo-fly clean FORCE
+.PHONY: all deps build install test bench bench-fly bench-export bench-mpi bench-scale soak soak-large fly-interactive sanitize tsan fuzz demo demo-database demo-fly clean FORCE
 
 all: build
 
@@ -130,6 +130,18 @@ soak: build
 	$(MAKE) demo-database
 	$(FVSS_FLY) $(PAPER_CONFIG) --database $(DEMO_DB) --headless --route $(SOAK_ROUTE) --duration $(SOAK_SECONDS) \
 	  --speed $(SOAK_SPEED) --budget $(SOAK_BUDGET) --soak --report $(BUILD)/soak
+
+# The same soak over the largest database a benchmark builds: make bench-export's 16385 x 16385
+# synthetic (5,461 tiles, 717 MB, centred on Shenyang; built here when absent, a few minutes),
+# crossed by data/routes/soak/crossings_large.json. Figures in $(BUILD)/soak-large.
+LARGE_DEM := $(BUILD)/bench-export/synthetic_16385.tif
+LARGE_DB  := $(BUILD)/bench-export/synthetic_16385.db
+soak-large: build
+	mkdir -p $(BUILD)/bench-export
+	[ -f $(LARGE_DEM) ] || $(FVSS_DB) synth -o $(LARGE_DEM) --size 16385 -q
+	[ -f $(LARGE_DB)/manifest.json ] || $(FVSS_DB) build $(LARGE_DEM) -o $(LARGE_DB) -q
+	$(FVSS_FLY) $(PAPER_CONFIG) --database $(LARGE_DB) --headless --route data/routes/soak/crossings_large.json \
+	  --duration $(SOAK_SECONDS) --speed $(SOAK_SPEED) --budget $(SOAK_BUDGET) --soak --report $(BUILD)/soak-large
 
 # The viewer's real frame loop for FLY_INTERACTIVE_SECONDS in a window under Xvfb, hand-flown by
 # X keyboard events over the demo database (tests/app/interactive_flight_test.cpp): every frame
