@@ -104,6 +104,23 @@ TEST(DaveMl, EachMathMlOperatorComputesWhatMathMlDefines) {
   EXPECT_DOUBLE_EQ(eval("<pi/>", 0, 0), std::numbers::pi);
 }
 
+// A sum of products (how aerodynamic build-ups are written) runs as multiply-adds in the plan,
+// rounded as the file's two operations are: the product, then the sum, never one fused
+// rounding. With a = 1 + 2^-30 and b = 1 - 2^-30, a b = 1 - 2^-60 rounds to 1, so a b - 1 is 0
+// exactly; a fused multiply-add would give -2^-60.
+TEST(DaveMl, SumsOfProductsRoundAsTheirTwoOperations) {
+  // (apply): a std::string argument would find std::apply by argument-dependent lookup.
+  const double a = 1 + std::ldexp(1.0, -30), b = 1 - std::ldexp(1.0, -30);
+  EXPECT_EQ(eval((apply)("plus", (apply)("times") + "<cn>-1</cn>"), a, b), 0.0);
+  EXPECT_EQ(eval((apply)("plus", "<cn>-1</cn>" + (apply)("times")), a, b), 0.0);
+  // Nested, with the product on either side and a chain of three terms: 2 + 3 a b + b a.
+  const std::string three_ab = (apply)("times", "<cn>3</cn><ci>a</ci><ci>b</ci>");
+  EXPECT_DOUBLE_EQ(eval((apply)("plus", "<cn>2</cn>" + three_ab + (apply)("times", "<ci>b</ci><ci>a</ci>")), 1.5, -4), 2 - 18 - 6);
+  auto m = compile_text(calculation((apply)("plus", (apply)("times") + "<ci>a</ci>")));
+  ASSERT_TRUE(m.ok()) << m.error();
+  EXPECT_EQ(m->instruction_count(), 1u) << "a b + a is one multiply-add";
+}
+
 TEST(DaveMl, PiecewiseTakesTheFirstTruePieceThenOtherwise) {
   const std::string pw = R"(<piecewise>
       <piece><cn>10</cn><apply><lt/><ci>a</ci><cn>0</cn></apply></piece>

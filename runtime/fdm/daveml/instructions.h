@@ -27,6 +27,7 @@ inline constexpr int kMaxTemporaries = 1024;  // intermediate results of one cal
   X(kAdd, out = a + B)                                                                \
   X(kSub, out = a - B)                                                                \
   X(kMul, out = a * B)                                                                \
+  X(kMulAdd, out = v[in->c] + a * B)                                                  \
   X(kDiv, out = a / B)                                                                \
   X(kPow, out = std::pow(a, B))                                                       \
   X(kAbs, out = std::abs(a))                                                          \

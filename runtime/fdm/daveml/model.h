@@ -72,6 +72,7 @@ class Model {
   struct Instruction {
     Code code;
     int dst = 0, a = 0, b = 0;
+    int c = 0;  // kMulAdd's addend: values_[dst] = values_[c] + values_[a] * values_[b]
   };
   // One independent variable on one breakpoint set with its rules: shared by every table that
   // looks it up the same way (the F-16's tables mostly share alpha), so its interval and
