@@ -355,20 +355,15 @@ Status FeatureField::rasterise(const SampleGrid& terrain, const GridPlacement& g
     if (surfaces_[k].feature().polygon.empty()) boxes[k] = {1, 1, 0, 0};  // no surface: in no group
   const std::vector<std::vector<int>> groups = groups_of(boxes, 0);
   std::vector<ChangedPosts> changed(groups.size());
-  std::vector<std::optional<std::pair<int, Error>>> failed(groups.size());  // the group's first feature at fault
+  std::vector<Status> status(surfaces_.size(), Ok{});  // by feature: the first at fault is reported
   on_every_core(groups.size(), [&](std::size_t i) {
     for (int k : groups[i]) {
       const auto u = static_cast<std::size_t>(k);
-      if (Status st = rasterise_one(surfaces_[u], reach_[u], band_m_, terrain, g, changed[i]); !st) {
-        failed[i] = {k, st.take_error()};
-        return;
-      }
+      if (!(status[u] = rasterise_one(surfaces_[u], reach_[u], band_m_, terrain, g, changed[i]))) return;
     }
   });
-  const std::optional<std::pair<int, Error>>* first = nullptr;
-  for (const auto& f : failed)
-    if (f && (!first || f->first < (*first)->first)) first = &f;
-  if (first) return (*first)->second;
+  for (Status& st : status)
+    if (!st) return st;
   std::vector<std::pair<std::int64_t, std::pair<float, float>>> all;
   for (const ChangedPosts& c : changed) all.insert(all.end(), c.begin(), c.end());
   std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });

@@ -14,9 +14,7 @@ bool inside_ring(const Ring& r, const formats::FramePoint& p) {
   for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
     const auto& a = r[i];
     const auto& b = r[j];
-    if ((a.y_m > p.y_m) != (b.y_m > p.y_m) &&
-        p.x_m < (b.x_m - a.x_m) * (p.y_m - a.y_m) / (b.y_m - a.y_m) + a.x_m)
-      in = !in;
+    if (crosses(a, b, p.y_m) && p.x_m < crossing_x(a, b, p.y_m)) in = !in;
   }
   return in;
 }

@@ -21,6 +21,16 @@
 
 namespace fvss::pipeline {
 
+// Where the ring edge from b to a crosses the line at height y, when it does (a and b on either
+// side, the upper end exclusive): the one crossing expression of the even-odd rule, so the point
+// test (FeatureSurface::inside) and the painter's line of samples (feature_paint.cpp) agree.
+inline bool crosses(const formats::FramePoint& a, const formats::FramePoint& b, double y) {
+  return (a.y_m > y) != (b.y_m > y);
+}
+inline double crossing_x(const formats::FramePoint& a, const formats::FramePoint& b, double y) {
+  return (b.x_m - a.x_m) * (y - a.y_m) / (b.y_m - a.y_m) + a.x_m;
+}
+
 class FeatureSurface {
  public:
   // `level_m`: the height of a polygon feature without elevation_m or profile.

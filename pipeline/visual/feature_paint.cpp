@@ -48,13 +48,13 @@ using Runs = std::vector<std::pair<int, int>>;  // [first, end) sample indices, 
 
 // The samples of a line (y fixed) inside one ring, by the even-odd rule FeatureSurface::inside
 // applies point by point: inside when an odd number of the ring's crossings of the line lie
-// beyond the sample (the same crossing expression, so the same verdict), found once a line.
+// beyond the sample (crossing_x, so the same verdict), found once a line.
 void ring_runs(const Ring& r, double y, const SampleLine& line, std::vector<double>& crossings, Runs& out) {
   crossings.clear();
   for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
     const auto& a = r[i];
     const auto& b = r[j];
-    if ((a.y_m > y) != (b.y_m > y)) crossings.push_back((b.x_m - a.x_m) * (y - a.y_m) / (b.y_m - a.y_m) + a.x_m);
+    if (crosses(a, b, y)) crossings.push_back(crossing_x(a, b, y));
   }
   std::sort(crossings.begin(), crossings.end());
   out.clear();

@@ -147,18 +147,9 @@ std::uint16_t quantise(double value, double offset, double step) {
   return static_cast<std::uint16_t>(std::clamp(std::lround((value - offset) / step), 0L, 65535L));
 }
 
-// Whether feature k is a runway long and wide enough to be marked.
-bool marked(const FeatureField& features, int k) {
+// The decal of runway k along its axis a, the index-th marked one.
+RunwayDecal decal_of(const FeatureField& features, int k, const Axis& a, std::size_t index) {
   const Feature& f = features.features()[static_cast<std::size_t>(k)];
-  if (f.kind != FeatureClass::kRunway || f.polygon.empty()) return false;
-  const Axis a = axis_of(f);
-  return a.length_m > 10 && a.width_m > 1;
-}
-
-// The decal of runway k, the index-th marked one.
-RunwayDecal decal_of(const FeatureField& features, int k, std::size_t index) {
-  const Feature& f = features.features()[static_cast<std::size_t>(k)];
-  const Axis a = axis_of(f);
   const FeatureSurface& rule = features.surface(k);
   RunwayDecal d;
   char path[48];
@@ -167,7 +158,6 @@ RunwayDecal decal_of(const FeatureField& features, int k, std::size_t index) {
   d.origin = a.start;
   d.origin_z_m = rule.rule_m(a.start);
   d.heading_rad = std::atan2(a.uy, a.ux);
-
   d.length_m = a.length_m;
   d.width_m = a.width_m;
   d.designators = designators(f, a);
@@ -218,8 +208,12 @@ RunwayDecal decal_of(const FeatureField& features, int k, std::size_t index) {
 
 std::vector<RunwayDecal> runway_decals(const FeatureField& features) {
   std::vector<RunwayDecal> out;
-  for (int k = 0; k < static_cast<int>(features.features().size()); ++k)
-    if (marked(features, k)) out.push_back(decal_of(features, k, out.size()));
+  for (int k = 0; k < static_cast<int>(features.features().size()); ++k) {
+    const Feature& f = features.features()[static_cast<std::size_t>(k)];
+    if (f.kind != FeatureClass::kRunway || f.polygon.empty()) continue;
+    const Axis a = axis_of(f);
+    if (a.length_m > 10 && a.width_m > 1) out.push_back(decal_of(features, k, a, out.size()));  // long and wide enough to mark
+  }
   return out;
 }
 

@@ -10,9 +10,9 @@
 //    (tiles held against its budget) get the same fit, reported.
 //  - Latency: the least-squares trend of every load's latency (request to ready) over the
 //    flight after the warm-up, times its span: growth beyond the first window's median plus
-//    50 ms (loads taking twice as long as they did) fails. The p99 of the first and the last window (half an hour each
-//    when the flight after the warm-up is at least 1.5 h, else its first and last third) is
-//    reported: with some 75 loads a window it is the slowest one or two, which one burst of
+//    50 ms (loads taking twice as long as they did) fails. The p99 of the first and the last
+//    window (half an hour each when the flight after the warm-up is at least 1.5 h, else its
+//    first and last third) is reported: with some 75 loads a window it is the slowest one or two, which one burst of
 //    predicted requests queued behind each other decides (at 24x real time a load's 5 ms of
 //    wall clock are 0.12 s of the flight's), so it is no verdict.
 //  - Late tiles (the pager's count of tiles drawn coarser than wanted, per record): the last

@@ -146,7 +146,6 @@ class Compiler {
   std::vector<Model::ScatteredUse> scattered_nd;
   std::vector<double> breakpoint_values, table_values;
   std::vector<double> splines;  // spline axes' matrices
-  std::vector<char> axis_found;  // an axis's kAxis is emitted
   int max_depth = 0;
 
  private:
@@ -502,8 +501,8 @@ class Compiler {
   // A product into a temporary that the next instruction adds to something else becomes one
   // multiply-add (rounded as the two were: a product, then a sum). The tree's code reads each
   // temporary once, by the instruction that consumes it, so the product's slot is dead after
-  // it. The F-16's aerodynamics, sums of coefficient x deflection or rate terms, lose 15 of
-  // their 81 instructions, each a store and reload of a slot in the dependency chain.
+  // it. The F-16's plans, sums of coefficient x deflection or rate terms, go from 207 to 178
+  // instructions, each one fewer a store and reload of a slot in the dependency chain.
   void fuse_multiply_adds() {
     const int temporaries_from = static_cast<int>(vars_.size()), temporaries_end = temporaries_from + kMaxTemporaries;
     std::vector<Model::Instruction> fused;
@@ -545,9 +544,8 @@ class Compiler {
     bool all_linear = gridded && !l.spline;
     for (int k = 0; gridded && k < l.axes; ++k) {
       const int axis = axis_uses[static_cast<std::size_t>(l.first_axis + k)].axis;
-      if (axis_found.size() <= static_cast<std::size_t>(axis)) axis_found.resize(static_cast<std::size_t>(axis) + 1, 0);
-      if (!axis_found[axis]) emit(Code::kAxis, 0, axis);
-      axis_found[axis] = 1;
+      if (!axis_found_[static_cast<std::size_t>(axis)]) emit(Code::kAxis, 0, axis);
+      axis_found_[static_cast<std::size_t>(axis)] = 1;
       all_linear = all_linear && axes[static_cast<std::size_t>(axis)].count > 1;
     }
     const Code c = !all_linear ? Code::kLookup : l.axes == 1 ? Code::kTable1 : l.axes == 2 ? Code::kTable2 : Code::kLookup;
@@ -557,6 +555,7 @@ class Compiler {
   bool limited(int slot) const { return vars_[slot].min > -kInf || vars_[slot].max < kInf; }
 
   Status sort() {
+    axis_found_.assign(axes.size(), 0);
     // Inputs and constants with limits are limited before anything reads them.
     for (int v = 0; v < static_cast<int>(vars_.size()); ++v)
       if (!vars_[v].computed && limited(v)) emit(Code::kLimit, v);  // NOLINT
@@ -624,6 +623,7 @@ class Compiler {
   std::unordered_map<std::string, const GriddedTable*> gridded_;
   std::unordered_map<std::string, const UngriddedTable*> ungridded_;
   std::vector<Node> nodes_;
+  std::vector<char> axis_found_;  // by axis: its kAxis is emitted (sort)
 };
 
 }  // namespace
